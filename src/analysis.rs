@@ -1,0 +1,401 @@
+//! Linear stability analysis: frequencies at V = 0, the flutter speed and the V-g diagram.
+//!
+//! The equations of SPEC section 2 are linearised about the static equilibrium. Coulomb friction
+//! has no linearisation (its force does not vanish with the motion) and is left out, so the
+//! flutter speed is that of the viscously damped wing; the cubic springs enter through their
+//! tangent stiffness at the equilibrium (K (1 + 3 xi y_e^2) and K (1 + 3 zeta alpha_e^2)).
+//! With unsteady aerodynamics the two lag states join the state vector.
+
+use crate::model::aero::{JONES_A, JONES_B};
+use crate::model::{Inputs, Model, State, PITCH, PLUNGE};
+use crate::params::{AeroModel, Params};
+use nalgebra::{Complex, DMatrix, Matrix2, Vector2};
+use std::f64::consts::PI;
+
+/// Airspeed range searched for the flutter speed (m/s).
+pub const FLUTTER_SEARCH_LIMIT: f64 = 300.0;
+/// Coarse airspeed step of the flutter search before bisection (m/s).
+const FLUTTER_SEARCH_STEP: f64 = 0.25;
+
+/// Frequencies of the two coupled modes (Hz).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModalFrequencies {
+    /// The pitch-dominated mode (f_alpha).
+    pub pitch_hz: f64,
+    /// The plunge-dominated mode (f_y).
+    pub plunge_hz: f64,
+}
+
+/// The linear flutter point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Flutter {
+    /// Airspeed at which a mode's damping first crosses zero (V_flutter, m/s).
+    pub speed: f64,
+    /// Frequency of that mode there (f_flutter, Hz); zero means static divergence.
+    pub frequency_hz: f64,
+}
+
+/// One mode at one airspeed in a V-g diagram.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModePoint {
+    /// Damping ratio -Re(lambda) / |lambda| (negative means growing).
+    pub damping_ratio: f64,
+    /// Frequency Im(lambda) / 2 pi (Hz).
+    pub frequency_hz: f64,
+    /// The eigenvalue itself (1/s).
+    pub eigenvalue: Complex<f64>,
+}
+
+/// Both modes at one airspeed: `modes[0]` is the pitch-dominated mode at V = 0, `modes[1]` the
+/// plunge-dominated one, each followed continuously as V grows.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VgPoint {
+    /// Freestream velocity (m/s).
+    pub airspeed: f64,
+    /// (pitch-dominated, plunge-dominated) modes.
+    pub modes: [ModePoint; 2],
+}
+
+/// The linearised equations M q'' + C q' + K q = 0 about an equilibrium, plus the lag states.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Linearization {
+    /// Mass matrix at the equilibrium (kg, kg m, kg m^2).
+    pub mass: Matrix2<f64>,
+    /// Structural plus aerodynamic damping.
+    pub damping: Matrix2<f64>,
+    /// Tangent structural stiffness plus aerodynamic stiffness.
+    pub stiffness: Matrix2<f64>,
+    /// Equilibrium displacements (y_e, alpha_e).
+    pub equilibrium: Vector2<f64>,
+    /// Airspeed of the linearisation (m/s).
+    pub airspeed: f64,
+    aero_model: AeroModel,
+    /// Loads of the lag states on the two DOFs (columns z1, z2).
+    lag_loads: Matrix2<f64>,
+    /// Downwash coefficients: w = downwash_q . q + downwash_v . q'.
+    downwash_q: Vector2<f64>,
+    downwash_v: Vector2<f64>,
+    /// Decay rates B_i V / b of the lag states.
+    lag_decay: Vector2<f64>,
+}
+
+/// The static equilibrium under constant inputs: the cubic pitch equation first (pitch does not
+/// feel plunge statically), then the cubic plunge equation, both by Newton's method.
+///
+/// Returns `None` past static divergence, where no nearby equilibrium exists.
+#[must_use]
+pub fn equilibrium(params: &Params, inputs: &Inputs) -> Option<Vector2<f64>> {
+    let p = params;
+    let v = inputs.airspeed;
+    let lift_slope = p.span * 2.0 * PI * p.air_density * p.semichord * v * v;
+    let arm = p.semichord * (0.5 + p.elastic_axis);
+    // K_alpha (alpha + zeta alpha^3) = s 2 pi rho V^2 b^2 (1/2 + a)(alpha + theta) + M_ext
+    let pitch = newton(
+        |a| {
+            p.pitch_stiffness * (a + p.pitch_hardening * a.powi(3))
+                - lift_slope * arm * (a + p.static_angle)
+                - inputs.external_moment
+        },
+        |a| p.pitch_stiffness * (1.0 + 3.0 * p.pitch_hardening * a * a) - lift_slope * arm,
+    )?;
+    // K_y (y + xi y^3) = -s 2 pi rho V^2 b (alpha + theta) + F_ext
+    let plunge = newton(
+        |y| {
+            p.plunge_stiffness * (y + p.plunge_hardening * y.powi(3))
+                + lift_slope * (pitch + p.static_angle)
+                - inputs.external_force
+        },
+        |y| p.plunge_stiffness * (1.0 + 3.0 * p.plunge_hardening * y * y),
+    )?;
+    Some(Vector2::new(plunge, pitch))
+}
+
+fn newton(f: impl Fn(f64) -> f64, df: impl Fn(f64) -> f64) -> Option<f64> {
+    let mut x = 0.0_f64;
+    for _ in 0..100 {
+        let slope = df(x);
+        if slope == 0.0 || !slope.is_finite() {
+            return None;
+        }
+        let step = f(x) / slope;
+        x -= step;
+        if step.abs() <= 1e-15 * (1.0 + x.abs()) {
+            return (x.is_finite() && df(x) > 0.0).then_some(x);
+        }
+    }
+    None
+}
+
+impl Linearization {
+    /// Linearises the wing about its equilibrium at the given airspeed (no external loads).
+    ///
+    /// # Panics
+    /// Never for validated parameters below static divergence; past it the equilibrium at
+    /// the origin is used (it still exists when theta = 0).
+    #[must_use]
+    pub fn new(params: &Params, airspeed: f64) -> Self {
+        let p = params;
+        let inputs = Inputs::with_airspeed(airspeed);
+        let q_e = equilibrium(p, &inputs).unwrap_or_else(Vector2::zeros);
+        let model = Model::new(p);
+        let mass = model.mass_matrix(q_e[PITCH]);
+        let (b, a, v) = (p.semichord, p.elastic_axis, airspeed);
+        let apparent = p.span * PI * p.air_density * b * b;
+        let lift_slope = p.span * 2.0 * PI * p.air_density * b;
+        // Generalised aerodynamic load of unit circulatory lift: (-1, b (1/2 + a)).
+        let lift_arm = Vector2::new(-1.0, b * (0.5 + a));
+        let (direct, lag_weights) = match p.aero_model {
+            AeroModel::QuasiSteady => (1.0, Vector2::zeros()),
+            AeroModel::Unsteady => (
+                1.0 - JONES_A[0] - JONES_A[1],
+                Vector2::new(JONES_A[0] * JONES_B[0], JONES_A[1] * JONES_B[1]) * (v / b),
+            ),
+        };
+        let downwash_q = Vector2::new(0.0, v);
+        let downwash_v = Vector2::new(1.0, b * (0.5 - a));
+        let circulatory = lift_arm * (lift_slope * v * direct);
+        // Loads are -(C q' + K q), so the aerodynamic parts enter with a minus sign.
+        let structural_damping = Matrix2::new(p.plunge_damping, 0.0, 0.0, p.pitch_damping);
+        let apparent_damping = Matrix2::new(0.0, apparent * v, 0.0, apparent * b * v * (0.5 - a));
+        let damping = structural_damping + apparent_damping - circulatory * downwash_v.transpose();
+        let (y_e, alpha_e) = (q_e[PLUNGE], q_e[PITCH]);
+        let tangent = Matrix2::new(
+            p.plunge_stiffness * (1.0 + 3.0 * p.plunge_hardening * y_e * y_e),
+            0.0,
+            0.0,
+            p.pitch_stiffness * (1.0 + 3.0 * p.pitch_hardening * alpha_e * alpha_e),
+        );
+        let stiffness = tangent - circulatory * downwash_q.transpose();
+        let lag_loads = lift_arm * (lift_slope * v) * lag_weights.transpose();
+        Linearization {
+            mass,
+            damping,
+            stiffness,
+            equilibrium: q_e,
+            airspeed,
+            aero_model: p.aero_model,
+            lag_loads,
+            downwash_q,
+            downwash_v,
+            lag_decay: Vector2::new(JONES_B[0], JONES_B[1]) * (v / b),
+        }
+    }
+
+    /// The first-order system matrix A of x' = A x, x = (q, q') or (q, q', z).
+    #[must_use]
+    pub fn state_matrix(&self) -> DMatrix<f64> {
+        let n = match self.aero_model {
+            AeroModel::QuasiSteady => 4,
+            AeroModel::Unsteady => 6,
+        };
+        let inverse = self
+            .mass
+            .try_inverse()
+            .expect("validated mass matrix is invertible");
+        let mut a = DMatrix::zeros(n, n);
+        a[(0, 2)] = 1.0;
+        a[(1, 3)] = 1.0;
+        let minus_k = -(inverse * self.stiffness);
+        let minus_c = -(inverse * self.damping);
+        for i in 0..2 {
+            for j in 0..2 {
+                a[(2 + i, j)] = minus_k[(i, j)];
+                a[(2 + i, 2 + j)] = minus_c[(i, j)];
+            }
+        }
+        if n == 6 {
+            let lag = inverse * self.lag_loads;
+            for i in 0..2 {
+                for j in 0..2 {
+                    a[(2 + i, 4 + j)] = lag[(i, j)];
+                }
+                // z_i' = w - B_i (V/b) z_i
+                for j in 0..2 {
+                    a[(4 + i, j)] = self.downwash_q[j];
+                    a[(4 + i, 2 + j)] = self.downwash_v[j];
+                }
+                a[(4 + i, 4 + i)] = -self.lag_decay[i];
+            }
+        }
+        a
+    }
+
+    /// Eigenvalues of the state matrix (1/s).
+    #[must_use]
+    pub fn eigenvalues(&self) -> Vec<Complex<f64>> {
+        self.state_matrix()
+            .complex_eigenvalues()
+            .iter()
+            .copied()
+            .collect()
+    }
+
+    /// The largest real part of any eigenvalue: the growth rate of the least stable mode (1/s).
+    #[must_use]
+    pub fn max_growth_rate(&self) -> f64 {
+        self.eigenvalues()
+            .iter()
+            .map(|l| l.re)
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+}
+
+/// Undamped frequencies of the coupled modes at V = 0 (f_alpha and f_y of SPEC section 4).
+///
+/// They are the eigenvalues of the first-order system with damping removed, labelled by which
+/// DOF holds more of each mode's kinetic energy.
+#[must_use]
+pub fn natural_frequencies(params: &Params) -> ModalFrequencies {
+    let undamped = Params {
+        plunge_damping: 0.0,
+        pitch_damping: 0.0,
+        aero_model: AeroModel::QuasiSteady,
+        ..*params
+    };
+    let lin = Linearization::new(&undamped, 0.0);
+    let mut omegas: Vec<f64> = lin
+        .eigenvalues()
+        .iter()
+        .filter(|l| l.im > 0.0)
+        .map(|l| l.im)
+        .collect();
+    omegas.sort_by(f64::total_cmp);
+    let (low, high) = match omegas[..] {
+        [low, high] => (low, high),
+        _ => unreachable!("a positive definite undamped 2-DOF system has two oscillatory modes"),
+    };
+    // Mode shape from the first row of (K - w^2 M) phi = 0, and its pitch share of kinetic energy.
+    let pitch_share = |omega: f64| {
+        let (k, m) = (&lin.stiffness, &lin.mass);
+        let w2 = omega * omega;
+        let phi = Vector2::new(k[(0, 1)] - w2 * m[(0, 1)], -(k[(0, 0)] - w2 * m[(0, 0)]));
+        let pitch = m[(1, 1)] * phi[1] * phi[1];
+        pitch / (pitch + m[(0, 0)] * phi[0] * phi[0])
+    };
+    let (pitch, plunge) = if pitch_share(low) >= pitch_share(high) {
+        (low, high)
+    } else {
+        (high, low)
+    };
+    ModalFrequencies {
+        pitch_hz: pitch / (2.0 * PI),
+        plunge_hz: plunge / (2.0 * PI),
+    }
+}
+
+/// The internal step of the paper's rule: 1/256 of the shorter free-vibration period at V = 0.
+#[must_use]
+pub fn automatic_step(params: &Params) -> f64 {
+    let f = natural_frequencies(params);
+    1.0 / (f.pitch_hz.max(f.plunge_hz) * crate::solver::STEPS_PER_PERIOD)
+}
+
+/// The linear flutter point: the smallest airspeed above zero where an eigenvalue's real part
+/// crosses zero, located by bisection to 1e-6 relative. `None` when the wing is stable up to
+/// [`FLUTTER_SEARCH_LIMIT`] or is already unstable at rest.
+#[must_use]
+pub fn flutter(params: &Params) -> Option<Flutter> {
+    let growth = |v: f64| Linearization::new(params, v).max_growth_rate();
+    let mut lo = FLUTTER_SEARCH_STEP;
+    if growth(lo) >= 0.0 {
+        return None;
+    }
+    let mut hi = lo;
+    loop {
+        hi += FLUTTER_SEARCH_STEP;
+        if hi > FLUTTER_SEARCH_LIMIT {
+            return None;
+        }
+        if growth(hi) >= 0.0 {
+            break;
+        }
+        lo = hi;
+    }
+    while hi - lo > 1e-7 * hi {
+        let mid = 0.5 * (lo + hi);
+        if growth(mid) >= 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let speed = 0.5 * (lo + hi);
+    let critical = Linearization::new(params, speed)
+        .eigenvalues()
+        .into_iter()
+        .max_by(|x, y| x.re.total_cmp(&y.re))
+        .expect("the state matrix has eigenvalues");
+    Some(Flutter {
+        speed,
+        frequency_hz: critical.im.abs() / (2.0 * PI),
+    })
+}
+
+/// Damping ratio and frequency of both modes at each airspeed (a V-g diagram), each mode
+/// followed from one airspeed to the next by the nearest eigenvalue.
+#[must_use]
+pub fn vg_diagram(params: &Params, airspeeds: &[f64]) -> Vec<VgPoint> {
+    let labels = natural_frequencies(params);
+    let mut previous: Option<[Complex<f64>; 2]> = None;
+    airspeeds
+        .iter()
+        .map(|&v| {
+            let candidates: Vec<Complex<f64>> = Linearization::new(params, v)
+                .eigenvalues()
+                .into_iter()
+                .filter(|l| l.im >= 0.0)
+                .collect();
+            let reference = previous.unwrap_or_else(|| {
+                // Start each mode from its undamped eigenvalue at V = 0.
+                let w = |f: f64| Complex::new(0.0, 2.0 * PI * f);
+                [w(labels.pitch_hz), w(labels.plunge_hz)]
+            });
+            let first = nearest(&candidates, reference[0], None);
+            let second = nearest(&candidates, reference[1], Some(first));
+            let chosen = [candidates[first], candidates[second]];
+            previous = Some(chosen);
+            VgPoint {
+                airspeed: v,
+                modes: chosen.map(mode_point),
+            }
+        })
+        .collect()
+}
+
+fn nearest(candidates: &[Complex<f64>], target: Complex<f64>, exclude: Option<usize>) -> usize {
+    (0..candidates.len())
+        .filter(|&i| Some(i) != exclude)
+        .min_by(|&i, &j| {
+            (candidates[i] - target)
+                .norm()
+                .total_cmp(&(candidates[j] - target).norm())
+        })
+        .expect("at least two modes")
+}
+
+fn mode_point(eigenvalue: Complex<f64>) -> ModePoint {
+    ModePoint {
+        damping_ratio: -eigenvalue.re / eigenvalue.norm(),
+        frequency_hz: eigenvalue.im / (2.0 * PI),
+        eigenvalue,
+    }
+}
+
+/// The linear state derivative of a small perturbation, for checks against the nonlinear model.
+#[must_use]
+pub fn perturbation_rate(lin: &Linearization, perturbation: &State) -> Vec<f64> {
+    let mut x = vec![
+        perturbation.displacement[0],
+        perturbation.displacement[1],
+        perturbation.velocity[0],
+        perturbation.velocity[1],
+    ];
+    if lin.aero_model == AeroModel::Unsteady {
+        x.extend([perturbation.aero_lag[0], perturbation.aero_lag[1]]);
+    }
+    let a = lin.state_matrix();
+    (&a * nalgebra::DVector::from_vec(x))
+        .iter()
+        .copied()
+        .collect()
+}

@@ -1,0 +1,32 @@
+//! # AeroelasticWing
+//!
+//! The nonlinear two-degree-of-freedom (pitch/plunge) wing of O'Neil & Strganac (1998), "Aeroelastic
+//! Response of a Rigid Wing Supported by Nonlinear Springs", J. Aircraft 35(4): cubic hardening
+//! springs, viscous and Coulomb damping, kinematic nonlinearities and Theodorsen aerodynamics, with
+//! fixed-step integrators (RK4, Houbolt) and a linear flutter analysis.
+//!
+//! The crate is a plain Rust library ([`Wing`], [`Params`], [`analysis`]) and, built as a
+//! `cdylib`, the binary of the `AeroelasticWing` FMI co-simulation FMUs.
+//!
+//! ```
+//! use aeroelastic_wing::{analysis, Inputs, Params, Wing};
+//! let params = Params { pitch_hardening: 50.0, plunge_hardening: 0.09, ..Params::default() };
+//! let flutter = analysis::flutter(&params).expect("the seed's wing flutters");
+//! let mut wing = Wing::new(params)?;
+//! for _ in 0..100 {
+//!     wing.advance(0.01, Inputs::with_airspeed(1.02 * flutter.speed))?;
+//! }
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+#![warn(missing_docs)]
+
+pub mod analysis;
+pub mod model;
+pub mod params;
+pub mod solver;
+pub mod wing;
+
+pub use model::{Inputs, State};
+pub use params::{AeroModel, ParamError, Params, Solver};
+pub use wing::{Outputs, StepError, Wing};

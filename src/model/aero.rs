@@ -1,0 +1,138 @@
+//! Theodorsen's incompressible thin-airfoil loads (SPEC section 2, seed Eqs. 10-11 corrected).
+//!
+//! The loads split into apparent-mass (non-circulatory) terms, whose acceleration parts live in
+//! the mass matrix, and circulatory terms driven by the downwash at the three-quarter chord,
+//! `w = y' + V (alpha + theta) + b (1/2 - a) alpha'`. With quasi-steady aerodynamics the
+//! circulation follows w at once (C = 1); with unsteady aerodynamics it follows Wagner's indicial
+//! function through two lag states.
+
+use super::state::{State, StateRate, PITCH, PLUNGE};
+use crate::params::{AeroModel, Params};
+use nalgebra::Vector2;
+use std::f64::consts::PI;
+
+/// R. T. Jones' approximation of Wagner's function,
+/// phi(tau) = 1 - A1 exp(-B1 tau) - A2 exp(-B2 tau), tau = V t / b.
+pub(crate) const JONES_A: [f64; 2] = [0.165, 0.335];
+/// Exponents of the Jones approximation (per semichord travelled).
+pub(crate) const JONES_B: [f64; 2] = [0.0455, 0.3];
+
+/// The aerodynamic coefficients of one wing, computed once from its parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Aerodynamics {
+    model: AeroModel,
+    semichord: f64,
+    elastic_axis: f64,
+    static_angle: f64,
+    /// s pi rho b^2: apparent mass of the whole span (kg).
+    apparent_mass: f64,
+    /// s 2 pi rho b: circulatory lift per unit airspeed and downwash (kg/m).
+    lift_slope: f64,
+}
+
+/// Total aerodynamic lift (up, N) and moment about the elastic axis (nose-up, N m).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Loads {
+    /// Total lift over the span, positive up (N).
+    pub lift: f64,
+    /// Total moment over the span about the elastic axis, positive nose-up (N m).
+    pub moment: f64,
+}
+
+impl Aerodynamics {
+    /// The coefficients for `params`.
+    #[must_use]
+    pub fn new(params: &Params) -> Self {
+        let b = params.semichord;
+        let rho = params.air_density;
+        Aerodynamics {
+            model: params.aero_model,
+            semichord: b,
+            elastic_axis: params.elastic_axis,
+            static_angle: params.static_angle,
+            apparent_mass: params.span * PI * rho * b * b,
+            lift_slope: params.span * 2.0 * PI * rho * b,
+        }
+    }
+
+    /// Apparent-mass contribution to the mass matrix (SPEC section 2): the entries
+    /// (s pi rho b^2, -s pi rho b^3 a, s pi rho b^4 (1/8 + a^2)) of M11, M12 = M21 and M22.
+    #[must_use]
+    pub fn apparent_mass_entries(&self) -> (f64, f64, f64) {
+        let (b, a) = (self.semichord, self.elastic_axis);
+        (
+            self.apparent_mass,
+            -self.apparent_mass * b * a,
+            self.apparent_mass * b * b * (0.125 + a * a),
+        )
+    }
+
+    /// Downwash at the three-quarter chord, w (m/s).
+    #[must_use]
+    pub fn downwash(&self, state: &State, airspeed: f64) -> f64 {
+        let (b, a) = (self.semichord, self.elastic_axis);
+        state.velocity[PLUNGE]
+            + airspeed * (state.pitch() + self.static_angle)
+            + b * (0.5 - a) * state.velocity[PITCH]
+    }
+
+    /// The downwash that the circulation sees: w itself for C = 1, or the Duhamel integral of
+    /// Wagner's function, phi(0) w + (V/b) sum A_i B_i z_i, for the unsteady model.
+    #[must_use]
+    pub fn effective_downwash(&self, state: &State, airspeed: f64) -> f64 {
+        let w = self.downwash(state, airspeed);
+        match self.model {
+            AeroModel::QuasiSteady => w,
+            AeroModel::Unsteady => {
+                let rate = airspeed / self.semichord;
+                (1.0 - JONES_A[0] - JONES_A[1]) * w
+                    + rate
+                        * (JONES_A[0] * JONES_B[0] * state.aero_lag[0]
+                            + JONES_A[1] * JONES_B[1] * state.aero_lag[1])
+            }
+        }
+    }
+
+    /// Rates of the lag states, z_i' = w - B_i (V/b) z_i (zero for quasi-steady aerodynamics).
+    #[must_use]
+    pub fn lag_rates(&self, state: &State, airspeed: f64) -> Vector2<f64> {
+        match self.model {
+            AeroModel::QuasiSteady => Vector2::zeros(),
+            AeroModel::Unsteady => {
+                let w = self.downwash(state, airspeed);
+                let rate = airspeed / self.semichord;
+                Vector2::new(
+                    w - JONES_B[0] * rate * state.aero_lag[0],
+                    w - JONES_B[1] * rate * state.aero_lag[1],
+                )
+            }
+        }
+    }
+
+    /// The aerodynamic loads that do not depend on acceleration, as generalised forces on the
+    /// right-hand side of the equations of motion: (-s L, s M) without the apparent-mass terms.
+    #[must_use]
+    pub fn velocity_loads(&self, state: &State, airspeed: f64) -> Vector2<f64> {
+        let (b, a) = (self.semichord, self.elastic_axis);
+        let circulatory_lift =
+            self.lift_slope * airspeed * self.effective_downwash(state, airspeed);
+        let pitch_rate = state.velocity[PITCH];
+        let lift = self.apparent_mass * airspeed * pitch_rate + circulatory_lift;
+        let moment = -self.apparent_mass * b * airspeed * (0.5 - a) * pitch_rate
+            + b * (0.5 + a) * circulatory_lift;
+        Vector2::new(-lift, moment)
+    }
+
+    /// Total lift and moment at a state moving with the given rates (seed Eqs. 10-11).
+    #[must_use]
+    pub fn loads(&self, state: &State, rate: &StateRate, airspeed: f64) -> Loads {
+        let (m11, m12, m22) = self.apparent_mass_entries();
+        let velocity_part = self.velocity_loads(state, airspeed);
+        let acc = rate.acceleration;
+        // The apparent-mass forces are -M_aero * acceleration in the (-L, M) convention.
+        Loads {
+            lift: -velocity_part[PLUNGE] + m11 * acc[PLUNGE] + m12 * acc[PITCH],
+            moment: velocity_part[PITCH] - m12 * acc[PLUNGE] - m22 * acc[PITCH],
+        }
+    }
+}

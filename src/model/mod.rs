@@ -1,0 +1,276 @@
+//! The equations of motion of the pitch/plunge wing (SPEC section 2, seed Eqs. 6-7 corrected).
+//!
+//! In matrix form, with q = (y, alpha),
+//!
+//! ```text
+//! M(alpha) q'' = f(q, q', z, inputs) + friction
+//! M11 = m_T + s pi rho b^2
+//! M12 = M21 = m_w r cos(alpha + theta) - s pi rho b^3 a
+//! M22 = I_e + s pi rho b^4 (1/8 + a^2)
+//! f_y     =  m_w r sin(alpha + theta) alpha'^2 - C_y y' - K_y (y + xi y^3) - s L' + F_ext
+//! f_alpha = -C_alpha alpha' - K_alpha (alpha + zeta alpha^3) + s M' + M_ext
+//! ```
+//!
+//! where L' and M' are the aerodynamic loads without their apparent-mass (acceleration) terms.
+
+pub mod aero;
+pub mod friction;
+pub mod state;
+
+use crate::params::Params;
+use aero::{Aerodynamics, Loads};
+use friction::Contacts;
+use nalgebra::{Matrix2, Vector2};
+pub use state::{Inputs, State, StateRate, PITCH, PLUNGE};
+
+/// The wing's equations of motion with every coefficient computed once from its [`Params`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Model {
+    params: Params,
+    aero: Aerodynamics,
+    /// Coulomb limits (mu_y m_T g, mu_alpha m_w g r_b).
+    friction_limits: Vector2<f64>,
+    /// m_w r, the static imbalance that couples the two DOFs (kg m).
+    imbalance: f64,
+}
+
+impl Model {
+    /// The equations for `params` (which the caller has validated).
+    #[must_use]
+    pub fn new(params: &Params) -> Self {
+        Model {
+            params: *params,
+            aero: Aerodynamics::new(params),
+            friction_limits: Vector2::new(
+                params.plunge_friction_force(),
+                params.pitch_friction_moment(),
+            ),
+            imbalance: params.pitch_mass * params.cg_offset,
+        }
+    }
+
+    /// The parameters these equations were built from.
+    #[must_use]
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The aerodynamic model.
+    #[must_use]
+    pub fn aerodynamics(&self) -> &Aerodynamics {
+        &self.aero
+    }
+
+    /// The Coulomb friction limits of plunge (N) and pitch (N m).
+    #[must_use]
+    pub fn friction_limits(&self) -> &Vector2<f64> {
+        &self.friction_limits
+    }
+
+    /// cos and sin of alpha + theta in the kinematic terms; (1, 0) with linear kinematics.
+    fn kinematic_terms(&self, pitch: f64) -> (f64, f64) {
+        if self.params.kinematic_nonlinearity {
+            let (sin, cos) = (pitch + self.params.static_angle).sin_cos();
+            (cos, sin)
+        } else {
+            (1.0, 0.0)
+        }
+    }
+
+    /// The symmetric mass matrix M(alpha), structural plus apparent mass (SPEC section 2).
+    #[must_use]
+    pub fn mass_matrix(&self, pitch: f64) -> Matrix2<f64> {
+        let (cos, _) = self.kinematic_terms(pitch);
+        self.mass_matrix_with(cos)
+    }
+
+    fn mass_matrix_with(&self, cos: f64) -> Matrix2<f64> {
+        let (a11, a12, a22) = self.aero.apparent_mass_entries();
+        let m12 = self.imbalance * cos + a12;
+        Matrix2::new(
+            self.params.plunge_mass + a11,
+            m12,
+            m12,
+            self.params.pitch_inertia + a22,
+        )
+    }
+
+    /// Spring restoring loads (K_y (y + xi y^3), K_alpha (alpha + zeta alpha^3)).
+    #[must_use]
+    pub fn spring_loads(&self, displacement: &Vector2<f64>) -> Vector2<f64> {
+        let p = &self.params;
+        let (y, alpha) = (displacement[PLUNGE], displacement[PITCH]);
+        Vector2::new(
+            p.plunge_stiffness * (y + p.plunge_hardening * y * y * y),
+            p.pitch_stiffness * (alpha + p.pitch_hardening * alpha * alpha * alpha),
+        )
+    }
+
+    /// The generalised forces f of the module docs: everything but inertia and friction.
+    #[must_use]
+    pub fn applied_loads(&self, state: &State, inputs: &Inputs) -> Vector2<f64> {
+        let (_, sin) = self.kinematic_terms(state.pitch());
+        self.applied_loads_with(sin, state, inputs)
+    }
+
+    fn applied_loads_with(&self, sin: f64, state: &State, inputs: &Inputs) -> Vector2<f64> {
+        let p = &self.params;
+        let v = &state.velocity;
+        let centripetal = self.imbalance * sin * v[PITCH] * v[PITCH];
+        let damping = Vector2::new(p.plunge_damping * v[PLUNGE], p.pitch_damping * v[PITCH]);
+        Vector2::new(centripetal + inputs.external_force, inputs.external_moment)
+            - damping
+            - self.spring_loads(&state.displacement)
+            + self.aero.velocity_loads(state, inputs.airspeed)
+    }
+
+    /// Mass matrix and applied loads at one state, sharing one evaluation of sin and cos.
+    #[must_use]
+    pub fn mass_and_loads(&self, state: &State, inputs: &Inputs) -> (Matrix2<f64>, Vector2<f64>) {
+        let (cos, sin) = self.kinematic_terms(state.pitch());
+        (
+            self.mass_matrix_with(cos),
+            self.applied_loads_with(sin, state, inputs),
+        )
+    }
+
+    /// The time derivative of `state` with the given friction contact modes.
+    ///
+    /// A stuck DOF neither moves nor accelerates; its friction is the reaction that holds it.
+    #[must_use]
+    pub fn derivative(&self, state: &State, inputs: &Inputs, contacts: &Contacts) -> StateRate {
+        let (mass, applied) = self.mass_and_loads(state, inputs);
+        let (acceleration, _) = friction::resolve(&mass, &applied, &self.friction_limits, contacts);
+        let mut velocity = state.velocity;
+        for dof in [PLUNGE, PITCH] {
+            if contacts[dof].is_stuck() {
+                velocity[dof] = 0.0;
+            }
+        }
+        StateRate {
+            velocity,
+            acceleration,
+            aero_lag: self.aero.lag_rates(state, inputs.airspeed),
+        }
+    }
+
+    /// Releases the stuck DOFs that the present loads pull free (see [`friction::settle`]).
+    pub fn settle_contacts(&self, state: &State, inputs: &Inputs, contacts: &mut Contacts) {
+        let (mass, applied) = self.mass_and_loads(state, inputs);
+        friction::settle(&mass, &applied, &self.friction_limits, contacts);
+    }
+
+    /// Total aerodynamic lift and moment at `state` moving with `rate`.
+    #[must_use]
+    pub fn loads(&self, state: &State, rate: &StateRate, inputs: &Inputs) -> Loads {
+        self.aero.loads(state, rate, inputs.airspeed)
+    }
+
+    /// Total mechanical energy (J): kinetic energy of the structure and the apparent mass,
+    /// (1/2) q'^T M(alpha) q', plus the energy stored in the cubic springs.
+    #[must_use]
+    pub fn energy(&self, state: &State) -> f64 {
+        let p = &self.params;
+        let kinetic = 0.5
+            * state
+                .velocity
+                .dot(&(self.mass_matrix(state.pitch()) * state.velocity));
+        let (y, alpha) = (state.plunge(), state.pitch());
+        let plunge_spring =
+            p.plunge_stiffness * (0.5 * y * y + 0.25 * p.plunge_hardening * y.powi(4));
+        let pitch_spring =
+            p.pitch_stiffness * (0.5 * alpha * alpha + 0.25 * p.pitch_hardening * alpha.powi(4));
+        kinetic + plunge_spring + pitch_spring
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::friction::contacts_from_velocity;
+    use super::*;
+
+    fn moving_state() -> State {
+        State::new(0.01, 0.1, -0.2, 1.5)
+    }
+
+    /// The equations written out term by term from SPEC section 2, independently of the
+    /// matrix form: the residual of both equations must vanish at the computed accelerations.
+    #[test]
+    fn derivative_satisfies_the_spec_equations() {
+        let p = Params {
+            plunge_hardening: 0.09,
+            pitch_hardening: 50.0,
+            static_angle: 0.02,
+            ..Params::default()
+        };
+        let model = Model::new(&p);
+        let s = moving_state();
+        let inputs = Inputs {
+            airspeed: 12.0,
+            external_force: 0.3,
+            external_moment: -0.04,
+        };
+        let rate = model.derivative(&s, &inputs, &contacts_from_velocity(&s.velocity));
+        let (y, al) = (s.plunge(), s.pitch());
+        let (yd, ald) = (s.velocity[0], s.velocity[1]);
+        let (ydd, aldd) = (rate.acceleration[0], rate.acceleration[1]);
+        let (b, a, v, rho, sp) = (p.semichord, p.elastic_axis, 12.0, p.air_density, p.span);
+        let pi = std::f64::consts::PI;
+        let w = yd + v * (al + p.static_angle) + b * (0.5 - a) * ald;
+        let lift = pi * rho * b * b * (ydd + v * ald - b * a * aldd) + 2.0 * pi * rho * v * b * w;
+        let moment = pi
+            * rho
+            * b
+            * b
+            * (b * a * ydd - v * b * (0.5 - a) * ald - b * b * (0.125 + a * a) * aldd)
+            + 2.0 * pi * rho * v * b * b * (0.5 + a) * w;
+        let th = al + p.static_angle;
+        let plunge_eq = p.plunge_mass * ydd + p.pitch_mass * p.cg_offset * th.cos() * aldd
+            - p.pitch_mass * p.cg_offset * th.sin() * ald * ald
+            + p.plunge_damping * yd
+            + p.plunge_friction * p.plunge_mass * p.gravity * yd.signum()
+            + p.plunge_stiffness * (y + p.plunge_hardening * y.powi(3))
+            + sp * lift
+            - 0.3;
+        let pitch_eq = p.pitch_mass * p.cg_offset * th.cos() * ydd
+            + p.pitch_inertia * aldd
+            + p.pitch_damping * ald
+            + p.pitch_friction * p.pitch_mass * p.gravity * p.bearing_radius * ald.signum()
+            + p.pitch_stiffness * (al + p.pitch_hardening * al.powi(3))
+            - sp * moment
+            + 0.04;
+        assert!(plunge_eq.abs() < 1e-10, "plunge residual {plunge_eq}");
+        assert!(pitch_eq.abs() < 1e-12, "pitch residual {pitch_eq}");
+        let loads = model.loads(&s, &rate, &inputs);
+        assert!((loads.lift - sp * lift).abs() < 1e-10);
+        assert!((loads.moment - sp * moment).abs() < 1e-12);
+    }
+
+    #[test]
+    fn mass_matrix_is_symmetric_positive_definite() {
+        let model = Model::new(&Params::default());
+        for alpha in [-3.0, -1.0, 0.0, 0.5, 2.0] {
+            let m = model.mass_matrix(alpha);
+            assert_eq!(m[(0, 1)], m[(1, 0)]);
+            assert!(m[(0, 0)] > 0.0 && m.determinant() > 0.0);
+        }
+    }
+
+    #[test]
+    fn linear_kinematics_drop_the_cos_and_centripetal_terms() {
+        let p = Params {
+            kinematic_nonlinearity: false,
+            ..Params::default()
+        };
+        let model = Model::new(&p);
+        let m = model.mass_matrix(1.0);
+        assert_eq!(m, model.mass_matrix(0.0));
+        let still = State::new(0.0, 1.0, 0.0, 3.0);
+        let pitching = Model::new(&Params {
+            pitch_damping: 0.0,
+            ..p
+        });
+        let f = pitching.applied_loads(&still, &Inputs::default());
+        assert_eq!(f[PLUNGE], 0.0);
+    }
+}

@@ -1,0 +1,130 @@
+//! The state of the wing, its time derivative and the inputs that drive it.
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+use std::ops::{Add, Mul};
+
+/// Index of the plunge degree of freedom in every two-component vector.
+pub const PLUNGE: usize = 0;
+/// Index of the pitch degree of freedom in every two-component vector.
+pub const PITCH: usize = 1;
+
+/// The inputs of SPEC section 4, held constant over a communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Inputs {
+    /// Freestream velocity (V_inf, m/s).
+    pub airspeed: f64,
+    /// External force on the elastic axis along +y, i.e. downward (F_ext, N).
+    pub external_force: f64,
+    /// External moment about the elastic axis, nose-up (M_ext, N m).
+    pub external_moment: f64,
+}
+
+impl Inputs {
+    /// Inputs with the given freestream velocity and no external loads.
+    #[must_use]
+    pub fn with_airspeed(airspeed: f64) -> Self {
+        Inputs {
+            airspeed,
+            ..Inputs::default()
+        }
+    }
+
+    /// True when every input is a finite number.
+    #[must_use]
+    pub fn is_finite(&self) -> bool {
+        self.airspeed.is_finite()
+            && self.external_force.is_finite()
+            && self.external_moment.is_finite()
+    }
+}
+
+/// Complete dynamic state: displacements, velocities and the aerodynamic lag states.
+///
+/// The lag states are those of the unsteady (Wagner/Jones) aerodynamics; they stay zero with
+/// quasi-steady aerodynamics. Everything lives on the stack.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct State {
+    /// (y, alpha): plunge (m, positive down) and pitch (rad, positive nose-up).
+    pub displacement: Vector2<f64>,
+    /// (y', alpha') in m/s and rad/s.
+    pub velocity: Vector2<f64>,
+    /// The two lag states of the Jones approximation of Wagner's function (m).
+    pub aero_lag: Vector2<f64>,
+}
+
+impl State {
+    /// A state at rest-free initial conditions with zero aerodynamic lag.
+    #[must_use]
+    pub fn new(plunge: f64, pitch: f64, plunge_rate: f64, pitch_rate: f64) -> Self {
+        State {
+            displacement: Vector2::new(plunge, pitch),
+            velocity: Vector2::new(plunge_rate, pitch_rate),
+            aero_lag: Vector2::zeros(),
+        }
+    }
+
+    /// Plunge displacement y (m).
+    #[must_use]
+    pub fn plunge(&self) -> f64 {
+        self.displacement[PLUNGE]
+    }
+
+    /// Pitch angle alpha (rad).
+    #[must_use]
+    pub fn pitch(&self) -> f64 {
+        self.displacement[PITCH]
+    }
+
+    /// The state moved along `rate` for a time `h` (one Euler increment, the building block of
+    /// every integrator).
+    #[must_use]
+    pub fn advanced(&self, rate: &StateRate, h: f64) -> State {
+        State {
+            displacement: self.displacement + rate.velocity * h,
+            velocity: self.velocity + rate.acceleration * h,
+            aero_lag: self.aero_lag + rate.aero_lag * h,
+        }
+    }
+
+    /// True when every component is a finite number.
+    #[must_use]
+    pub fn is_finite(&self) -> bool {
+        self.displacement.iter().all(|v| v.is_finite())
+            && self.velocity.iter().all(|v| v.is_finite())
+            && self.aero_lag.iter().all(|v| v.is_finite())
+    }
+}
+
+/// Time derivative of a [`State`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StateRate {
+    /// (y', alpha').
+    pub velocity: Vector2<f64>,
+    /// (y'', alpha'').
+    pub acceleration: Vector2<f64>,
+    /// Rates of the aerodynamic lag states.
+    pub aero_lag: Vector2<f64>,
+}
+
+impl Add for StateRate {
+    type Output = StateRate;
+    fn add(self, other: StateRate) -> StateRate {
+        StateRate {
+            velocity: self.velocity + other.velocity,
+            acceleration: self.acceleration + other.acceleration,
+            aero_lag: self.aero_lag + other.aero_lag,
+        }
+    }
+}
+
+impl Mul<f64> for StateRate {
+    type Output = StateRate;
+    fn mul(self, factor: f64) -> StateRate {
+        StateRate {
+            velocity: self.velocity * factor,
+            acceleration: self.acceleration * factor,
+            aero_lag: self.aero_lag * factor,
+        }
+    }
+}

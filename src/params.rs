@@ -1,0 +1,381 @@
+//! Physical parameters, model switches and solver settings (SPEC section 3).
+//!
+//! Every field has the seed's value as its default, so a variant of the paper's wing is written
+//! with struct-update syntax: `Params { pitch_hardening: 50.0, ..Params::default() }`.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// Fixed-step integrator used to advance the equations of motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Solver {
+    /// Classical fourth-order Runge-Kutta (explicit, fourth order).
+    #[default]
+    Rk4,
+    /// Houbolt's implicit backward-difference method, the paper's choice (second order).
+    Houbolt,
+}
+
+/// Model of the circulatory aerodynamic loads (SPEC section 2, "Aerodynamic models").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AeroModel {
+    /// Theodorsen's function C = 1, the paper's choice for its k ~ 0.1 experiments.
+    #[default]
+    QuasiSteady,
+    /// Theodorsen's C(k) in the time domain: Wagner's function with R. T. Jones' approximation,
+    /// realised with two aerodynamic lag states.
+    Unsteady,
+}
+
+/// Everything that defines one wing: structure, air, initial conditions and solver settings.
+///
+/// Units are SI throughout; angles are in radians. The doc comment of each field names the
+/// paper's symbol and the FMU variable that sets it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Params {
+    /// Total mass that plunges, carriage plus wing (m_T, kg).
+    pub plunge_mass: f64,
+    /// Mass that pitches, the wing alone (m_w, kg).
+    pub pitch_mass: f64,
+    /// Moment of inertia of the pitching mass about the elastic axis (I_e, kg m^2).
+    pub pitch_inertia: f64,
+    /// Distance from the elastic axis to the centre of gravity, positive aft (r, m).
+    pub cg_offset: f64,
+    /// Semichord (b, m).
+    pub semichord: f64,
+    /// Span (s, m); the aerodynamic loads per unit span are multiplied by it.
+    pub span: f64,
+    /// Elastic-axis position aft of midchord in semichords (a, 1); x_EA / c = (1 + a) / 2.
+    pub elastic_axis: f64,
+    /// Linear plunge stiffness (K_y, N/m).
+    pub plunge_stiffness: f64,
+    /// Linear pitch stiffness (K_alpha, N m/rad).
+    pub pitch_stiffness: f64,
+    /// Cubic hardening of the plunge spring (xi, 1/m^2): force K_y (y + xi y^3).
+    pub plunge_hardening: f64,
+    /// Cubic hardening of the pitch spring (zeta, 1/rad^2): moment K_alpha (alpha + zeta alpha^3).
+    pub pitch_hardening: f64,
+    /// Viscous plunge damping (C_y, kg/s).
+    pub plunge_damping: f64,
+    /// Viscous pitch damping (C_alpha, kg m^2/s).
+    pub pitch_damping: f64,
+    /// Coulomb coefficient of the plunge carriage (mu_y, 1): friction force mu_y m_T g.
+    pub plunge_friction: f64,
+    /// Coulomb coefficient of the pitch bearing (mu_alpha, 1): friction moment mu_alpha m_w g r_b.
+    pub pitch_friction: f64,
+    /// Reference length of the pitch friction, the bearing radius (r_b, m). Not in the seed.
+    pub bearing_radius: f64,
+    /// Air density (rho, kg/m^3). Not in the seed; ISA sea level.
+    pub air_density: f64,
+    /// Gravitational acceleration (g, m/s^2), which sets the Coulomb friction loads.
+    pub gravity: f64,
+    /// Static angle of attack (theta, rad).
+    pub static_angle: f64,
+    /// Edge of linear aerodynamics (alpha_stall, rad); past it the FMU warns, it does not stop.
+    pub stall_angle: f64,
+    /// Initial plunge displacement (y0, m).
+    pub initial_plunge: f64,
+    /// Initial pitch angle (alpha0, rad).
+    pub initial_pitch: f64,
+    /// Initial plunge rate (y_dot0, m/s).
+    pub initial_plunge_rate: f64,
+    /// Initial pitch rate (alpha_dot0, rad/s).
+    pub initial_pitch_rate: f64,
+    /// Keep the paper's kinematic nonlinearities (cos/sin terms of Eqs. 6-7); `false` gives the
+    /// classical linear kinematics (cos = 1, no alpha'^2 term).
+    pub kinematic_nonlinearity: bool,
+    /// Circulatory aerodynamic model.
+    pub aero_model: AeroModel,
+    /// Fixed-step integrator.
+    pub solver: Solver,
+    /// Internal step (h_internal, s); 0 means automatic: 1/256 of the shorter free-vibration
+    /// period at V = 0 (the paper's rule).
+    pub internal_step: f64,
+}
+
+impl Default for Params {
+    /// The seed's wing: the "Experiment" section of O'Neil & Strganac (1998), linear springs.
+    fn default() -> Self {
+        Params {
+            plunge_mass: 10.3,
+            pitch_mass: 1.662,
+            pitch_inertia: 0.0174,
+            cg_offset: 0.0287,
+            semichord: 0.1064,
+            span: 0.6,
+            elastic_axis: -0.45,
+            plunge_stiffness: 2860.0,
+            pitch_stiffness: 2.57,
+            plunge_hardening: 0.0,
+            pitch_hardening: 0.0,
+            plunge_damping: 7.30,
+            pitch_damping: 0.008,
+            plunge_friction: 0.0125,
+            pitch_friction: 0.0252,
+            bearing_radius: 0.0127,
+            air_density: 1.225,
+            gravity: 9.81,
+            static_angle: 0.0,
+            stall_angle: 0.2618,
+            initial_plunge: 0.0254,
+            initial_pitch: 0.175,
+            initial_plunge_rate: 0.0,
+            initial_pitch_rate: 0.0,
+            kinematic_nonlinearity: true,
+            aero_model: AeroModel::QuasiSteady,
+            solver: Solver::Rk4,
+            internal_step: 0.0,
+        }
+    }
+}
+
+/// A parameter value that does not describe a physical wing.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ParamError {
+    /// The value is NaN or infinite.
+    #[error("parameter {name} = {value} is not a finite number")]
+    NotFinite {
+        /// FMU variable name of the parameter.
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+    },
+    /// The value lies outside the physically meaningful range.
+    #[error("parameter {name} = {value} is out of range: it must be {rule}")]
+    OutOfRange {
+        /// FMU variable name of the parameter.
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// The rule it breaks, e.g. "> 0".
+        rule: &'static str,
+    },
+    /// The structural mass matrix is not positive definite: the c.g. offset is too large for
+    /// the masses and inertia, since m_T I_e - (m_w r)^2 must stay > 0 for every alpha.
+    #[error(
+        "parameters m_T = {plunge_mass}, m_w = {pitch_mass}, r = {cg_offset}, I_e = {pitch_inertia} \
+         give a mass matrix that is not positive definite (m_T I_e must exceed (m_w r)^2)"
+    )]
+    MassMatrixNotPositive {
+        /// m_T (kg).
+        plunge_mass: f64,
+        /// m_w (kg).
+        pitch_mass: f64,
+        /// r (m).
+        cg_offset: f64,
+        /// I_e (kg m^2).
+        pitch_inertia: f64,
+    },
+}
+
+impl Params {
+    /// The parameters as (FMU variable name, value) pairs, in the order of SPEC section 3.
+    ///
+    /// Validation and error messages use these names so that a user of the FMU sees the
+    /// variable they set.
+    #[must_use]
+    pub fn named_values(&self) -> [(&'static str, f64); 25] {
+        [
+            ("m_T", self.plunge_mass),
+            ("m_w", self.pitch_mass),
+            ("I_e", self.pitch_inertia),
+            ("r", self.cg_offset),
+            ("b", self.semichord),
+            ("span", self.span),
+            ("a", self.elastic_axis),
+            ("K_y", self.plunge_stiffness),
+            ("K_alpha", self.pitch_stiffness),
+            ("xi", self.plunge_hardening),
+            ("zeta", self.pitch_hardening),
+            ("C_y", self.plunge_damping),
+            ("C_alpha", self.pitch_damping),
+            ("mu_y", self.plunge_friction),
+            ("mu_alpha", self.pitch_friction),
+            ("r_b", self.bearing_radius),
+            ("rho", self.air_density),
+            ("g", self.gravity),
+            ("theta", self.static_angle),
+            ("alpha_stall", self.stall_angle),
+            ("y0", self.initial_plunge),
+            ("alpha0", self.initial_pitch),
+            ("y_dot0", self.initial_plunge_rate),
+            ("alpha_dot0", self.initial_pitch_rate),
+            ("h_internal", self.internal_step),
+        ]
+    }
+
+    /// Checks that the parameters describe a physical wing.
+    ///
+    /// Masses, inertia, semichord, span and stiffnesses must be > 0; damping, friction, cubic
+    /// hardening, density, gravity, bearing radius and the internal step >= 0; -1 < a < 1; the
+    /// stall angle > 0; everything finite; and the mass matrix positive definite for every alpha.
+    ///
+    /// # Errors
+    /// The first rule broken, naming the FMU variable and its value.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (name, value) in self.named_values() {
+            if !value.is_finite() {
+                return Err(ParamError::NotFinite { name, value });
+            }
+        }
+        let positive = [
+            ("m_T", self.plunge_mass),
+            ("m_w", self.pitch_mass),
+            ("I_e", self.pitch_inertia),
+            ("b", self.semichord),
+            ("span", self.span),
+            ("K_y", self.plunge_stiffness),
+            ("K_alpha", self.pitch_stiffness),
+            ("alpha_stall", self.stall_angle),
+        ];
+        for (name, value) in positive {
+            if value <= 0.0 {
+                return Err(ParamError::OutOfRange {
+                    name,
+                    value,
+                    rule: "> 0",
+                });
+            }
+        }
+        let non_negative = [
+            ("xi", self.plunge_hardening),
+            ("zeta", self.pitch_hardening),
+            ("C_y", self.plunge_damping),
+            ("C_alpha", self.pitch_damping),
+            ("mu_y", self.plunge_friction),
+            ("mu_alpha", self.pitch_friction),
+            ("r_b", self.bearing_radius),
+            ("rho", self.air_density),
+            ("g", self.gravity),
+            ("h_internal", self.internal_step),
+        ];
+        for (name, value) in non_negative {
+            if value < 0.0 {
+                return Err(ParamError::OutOfRange {
+                    name,
+                    value,
+                    rule: ">= 0",
+                });
+            }
+        }
+        if !(self.elastic_axis > -1.0 && self.elastic_axis < 1.0) {
+            return Err(ParamError::OutOfRange {
+                name: "a",
+                value: self.elastic_axis,
+                rule: "strictly between -1 and 1 (the elastic axis lies on the chord)",
+            });
+        }
+        // The structural part of the mass matrix has determinant m_T I_e - (m_w r cos)^2, which
+        // is smallest at cos = 1; the apparent-mass part only adds a positive definite matrix.
+        let coupling = self.pitch_mass * self.cg_offset;
+        if self.plunge_mass * self.pitch_inertia <= coupling * coupling {
+            return Err(ParamError::MassMatrixNotPositive {
+                plunge_mass: self.plunge_mass,
+                pitch_mass: self.pitch_mass,
+                cg_offset: self.cg_offset,
+                pitch_inertia: self.pitch_inertia,
+            });
+        }
+        Ok(())
+    }
+
+    /// The Coulomb friction force on the plunge carriage, mu_y m_T g (N).
+    #[must_use]
+    pub fn plunge_friction_force(&self) -> f64 {
+        self.plunge_friction * self.plunge_mass * self.gravity
+    }
+
+    /// The Coulomb friction moment of the pitch bearing, mu_alpha m_w g r_b (N m).
+    #[must_use]
+    pub fn pitch_friction_moment(&self) -> f64 {
+        self.pitch_friction * self.pitch_mass * self.gravity * self.bearing_radius
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        assert_eq!(Params::default().validate(), Ok(()));
+    }
+
+    #[test]
+    fn nonpositive_mass_is_rejected_by_name() {
+        let err = Params {
+            plunge_mass: 0.0,
+            ..Params::default()
+        }
+        .validate()
+        .unwrap_err();
+        assert!(err.to_string().contains("m_T = 0"), "{err}");
+    }
+
+    #[test]
+    fn nan_is_rejected_by_name() {
+        let err = Params {
+            pitch_damping: f64::NAN,
+            ..Params::default()
+        }
+        .validate()
+        .unwrap_err();
+        assert!(err.to_string().contains("C_alpha = NaN"), "{err}");
+    }
+
+    #[test]
+    fn negative_friction_is_rejected_by_name() {
+        let err = Params {
+            pitch_friction: -0.1,
+            ..Params::default()
+        }
+        .validate()
+        .unwrap_err();
+        assert!(err.to_string().contains("mu_alpha = -0.1"), "{err}");
+    }
+
+    #[test]
+    fn elastic_axis_off_the_chord_is_rejected() {
+        for a in [-1.0, 1.0, 2.5] {
+            let err = Params {
+                elastic_axis: a,
+                ..Params::default()
+            }
+            .validate()
+            .unwrap_err();
+            assert!(err.to_string().contains("parameter a ="), "{err}");
+        }
+    }
+
+    #[test]
+    fn huge_cg_offset_makes_mass_matrix_indefinite() {
+        let err = Params {
+            cg_offset: 0.5,
+            ..Params::default()
+        }
+        .validate()
+        .unwrap_err();
+        assert!(matches!(err, ParamError::MassMatrixNotPositive { .. }));
+        assert!(err.to_string().contains("r = 0.5"), "{err}");
+    }
+
+    #[test]
+    fn params_round_trip_through_json() {
+        let p = Params {
+            pitch_hardening: 50.0,
+            solver: Solver::Houbolt,
+            ..Params::default()
+        };
+        let text = serde_json::to_string(&p).unwrap();
+        assert!(text.contains("\"solver\":\"houbolt\""), "{text}");
+        let back: Params = serde_json::from_str(&text).unwrap();
+        assert_eq!(back, p);
+        // Missing fields take the seed's defaults.
+        let partial: Params = serde_json::from_str(r#"{"pitch_hardening": 500.0}"#).unwrap();
+        assert_eq!(partial.pitch_hardening, 500.0);
+        assert_eq!(partial.plunge_mass, 10.3);
+    }
+}

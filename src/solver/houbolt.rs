@@ -1,0 +1,258 @@
+//! Houbolt's method, the integrator of the paper (and of Lee & LeBlanc before it).
+//!
+//! Houbolt fits a cubic through the displacements at t_{n-2} .. t_{n+1} and asks the equations of
+//! motion to hold at t_{n+1}:
+//!
+//! ```text
+//! q''_{n+1} = (2 q_{n+1} - 5 q_n + 4 q_{n-1} - q_{n-2}) / h^2
+//! q'_{n+1}  = (11 q_{n+1} - 18 q_n + 9 q_{n-1} - 2 q_{n-2}) / (6 h)
+//! ```
+//!
+//! The acceleration formula has a truncation error of (11/12) h^2 q'''', so the method is of
+//! **second order** globally, even though the cubic is third-degree (the paper's "third-order
+//! accuracy" is that of the interpolant and of the velocity formula). The implicit equation for
+//! q_{n+1} is nonlinear (cubic springs, cos/sin kinematics), so each step is a Newton solve. The
+//! first-order aerodynamic lag states use the same backward difference as the velocity (BDF3).
+//!
+//! Starting procedure: a multistep method needs two earlier points, so the first two steps after
+//! a start (or after any change of step size) are taken with RK4 (`super::rk4`).
+//!
+//! Coulomb friction is treated implicitly: each DOF is assumed to keep its contact mode; if the
+//! solved velocity reverses, the DOF is held at zero velocity and its holding friction checked
+//! against the Coulomb limit; if that is exceeded it slips the other way. The mode that satisfies
+//! both checks is the step's solution.
+
+use super::rk4;
+use crate::model::friction::{Contact, Contacts};
+use crate::model::{Inputs, Model, State, PITCH, PLUNGE};
+use nalgebra::{Matrix4, Vector2, Vector4};
+
+/// Newton iterations allowed per implicit solve.
+const MAX_NEWTON_ITERATIONS: usize = 25;
+/// Contact-mode trials per step.
+const MAX_MODE_TRIALS: usize = 4;
+/// Typical magnitudes of (y, alpha, z1, z2), to scale finite differences and tolerances.
+const SCALE: [f64; 4] = [1e-3, 1e-3, 1e-3, 1e-3];
+
+/// Displacements and lag states of one earlier step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Point {
+    displacement: Vector2<f64>,
+    aero_lag: Vector2<f64>,
+}
+
+impl Point {
+    fn of(state: &State) -> Point {
+        Point {
+            displacement: state.displacement,
+            aero_lag: state.aero_lag,
+        }
+    }
+}
+
+/// The history Houbolt's method carries between steps.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Houbolt {
+    /// Points at t_{n-1} and t_{n-2}.
+    history: [Point; 2],
+    /// How many of them are valid (0, 1 or 2).
+    known: usize,
+    /// The step size the history is spaced by.
+    spacing: f64,
+}
+
+/// The backward differences of one unknown point against the history.
+struct Differences {
+    velocity: Vector2<f64>,
+    acceleration: Vector2<f64>,
+    lag_rate: Vector2<f64>,
+}
+
+impl Houbolt {
+    /// A method with no history: its next two steps use the RK4 starting procedure.
+    #[must_use]
+    pub fn new() -> Self {
+        Houbolt::default()
+    }
+
+    /// Forgets the history, e.g. after the state was set from outside.
+    pub fn restart(&mut self) {
+        self.known = 0;
+    }
+
+    /// Advances `state` by one step `h`.
+    pub fn step(
+        &mut self,
+        model: &Model,
+        state: &mut State,
+        contacts: &mut Contacts,
+        inputs: &Inputs,
+        h: f64,
+    ) {
+        if self.known > 0 && (h - self.spacing).abs() > 1e-12 * h {
+            self.known = 0;
+        }
+        let current = Point::of(state);
+        if self.known < 2 {
+            rk4::step(model, state, contacts, inputs, h);
+        } else {
+            self.implicit_step(model, state, contacts, inputs, h);
+        }
+        self.history = [current, self.history[0]];
+        self.known = (self.known + 1).min(2);
+        self.spacing = h;
+    }
+
+    fn differences(&self, current: &Point, next: &Vector4<f64>, h: f64) -> Differences {
+        let [older, oldest] = &self.history;
+        let q = Vector2::new(next[0], next[1]);
+        let z = Vector2::new(next[2], next[3]);
+        let bdf = |x: Vector2<f64>, n: Vector2<f64>, n1: Vector2<f64>, n2: Vector2<f64>| {
+            (x * 11.0 - n * 18.0 + n1 * 9.0 - n2 * 2.0) / (6.0 * h)
+        };
+        Differences {
+            velocity: bdf(
+                q,
+                current.displacement,
+                older.displacement,
+                oldest.displacement,
+            ),
+            acceleration: (q * 2.0 - current.displacement * 5.0 + older.displacement * 4.0
+                - oldest.displacement)
+                / (h * h),
+            lag_rate: bdf(z, current.aero_lag, older.aero_lag, oldest.aero_lag),
+        }
+    }
+
+    /// The state at t_{n+1} that the unknowns describe.
+    fn state_at(&self, current: &Point, next: &Vector4<f64>, h: f64) -> (State, Differences) {
+        let d = self.differences(current, next, h);
+        let state = State {
+            displacement: Vector2::new(next[0], next[1]),
+            velocity: d.velocity,
+            aero_lag: Vector2::new(next[2], next[3]),
+        };
+        (state, d)
+    }
+
+    /// Residual of the discrete equations at t_{n+1}, with the holding friction of stuck DOFs.
+    ///
+    /// A slipping DOF must satisfy its equation of motion with the Coulomb friction opposing its
+    /// direction; a stuck DOF must have zero velocity (its equation then gives the friction).
+    fn residual(
+        &self,
+        model: &Model,
+        current: &Point,
+        next: &Vector4<f64>,
+        inputs: &Inputs,
+        contacts: &Contacts,
+        h: f64,
+    ) -> (Vector4<f64>, Vector2<f64>) {
+        let (state, d) = self.state_at(current, next, h);
+        let (mass, applied) = model.mass_and_loads(&state, inputs);
+        let needed_friction = mass * d.acceleration - applied;
+        let limits = model.friction_limits();
+        let mut r = Vector4::zeros();
+        for dof in [PLUNGE, PITCH] {
+            r[dof] = match contacts[dof] {
+                Contact::Slipping { direction } => needed_friction[dof] + limits[dof] * direction,
+                // Scaled by M_ii / h so both kinds of residual have the units of a load.
+                Contact::Stuck => d.velocity[dof] * mass[(dof, dof)] / h,
+            };
+        }
+        let lag = d.lag_rate - model.aerodynamics().lag_rates(&state, inputs.airspeed);
+        r[2] = lag[0];
+        r[3] = lag[1];
+        (r, needed_friction)
+    }
+
+    /// Newton's method on the residual, started from a quadratic extrapolation.
+    fn solve(
+        &self,
+        model: &Model,
+        current: &Point,
+        inputs: &Inputs,
+        contacts: &Contacts,
+        h: f64,
+    ) -> (Vector4<f64>, Vector2<f64>) {
+        let [older, oldest] = &self.history;
+        let predict = |n: Vector2<f64>, n1: Vector2<f64>, n2: Vector2<f64>| n * 3.0 - n1 * 3.0 + n2;
+        let q = predict(
+            current.displacement,
+            older.displacement,
+            oldest.displacement,
+        );
+        let z = predict(current.aero_lag, older.aero_lag, oldest.aero_lag);
+        let mut x = Vector4::new(q[0], q[1], z[0], z[1]);
+        let (mut r, mut friction) = self.residual(model, current, &x, inputs, contacts, h);
+        for _ in 0..MAX_NEWTON_ITERATIONS {
+            let mut jacobian = Matrix4::zeros();
+            for j in 0..4 {
+                let delta = 1e-7 * (x[j].abs() + SCALE[j]);
+                let mut shifted = x;
+                shifted[j] += delta;
+                let (r_shifted, _) = self.residual(model, current, &shifted, inputs, contacts, h);
+                jacobian.set_column(j, &((r_shifted - r) / delta));
+            }
+            let Some(correction) = jacobian.lu().solve(&r) else {
+                break;
+            };
+            x -= correction;
+            (r, friction) = self.residual(model, current, &x, inputs, contacts, h);
+            let converged = (0..4).all(|j| correction[j].abs() <= 1e-13 * (x[j].abs() + SCALE[j]));
+            if converged {
+                break;
+            }
+        }
+        (x, friction)
+    }
+
+    fn implicit_step(
+        &mut self,
+        model: &Model,
+        state: &mut State,
+        contacts: &mut Contacts,
+        inputs: &Inputs,
+        h: f64,
+    ) {
+        let current = Point::of(state);
+        rk4::align_contacts(state, contacts);
+        let limits = *model.friction_limits();
+        let mut trial = *contacts;
+        let mut solution = self.solve(model, &current, inputs, &trial, h);
+        for _ in 0..MAX_MODE_TRIALS {
+            let (next, friction) = &solution;
+            let (new_state, _) = self.state_at(&current, next, h);
+            let mut changed = false;
+            for dof in [PLUNGE, PITCH] {
+                match trial[dof] {
+                    Contact::Slipping { direction }
+                        if new_state.velocity[dof] * direction < 0.0 =>
+                    {
+                        trial[dof] = Contact::Stuck;
+                        changed = true;
+                    }
+                    Contact::Stuck if friction[dof].abs() > limits[dof] * (1.0 + 1e-12) => {
+                        trial[dof] = Contact::Slipping {
+                            direction: -friction[dof].signum(),
+                        };
+                        changed = true;
+                    }
+                    _ => {}
+                }
+            }
+            if !changed {
+                break;
+            }
+            solution = self.solve(model, &current, inputs, &trial, h);
+        }
+        let (mut new_state, _) = self.state_at(&current, &solution.0, h);
+        for dof in [PLUNGE, PITCH] {
+            if trial[dof].is_stuck() {
+                new_state.velocity[dof] = 0.0;
+            }
+        }
+        *state = new_state;
+        *contacts = trial;
+    }
+}

@@ -1,0 +1,80 @@
+//! Fixed-step integrators and the rule that picks their step (SPEC section 3, "Solver").
+
+pub mod houbolt;
+pub mod rk4;
+
+use crate::model::friction::Contacts;
+use crate::model::{Inputs, Model, State};
+use crate::params::Solver;
+pub use houbolt::Houbolt;
+
+/// Steps per period of the faster free-vibration mode: the paper's rule (after Lee & LeBlanc).
+pub const STEPS_PER_PERIOD: f64 = 256.0;
+
+/// One integrator with whatever history it carries between steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Integrator {
+    /// Classical RK4 (no history).
+    Rk4,
+    /// Houbolt's method with its two-point history.
+    Houbolt(Houbolt),
+}
+
+impl Integrator {
+    /// A fresh integrator of the chosen kind.
+    #[must_use]
+    pub fn new(solver: Solver) -> Self {
+        match solver {
+            Solver::Rk4 => Integrator::Rk4,
+            Solver::Houbolt => Integrator::Houbolt(Houbolt::new()),
+        }
+    }
+
+    /// Advances `state` by one internal step `h` with the inputs held constant.
+    pub fn step(
+        &mut self,
+        model: &Model,
+        state: &mut State,
+        contacts: &mut Contacts,
+        inputs: &Inputs,
+        h: f64,
+    ) {
+        match self {
+            Integrator::Rk4 => rk4::step(model, state, contacts, inputs, h),
+            Integrator::Houbolt(method) => method.step(model, state, contacts, inputs, h),
+        }
+    }
+
+    /// Forgets any history (after the state was changed from outside).
+    pub fn restart(&mut self) {
+        if let Integrator::Houbolt(method) = self {
+            method.restart();
+        }
+    }
+}
+
+/// The number of equal substeps, n = ceil(H / h), and their length H / n, for an interval H.
+///
+/// A ratio within 1e-9 of a whole number counts as that number, so that H = 2 h computed in
+/// floating point does not become three substeps.
+#[must_use]
+pub fn substeps(interval: f64, max_step: f64) -> (usize, f64) {
+    let ratio = interval / max_step;
+    let n = ((ratio - 1e-9).ceil() as usize).max(1);
+    (n, interval / n as f64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn substeps_cover_the_interval_without_exceeding_the_step() {
+        assert_eq!(substeps(1.0, 0.25), (4, 0.25));
+        assert_eq!(substeps(0.1 + 0.2, 0.1), (3, (0.1 + 0.2) / 3.0));
+        let (n, h) = substeps(0.007, 0.00145);
+        assert_eq!(n, 5);
+        assert!(h <= 0.00145 && (h * n as f64 - 0.007).abs() < 1e-18);
+        assert_eq!(substeps(1e-6, 0.001).0, 1);
+    }
+}

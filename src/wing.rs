@@ -1,0 +1,257 @@
+//! [`Wing`]: one simulated wing, advanced in time like a co-simulation slave.
+
+use crate::analysis;
+use crate::model::friction::{contacts_from_velocity, Contacts};
+use crate::model::{Inputs, Model, State, StateRate, PITCH, PLUNGE};
+use crate::params::{ParamError, Params};
+use crate::solver::{self, Integrator};
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// What the wing reports at one instant (SPEC section 4, outputs).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Outputs {
+    /// Plunge y (m, positive down).
+    pub plunge: f64,
+    /// Pitch alpha (rad, positive nose-up).
+    pub pitch: f64,
+    /// Plunge rate y' (m/s).
+    pub plunge_rate: f64,
+    /// Pitch rate alpha' (rad/s).
+    pub pitch_rate: f64,
+    /// Plunge acceleration y'' (m/s^2), what the carriage accelerometer measures.
+    pub plunge_acceleration: f64,
+    /// Pitch acceleration alpha'' (rad/s^2).
+    pub pitch_acceleration: f64,
+    /// Total aerodynamic lift, positive up (N).
+    pub lift: f64,
+    /// Total aerodynamic moment about the elastic axis, positive nose-up (N m).
+    pub moment: f64,
+}
+
+/// Why a step was refused.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum StepError {
+    /// An input is NaN or infinite.
+    #[error("input {name} = {value} is not a finite number")]
+    NonFiniteInput {
+        /// FMU variable name of the input.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// The interval is negative, zero-or-less or not finite.
+    #[error("communication step {0} s must be a finite number > 0")]
+    BadInterval(f64),
+    /// The solution left the floating-point range; the state is kept at the last good instant.
+    #[error("the solution diverged (non-finite state) between t = {from} s and t = {to} s")]
+    Diverged {
+        /// Start of the failed step (s).
+        from: f64,
+        /// Its intended end (s).
+        to: f64,
+    },
+}
+
+/// One wing: its equations, its state at the current time and its integrator.
+///
+/// Everything is held by value on the stack, so a `Wing` is cheap to clone (a complete snapshot
+/// of the simulation) and many run in parallel threads without sharing anything.
+///
+/// ```
+/// use aeroelastic_wing::{Inputs, Params, Wing};
+/// let mut wing = Wing::new(Params { pitch_hardening: 50.0, plunge_hardening: 0.09, ..Params::default() })?;
+/// let out = wing.advance(0.01, Inputs { airspeed: 15.0, ..Inputs::default() })?;
+/// assert!(out.pitch.abs() < 0.2);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Wing {
+    model: Model,
+    max_step: f64,
+    time: f64,
+    state: State,
+    contacts: Contacts,
+    integrator: Integrator,
+}
+
+impl Wing {
+    /// A wing at its initial conditions (y0, alpha0, y_dot0, alpha_dot0) at t = 0.
+    ///
+    /// # Errors
+    /// The first parameter that does not describe a physical wing.
+    pub fn new(params: Params) -> Result<Self, ParamError> {
+        params.validate()?;
+        let max_step = if params.internal_step > 0.0 {
+            params.internal_step
+        } else {
+            analysis::automatic_step(&params)
+        };
+        let state = Self::initial_state(&params);
+        Ok(Wing {
+            model: Model::new(&params),
+            max_step,
+            time: 0.0,
+            contacts: contacts_from_velocity(&state.velocity),
+            state,
+            integrator: Integrator::new(params.solver),
+        })
+    }
+
+    fn initial_state(params: &Params) -> State {
+        State::new(
+            params.initial_plunge,
+            params.initial_pitch,
+            params.initial_plunge_rate,
+            params.initial_pitch_rate,
+        )
+    }
+
+    /// The parameters of this wing.
+    #[must_use]
+    pub fn params(&self) -> &Params {
+        self.model.params()
+    }
+
+    /// The equations of motion of this wing.
+    #[must_use]
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Current simulation time (s).
+    #[must_use]
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Current state.
+    #[must_use]
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// Current friction contact modes (plunge, pitch).
+    #[must_use]
+    pub fn contacts(&self) -> &Contacts {
+        &self.contacts
+    }
+
+    /// The largest internal step (s): `h_internal`, or the paper's automatic rule when it is 0.
+    #[must_use]
+    pub fn internal_step(&self) -> f64 {
+        self.max_step
+    }
+
+    /// Returns to the initial conditions at t = 0.
+    pub fn reset(&mut self) {
+        self.set_state(0.0, Self::initial_state(self.model.params()));
+    }
+
+    /// Puts the wing into `state` at `time`; the integrator forgets its history.
+    pub fn set_state(&mut self, time: f64, state: State) {
+        self.time = time;
+        self.state = state;
+        self.contacts = contacts_from_velocity(&state.velocity);
+        self.integrator.restart();
+    }
+
+    /// Integrates the interval `interval` (a communication step H) with the inputs held
+    /// constant, in n = ceil(H / h) equal substeps, and returns the outputs at its end.
+    ///
+    /// Allocates nothing.
+    ///
+    /// # Errors
+    /// A bad interval or input, or a diverged solution (the wing then stays where it was).
+    pub fn advance(&mut self, interval: f64, inputs: Inputs) -> Result<Outputs, StepError> {
+        check_inputs(&inputs)?;
+        if !(interval.is_finite() && interval > 0.0) {
+            return Err(StepError::BadInterval(interval));
+        }
+        let before = self.clone();
+        let (n, h) = solver::substeps(interval, self.max_step);
+        for _ in 0..n {
+            self.integrator
+                .step(&self.model, &mut self.state, &mut self.contacts, &inputs, h);
+        }
+        if !self.state.is_finite() {
+            let to = self.time + interval;
+            *self = before;
+            return Err(StepError::Diverged {
+                from: self.time,
+                to,
+            });
+        }
+        self.time += interval;
+        Ok(self.outputs(&inputs))
+    }
+
+    /// The outputs at the current state under `inputs` (accelerations and loads depend on the
+    /// inputs directly).
+    #[must_use]
+    pub fn outputs(&self, inputs: &Inputs) -> Outputs {
+        let rate = self.rate(inputs);
+        let loads = self.model.loads(&self.state, &rate, inputs);
+        Outputs {
+            plunge: self.state.displacement[PLUNGE],
+            pitch: self.state.displacement[PITCH],
+            plunge_rate: self.state.velocity[PLUNGE],
+            pitch_rate: self.state.velocity[PITCH],
+            plunge_acceleration: rate.acceleration[PLUNGE],
+            pitch_acceleration: rate.acceleration[PITCH],
+            lift: loads.lift,
+            moment: loads.moment,
+        }
+    }
+
+    /// The state derivative now, with the friction modes the loads would settle into.
+    fn rate(&self, inputs: &Inputs) -> StateRate {
+        let mut contacts = self.contacts;
+        self.model
+            .settle_contacts(&self.state, inputs, &mut contacts);
+        self.model.derivative(&self.state, inputs, &contacts)
+    }
+
+    /// Total mechanical energy now (J), see [`Model::energy`].
+    #[must_use]
+    pub fn energy(&self) -> f64 {
+        self.model.energy(&self.state)
+    }
+
+    /// Runs from the current time for `duration`, in communication steps of `interval`, with
+    /// inputs given as a function of time (sampled at the start of each step), and records the
+    /// time and outputs after every step (the initial point first).
+    ///
+    /// # Errors
+    /// As [`Wing::advance`].
+    pub fn record(
+        &mut self,
+        duration: f64,
+        interval: f64,
+        inputs: impl Fn(f64) -> Inputs,
+    ) -> Result<Vec<(f64, Outputs)>, StepError> {
+        let steps = (duration / interval).round() as usize;
+        let start = self.time;
+        let mut samples = Vec::with_capacity(steps + 1);
+        samples.push((self.time, self.outputs(&inputs(self.time))));
+        for k in 0..steps {
+            let t = start + k as f64 * interval;
+            let out = self.advance(interval, inputs(t))?;
+            samples.push((self.time, out));
+        }
+        Ok(samples)
+    }
+}
+
+fn check_inputs(inputs: &Inputs) -> Result<(), StepError> {
+    for (name, value) in [
+        ("V_inf", inputs.airspeed),
+        ("F_ext", inputs.external_force),
+        ("M_ext", inputs.external_moment),
+    ] {
+        if !value.is_finite() {
+            return Err(StepError::NonFiniteInput { name, value });
+        }
+    }
+    Ok(())
+}
