@@ -17,10 +17,10 @@
 //! Starting procedure: a multistep method needs two earlier points, so the first two steps after
 //! a start (or after any change of step size) are taken with RK4 (`super::rk4`).
 //!
-//! Coulomb friction is treated implicitly: each DOF is assumed to keep its contact mode; if the
-//! solved velocity reverses, the DOF is held at zero velocity and its holding friction checked
-//! against the Coulomb limit; if that is exceeded it slips the other way. The mode that satisfies
-//! both checks is the step's solution.
+//! Coulomb friction: a Houbolt step keeps the contact modes (slip directions, stuck DOFs) of
+//! t_n, with a stuck DOF held where it is. A step across which a mode changes is taken by the
+//! event-exact RK4 stepper instead (on the same time grid, so the history stays valid), and a
+//! stuck DOF's history is made flat, so that the backward differences see it at rest.
 
 use super::rk4;
 use crate::model::friction::{Contact, Contacts};
@@ -29,8 +29,6 @@ use nalgebra::{Matrix4, Vector2, Vector4};
 
 /// Newton iterations allowed per implicit solve.
 const MAX_NEWTON_ITERATIONS: usize = 25;
-/// Contact-mode trials per step.
-const MAX_MODE_TRIALS: usize = 4;
 /// Typical magnitudes of (y, alpha, z1, z2), to scale finite differences and tolerances.
 const SCALE: [f64; 4] = [1e-3, 1e-3, 1e-3, 1e-3];
 
@@ -101,6 +99,15 @@ impl Houbolt {
         self.history = [current, self.history[0]];
         self.known = (self.known + 1).min(2);
         self.spacing = h;
+        // A stuck DOF is at rest: its past motion must not leak into the next backward
+        // differences, which a flat history makes exactly zero velocity and acceleration.
+        for dof in [PLUNGE, PITCH] {
+            if contacts[dof].is_stuck() {
+                for point in &mut self.history {
+                    point.displacement[dof] = state.displacement[dof];
+                }
+            }
+        }
     }
 
     fn differences(&self, current: &Point, next: &Vector4<f64>, h: f64) -> Differences {
@@ -156,8 +163,10 @@ impl Houbolt {
         for dof in [PLUNGE, PITCH] {
             r[dof] = match contacts[dof] {
                 Contact::Slipping { direction } => needed_friction[dof] + limits[dof] * direction,
-                // Scaled by M_ii / h so both kinds of residual have the units of a load.
-                Contact::Stuck => d.velocity[dof] * mass[(dof, dof)] / h,
+                // Held where it was; scaled by M_ii / h^2 to have the units of a load.
+                Contact::Stuck => {
+                    (next[dof] - current.displacement[dof]) * mass[(dof, dof)] / (h * h)
+                }
             };
         }
         let lag = d.lag_rate - model.aerodynamics().lag_rates(&state, inputs.airspeed);
@@ -207,6 +216,10 @@ impl Houbolt {
         (x, friction)
     }
 
+    /// One Houbolt step with the contact modes of t_n; a step in which a mode would change
+    /// (a velocity reverses against friction, or a stuck DOF breaks loose) is taken by the
+    /// event-exact RK4 stepper instead. Stopping a DOF inside an implicit step would be an
+    /// impulse on the coupled mass matrix, which can add kinetic energy to the other DOF.
     fn implicit_step(
         &mut self,
         model: &Model,
@@ -217,42 +230,32 @@ impl Houbolt {
     ) {
         let current = Point::of(state);
         rk4::align_contacts(state, contacts);
-        let limits = *model.friction_limits();
-        let mut trial = *contacts;
-        let mut solution = self.solve(model, &current, inputs, &trial, h);
-        for _ in 0..MAX_MODE_TRIALS {
-            let (next, friction) = &solution;
-            let (new_state, _) = self.state_at(&current, next, h);
-            let mut changed = false;
-            for dof in [PLUNGE, PITCH] {
-                match trial[dof] {
-                    Contact::Slipping { direction }
-                        if new_state.velocity[dof] * direction < 0.0 =>
-                    {
-                        trial[dof] = Contact::Stuck;
-                        changed = true;
-                    }
-                    Contact::Stuck if friction[dof].abs() > limits[dof] * (1.0 + 1e-12) => {
-                        trial[dof] = Contact::Slipping {
-                            direction: -friction[dof].signum(),
-                        };
-                        changed = true;
-                    }
-                    _ => {}
-                }
-            }
-            if !changed {
-                break;
-            }
-            solution = self.solve(model, &current, inputs, &trial, h);
-        }
-        let (mut new_state, _) = self.state_at(&current, &solution.0, h);
+        let limits = model.friction_limits();
+        let mut modes = *contacts;
         for dof in [PLUNGE, PITCH] {
-            if trial[dof].is_stuck() {
-                new_state.velocity[dof] = 0.0;
+            if limits[dof] == 0.0 {
+                // No friction: the DOF never sticks and its slip direction is irrelevant.
+                modes[dof] = Contact::Slipping { direction: 1.0 };
             }
+        }
+        let (next, friction) = self.solve(model, &current, inputs, &modes, h);
+        let (new_state, _) = self.state_at(&current, &next, h);
+        let mode_changes = [PLUNGE, PITCH].into_iter().any(|dof| match modes[dof] {
+            Contact::Slipping { direction } => {
+                limits[dof] > 0.0 && new_state.velocity[dof] * direction < 0.0
+            }
+            Contact::Stuck => friction[dof].abs() > limits[dof] * (1.0 + 1e-12),
+        });
+        if mode_changes {
+            rk4::step(model, state, contacts, inputs, h);
+            return;
         }
         *state = new_state;
-        *contacts = trial;
+        for dof in [PLUNGE, PITCH] {
+            if modes[dof].is_stuck() {
+                state.velocity[dof] = 0.0;
+            }
+        }
+        *contacts = modes;
     }
 }

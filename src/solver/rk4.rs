@@ -104,7 +104,11 @@ pub fn step(model: &Model, state: &mut State, contacts: &mut Contacts, inputs: &
         model.settle_contacts(state, inputs, contacts);
         let trial = rk4(model, state, inputs, contacts, remaining);
         let mut first_stop: Option<(usize, f64)> = None;
-        for dof in [PLUNGE, PITCH] {
+        // A DOF without friction needs no event: its equations are smooth through v = 0.
+        let with_friction = [PLUNGE, PITCH]
+            .into_iter()
+            .filter(|&d| model.friction_limits()[d] > 0.0);
+        for dof in with_friction {
             if let Some(end_velocity) = forward_velocity(&trial, contacts, dof) {
                 if end_velocity < 0.0 {
                     let fraction = stopping_fraction(

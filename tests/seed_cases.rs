@@ -1,0 +1,156 @@
+//! The seed's reported results (SPEC section 5) beside ours. Differences are printed, not tuned
+//! away (`cargo test --release --test seed_cases -- --nocapture` shows the table); only loose
+//! bands are asserted where the physics should agree.
+
+mod common;
+
+use aeroelastic_wing::{analysis, Inputs, Params, Wing};
+
+/// The wing with its elastic axis at `x_ea` (fraction of chord) and the c.g. kept at 41 % chord:
+/// r = (x_cg - x_ea) 2b, I_e = I_cg + m_w r^2 with I_cg = 0.0160 kg m^2 (seed "Experiment").
+fn elastic_axis_at(x_ea: f64, base: Params) -> Params {
+    let r = (0.41 - x_ea) * 2.0 * base.semichord;
+    Params {
+        elastic_axis: 2.0 * x_ea - 1.0,
+        cg_offset: r,
+        pitch_inertia: 0.0160 + base.pitch_mass * r * r,
+        ..base
+    }
+}
+
+fn limit_cycle(params: Params, airspeed: f64) -> (f64, f64) {
+    let mut wing = Wing::new(params).unwrap();
+    let samples = wing
+        .record(40.0, 0.001, |_| Inputs::with_airspeed(airspeed))
+        .unwrap();
+    let (amplitude, frequency) = common::pitch_cycle(&samples, 30.0);
+    (amplitude.to_degrees(), frequency)
+}
+
+fn row(case: &str, seed: &str, ours: String) {
+    println!("| {case:<42} | {seed:<28} | {ours:<34} |");
+}
+
+#[test]
+fn seed_cases_side_by_side() {
+    println!("| {:<42} | {:<28} | {:<34} |", "case", "seed", "ours");
+    let p = Params::default();
+    let f = analysis::natural_frequencies(&p);
+    row(
+        "V = 0, linear springs (Fig. 4)",
+        "f_alpha ~ 1.9, f_y ~ 2.7 Hz",
+        format!("{:.3} Hz, {:.3} Hz", f.pitch_hz, f.plunge_hz),
+    );
+    assert!((f.pitch_hz - 1.9).abs() < 0.05 * 1.9);
+    assert!((f.plunge_hz - 2.7).abs() < 0.05 * 2.7);
+
+    let flutter = analysis::flutter(&p).unwrap();
+    row(
+        "linear flutter, a = -0.45 (Fig. 5)",
+        "15.0 m/s, 2.5 Hz",
+        format!("{:.2} m/s, {:.3} Hz", flutter.speed, flutter.frequency_hz),
+    );
+
+    let fig7 = limit_cycle(
+        Params {
+            pitch_hardening: 1.33,
+            ..common::fig8()
+        },
+        15.0,
+    );
+    row(
+        "xi = 0.09, zeta = 1.33, V = 15 (Fig. 7)",
+        "LCO far beyond stall",
+        format!("LCO {:.1} deg at {:.3} Hz", fig7.0, fig7.1),
+    );
+    assert!(
+        fig7.0 > p.stall_angle.to_degrees(),
+        "Fig. 7 LCO stays below stall"
+    );
+
+    let fig8 = limit_cycle(common::fig8(), 15.0);
+    row(
+        "xi = 0.09, zeta = 50, V = 15 (Fig. 8)",
+        "LCO alpha ~ 14 deg, ~ 3.1 Hz",
+        format!("LCO {:.2} deg at {:.3} Hz", fig8.0, fig8.1),
+    );
+    assert!(
+        (fig8.0 - 14.0).abs() < 0.15 * 14.0,
+        "Fig. 8 amplitude {}",
+        fig8.0
+    );
+    assert!(
+        (fig8.1 - 3.1).abs() < 0.05 * 3.1,
+        "Fig. 8 frequency {}",
+        fig8.1
+    );
+
+    let ea30 = elastic_axis_at(0.30, p);
+    let f30 = analysis::natural_frequencies(&ea30);
+    let flutter30 = analysis::flutter(&ea30).unwrap();
+    let lco30 = limit_cycle(
+        elastic_axis_at(0.30, common::fig8()),
+        1.03 * flutter30.speed,
+    );
+    row(
+        "EA at 30 % chord (text)",
+        "1.96 / 2.77 Hz",
+        format!("{:.3} / {:.3} Hz", f30.pitch_hz, f30.plunge_hz),
+    );
+    row(
+        "  flutter / LCO onset",
+        "16.5 m/s at 2.55 Hz",
+        format!(
+            "{:.2} m/s at {:.3} Hz",
+            flutter30.speed, flutter30.frequency_hz
+        ),
+    );
+    row(
+        "  LCO (zeta = 50, 1.03 x that speed)",
+        "~ 3.1 Hz",
+        format!("{:.2} deg at {:.3} Hz", lco30.0, lco30.1),
+    );
+
+    let fig10 = limit_cycle(
+        Params {
+            pitch_hardening: 500.0,
+            ..common::fig8()
+        },
+        15.2,
+    );
+    row(
+        "zeta = 500, V = 15.2 (Fig. 10, measured)",
+        "smaller LCO, 2.76 Hz",
+        format!("LCO {:.2} deg at {:.3} Hz", fig10.0, fig10.1),
+    );
+    assert!(
+        fig10.0 < fig8.0,
+        "a stiffer pitch spring must shrink the LCO"
+    );
+
+    // Past about 28 % chord the first instability is static divergence (zero frequency), whose
+    // speed falls as the EA moves aft of the quarter chord; flutter itself keeps rising.
+    let points: Vec<(f64, analysis::Flutter)> = [0.24, 0.25, 0.26, 0.27, 0.275, 0.28, 0.29, 0.30]
+        .iter()
+        .map(|&x| (x, analysis::flutter(&elastic_axis_at(x, p)).unwrap()))
+        .collect();
+    row(
+        "EA moved toward the c.g. (Fig. 6)",
+        "flutter speed rises",
+        points
+            .iter()
+            .map(|(x, f)| {
+                let kind = if f.frequency_hz > 0.0 { "" } else { " (div.)" };
+                format!("{:.1}%: {:.1}{kind}", x * 100.0, f.speed)
+            })
+            .collect::<Vec<_>>()
+            .join(", "),
+    );
+    let speeds: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|(_, f)| f.frequency_hz > 0.0)
+        .map(|(x, f)| (*x, f.speed))
+        .collect();
+    assert!(speeds.len() >= 4, "{speeds:?}");
+    assert!(speeds.windows(2).all(|w| w[1].1 > w[0].1), "{speeds:?}");
+}
