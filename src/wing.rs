@@ -255,3 +255,114 @@ fn check_inputs(inputs: &Inputs) -> Result<(), StepError> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nan_input_is_refused_and_leaves_the_wing_untouched() {
+        let mut wing = Wing::new(Params::default()).unwrap();
+        let before = wing.clone();
+        let err = wing
+            .advance(
+                0.01,
+                Inputs {
+                    external_moment: f64::NAN,
+                    ..Inputs::default()
+                },
+            )
+            .unwrap_err();
+        assert!(err.to_string().contains("M_ext = NaN"), "{err}");
+        assert_eq!(wing, before);
+    }
+
+    #[test]
+    fn nonpositive_or_infinite_interval_is_refused() {
+        let mut wing = Wing::new(Params::default()).unwrap();
+        for h in [0.0, -0.01, f64::INFINITY, f64::NAN] {
+            assert!(matches!(
+                wing.advance(h, Inputs::default()),
+                Err(StepError::BadInterval(_))
+            ));
+        }
+        assert_eq!(wing.time(), 0.0);
+    }
+
+    #[test]
+    fn divergence_is_reported_and_rolled_back() {
+        // Far past flutter with linear springs the motion grows without bound.
+        let mut wing = Wing::new(Params {
+            internal_step: 0.01,
+            ..Params::default()
+        })
+        .unwrap();
+        let mut result = Ok(Outputs::default());
+        for _ in 0..20_000 {
+            result = wing.advance(0.05, Inputs::with_airspeed(200.0));
+            if result.is_err() {
+                break;
+            }
+        }
+        assert!(
+            matches!(result, Err(StepError::Diverged { .. })),
+            "{result:?}"
+        );
+        assert!(wing.state().is_finite());
+    }
+
+    #[test]
+    fn reset_replays_the_same_trajectory() {
+        let mut wing = Wing::new(Params {
+            pitch_hardening: 50.0,
+            solver: crate::Solver::Houbolt,
+            ..Params::default()
+        })
+        .unwrap();
+        let run = |wing: &mut Wing| {
+            (0..500)
+                .map(|_| wing.advance(0.004, Inputs::with_airspeed(15.0)).unwrap())
+                .collect::<Vec<_>>()
+        };
+        let first = run(&mut wing);
+        wing.reset();
+        assert_eq!(wing.time(), 0.0);
+        assert_eq!(run(&mut wing), first);
+    }
+
+    #[test]
+    fn steady_wind_settles_on_the_static_equilibrium() {
+        // Lift is up, so a nose-up static angle lifts the wing: y (positive down) goes negative.
+        let params = Params {
+            static_angle: 0.05,
+            plunge_friction: 0.0,
+            pitch_friction: 0.0,
+            pitch_hardening: 50.0,
+            plunge_hardening: 0.09,
+            initial_plunge: 0.0,
+            initial_pitch: 0.0,
+            ..Params::default()
+        };
+        let inputs = Inputs {
+            airspeed: 10.0,
+            external_force: 2.0,
+            external_moment: 0.05,
+        };
+        let mut wing = Wing::new(params).unwrap();
+        for _ in 0..200 {
+            wing.advance(1.0, inputs).unwrap();
+        }
+        let expected = analysis::equilibrium(&params, &inputs).unwrap();
+        let reached = wing.state().displacement;
+        assert!(
+            (reached - expected).norm() < 1e-9,
+            "{reached} vs {expected}"
+        );
+        let out = wing.outputs(&inputs);
+        // At rest the springs carry the external and aerodynamic loads.
+        let spring = wing.model().spring_loads(&reached);
+        assert!((spring[PLUNGE] - (inputs.external_force - out.lift)).abs() < 1e-9);
+        assert!((spring[PITCH] - (inputs.external_moment + out.moment)).abs() < 1e-9);
+        assert!(out.lift > 0.0);
+    }
+}

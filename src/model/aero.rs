@@ -22,12 +22,17 @@ pub(crate) const JONES_B: [f64; 2] = [0.0455, 0.3];
 pub struct Aerodynamics {
     model: AeroModel,
     semichord: f64,
-    elastic_axis: f64,
     static_angle: f64,
     /// s pi rho b^2: apparent mass of the whole span (kg).
     apparent_mass: f64,
     /// s 2 pi rho b: circulatory lift per unit airspeed and downwash (kg/m).
     lift_slope: f64,
+    /// b (1/2 - a): from the elastic axis to the three-quarter chord (m).
+    rear_arm: f64,
+    /// b (1/2 + a): from the quarter chord (where circulatory lift acts) to the EA (m).
+    front_arm: f64,
+    /// The apparent-mass entries of M11, M12 and M22.
+    apparent_entries: (f64, f64, f64),
 }
 
 /// Total aerodynamic lift (up, N) and moment about the elastic axis (nose-up, N m).
@@ -43,15 +48,21 @@ impl Aerodynamics {
     /// The coefficients for `params`.
     #[must_use]
     pub fn new(params: &Params) -> Self {
-        let b = params.semichord;
-        let rho = params.air_density;
+        let (b, a) = (params.semichord, params.elastic_axis);
+        let apparent_mass = params.span * PI * params.air_density * b * b;
         Aerodynamics {
             model: params.aero_model,
             semichord: b,
-            elastic_axis: params.elastic_axis,
             static_angle: params.static_angle,
-            apparent_mass: params.span * PI * rho * b * b,
-            lift_slope: params.span * 2.0 * PI * rho * b,
+            apparent_mass,
+            lift_slope: params.span * 2.0 * PI * params.air_density * b,
+            rear_arm: b * (0.5 - a),
+            front_arm: b * (0.5 + a),
+            apparent_entries: (
+                apparent_mass,
+                -apparent_mass * b * a,
+                apparent_mass * b * b * (0.125 + a * a),
+            ),
         }
     }
 
@@ -59,21 +70,15 @@ impl Aerodynamics {
     /// (s pi rho b^2, -s pi rho b^3 a, s pi rho b^4 (1/8 + a^2)) of M11, M12 = M21 and M22.
     #[must_use]
     pub fn apparent_mass_entries(&self) -> (f64, f64, f64) {
-        let (b, a) = (self.semichord, self.elastic_axis);
-        (
-            self.apparent_mass,
-            -self.apparent_mass * b * a,
-            self.apparent_mass * b * b * (0.125 + a * a),
-        )
+        self.apparent_entries
     }
 
     /// Downwash at the three-quarter chord, w (m/s).
     #[must_use]
     pub fn downwash(&self, state: &State, airspeed: f64) -> f64 {
-        let (b, a) = (self.semichord, self.elastic_axis);
         state.velocity[PLUNGE]
             + airspeed * (state.pitch() + self.static_angle)
-            + b * (0.5 - a) * state.velocity[PITCH]
+            + self.rear_arm * state.velocity[PITCH]
     }
 
     /// The downwash that the circulation sees: w itself for C = 1, or the Duhamel integral of
@@ -113,13 +118,11 @@ impl Aerodynamics {
     /// right-hand side of the equations of motion: (-s L, s M) without the apparent-mass terms.
     #[must_use]
     pub fn velocity_loads(&self, state: &State, airspeed: f64) -> Vector2<f64> {
-        let (b, a) = (self.semichord, self.elastic_axis);
         let circulatory_lift =
             self.lift_slope * airspeed * self.effective_downwash(state, airspeed);
-        let pitch_rate = state.velocity[PITCH];
-        let lift = self.apparent_mass * airspeed * pitch_rate + circulatory_lift;
-        let moment = -self.apparent_mass * b * airspeed * (0.5 - a) * pitch_rate
-            + b * (0.5 + a) * circulatory_lift;
+        let apparent = self.apparent_mass * airspeed * state.velocity[PITCH];
+        let lift = apparent + circulatory_lift;
+        let moment = -apparent * self.rear_arm + self.front_arm * circulatory_lift;
         Vector2::new(-lift, moment)
     }
 

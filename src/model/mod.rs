@@ -16,6 +16,7 @@
 pub mod aero;
 pub mod friction;
 pub mod state;
+mod trig;
 
 use crate::params::Params;
 use aero::{Aerodynamics, Loads};
@@ -70,7 +71,7 @@ impl Model {
     /// cos and sin of alpha + theta in the kinematic terms; (1, 0) with linear kinematics.
     fn kinematic_terms(&self, pitch: f64) -> (f64, f64) {
         if self.params.kinematic_nonlinearity {
-            let (sin, cos) = (pitch + self.params.static_angle).sin_cos();
+            let (sin, cos) = trig::sin_cos(pitch + self.params.static_angle);
             (cos, sin)
         } else {
             (1.0, 0.0)
@@ -156,6 +157,9 @@ impl Model {
 
     /// Releases the stuck DOFs that the present loads pull free (see [`friction::settle`]).
     pub fn settle_contacts(&self, state: &State, inputs: &Inputs, contacts: &mut Contacts) {
+        if !contacts.iter().any(friction::Contact::is_stuck) {
+            return;
+        }
         let (mass, applied) = self.mass_and_loads(state, inputs);
         friction::settle(&mass, &applied, &self.friction_limits, contacts);
     }
