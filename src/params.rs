@@ -232,13 +232,7 @@ impl Params {
             ("alpha_stall", self.stall_angle),
         ];
         for (name, value) in positive {
-            if value <= 0.0 {
-                return Err(ParamError::OutOfRange {
-                    name,
-                    value,
-                    rule: "> 0",
-                });
-            }
+            require(value > 0.0, name, value, "> 0")?;
         }
         let non_negative = [
             ("xi", self.plunge_hardening),
@@ -253,21 +247,14 @@ impl Params {
             ("h_internal", self.internal_step),
         ];
         for (name, value) in non_negative {
-            if value < 0.0 {
-                return Err(ParamError::OutOfRange {
-                    name,
-                    value,
-                    rule: ">= 0",
-                });
-            }
+            require(value >= 0.0, name, value, ">= 0")?;
         }
-        if !(self.elastic_axis > -1.0 && self.elastic_axis < 1.0) {
-            return Err(ParamError::OutOfRange {
-                name: "a",
-                value: self.elastic_axis,
-                rule: "strictly between -1 and 1 (the elastic axis lies on the chord)",
-            });
-        }
+        require(
+            self.elastic_axis > -1.0 && self.elastic_axis < 1.0,
+            "a",
+            self.elastic_axis,
+            "strictly between -1 and 1 (the elastic axis lies on the chord)",
+        )?;
         // The structural part of the mass matrix has determinant m_T I_e - (m_w r cos)^2, which
         // is smallest at cos = 1; the apparent-mass part only adds a positive definite matrix.
         let coupling = self.pitch_mass * self.cg_offset;
@@ -295,9 +282,28 @@ impl Params {
     }
 }
 
+fn require(
+    holds: bool,
+    name: &'static str,
+    value: f64,
+    rule: &'static str,
+) -> Result<(), ParamError> {
+    if holds {
+        Ok(())
+    } else {
+        Err(ParamError::OutOfRange { name, value, rule })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn rejection(params: Params) -> ParamError {
+        params
+            .validate()
+            .expect_err("parameters should be rejected")
+    }
 
     #[test]
     fn defaults_are_valid() {
@@ -306,58 +312,48 @@ mod tests {
 
     #[test]
     fn nonpositive_mass_is_rejected_by_name() {
-        let err = Params {
+        let err = rejection(Params {
             plunge_mass: 0.0,
             ..Params::default()
-        }
-        .validate()
-        .unwrap_err();
+        });
         assert!(err.to_string().contains("m_T = 0"), "{err}");
     }
 
     #[test]
     fn nan_is_rejected_by_name() {
-        let err = Params {
+        let err = rejection(Params {
             pitch_damping: f64::NAN,
             ..Params::default()
-        }
-        .validate()
-        .unwrap_err();
+        });
         assert!(err.to_string().contains("C_alpha = NaN"), "{err}");
     }
 
     #[test]
     fn negative_friction_is_rejected_by_name() {
-        let err = Params {
+        let err = rejection(Params {
             pitch_friction: -0.1,
             ..Params::default()
-        }
-        .validate()
-        .unwrap_err();
+        });
         assert!(err.to_string().contains("mu_alpha = -0.1"), "{err}");
     }
 
     #[test]
     fn elastic_axis_off_the_chord_is_rejected() {
         for a in [-1.0, 1.0, 2.5] {
-            let err = Params {
+            let err = rejection(Params {
                 elastic_axis: a,
                 ..Params::default()
-            }
-            .validate()
-            .unwrap_err();
+            });
             assert!(err.to_string().contains("parameter a ="), "{err}");
         }
     }
 
     #[test]
     fn huge_cg_offset_makes_mass_matrix_indefinite() {
-        let err = Params {
+        let err = rejection(Params {
             cg_offset: 0.5,
             ..Params::default()
-        }
-        .validate()
-        .unwrap_err();
+        });
         assert!(matches!(err, ParamError::MassMatrixNotPositive { .. }));
         assert!(err.to_string().contains("r = 0.5"), "{err}");
     }
