@@ -22,9 +22,12 @@
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod description;
+pub mod fmu;
 pub mod model;
 pub mod params;
 pub mod solver;
+pub mod variables;
 pub mod wing;
 
 pub use model::{Inputs, State};

@@ -1,0 +1,102 @@
+//! The FMU archive: its entries, a reproducible zip of them, and the check of the result.
+
+use aeroelastic_wing::description::{self, MODEL_IDENTIFIER};
+use std::error::Error;
+use std::io::{Cursor, Write};
+use std::path::Path;
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipArchive, ZipWriter};
+
+/// One file of the archive: its path inside the zip and its bytes.
+pub type Entry = (String, Vec<u8>);
+
+/// The files of the FMI 2.0 FMU, sorted by path.
+pub fn fmi2_entries(model_description: &str, binary: &[u8]) -> Vec<Entry> {
+    let mut entries = vec![
+        (
+            "modelDescription.xml".to_owned(),
+            model_description.as_bytes().to_vec(),
+        ),
+        (
+            format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
+            binary.to_vec(),
+        ),
+        (
+            "documentation/index.html".to_owned(),
+            description::documentation_html().into_bytes(),
+        ),
+    ];
+    entries.sort();
+    entries
+}
+
+/// Zips `entries` in order with a fixed timestamp (1980-01-01) and fixed permissions, so that
+/// the same entries always give the same bytes.
+pub fn zip(entries: &[Entry]) -> Result<Vec<u8>, Box<dyn Error>> {
+    let mut writer = ZipWriter::new(Cursor::new(Vec::new()));
+    let options = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::DEFAULT)
+        .unix_permissions(0o644);
+    for (path, bytes) in entries {
+        writer.start_file(path.as_str(), options)?;
+        writer.write_all(bytes)?;
+    }
+    Ok(writer.finish()?.into_inner())
+}
+
+/// Re-opens the written FMU and checks that it holds exactly `entries`, byte for byte.
+pub fn check(fmu: &Path, entries: &[Entry]) -> Result<(), Box<dyn Error>> {
+    let mut archive = ZipArchive::new(std::fs::File::open(fmu)?)?;
+    let names: Vec<String> = archive.file_names().map(str::to_owned).collect();
+    let expected: Vec<&String> = entries.iter().map(|(p, _)| p).collect();
+    if names.len() != entries.len() {
+        return Err(format!("{} holds {names:?}, expected {expected:?}", fmu.display()).into());
+    }
+    for (path, bytes) in entries {
+        let mut file = archive.by_name(path)?;
+        let mut read = Vec::new();
+        std::io::copy(&mut file, &mut read)?;
+        if &read != bytes {
+            return Err(format!("{path} in {} differs from its source", fmu.display()).into());
+        }
+        println!("  {path:<40} {:>9} bytes", bytes.len());
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_same_sources_give_the_same_bytes() {
+        let entries = fmi2_entries("<xml/>", b"binary");
+        let first = zip(&entries).unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(1100));
+        assert_eq!(zip(&entries).unwrap(), first);
+    }
+
+    #[test]
+    fn entries_are_sorted_and_laid_out_as_fmi_requires() {
+        let names: Vec<String> = fmi2_entries("<xml/>", b"binary")
+            .into_iter()
+            .map(|(p, _)| p)
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "binaries/linux64/AeroelasticWing.so",
+                "documentation/index.html",
+                "modelDescription.xml"
+            ]
+        );
+    }
+
+    #[test]
+    fn other_sources_give_other_bytes() {
+        let a = zip(&fmi2_entries("<xml/>", b"binary")).unwrap();
+        let b = zip(&fmi2_entries("<xml/>", b"binarz")).unwrap();
+        assert_ne!(a, b);
+    }
+}

@@ -1,0 +1,167 @@
+//! A short run of the packaged binary through its C API, as a master would do it: proof that
+//! the FMU loads, instantiates with its GUID, initializes and steps.
+
+use aeroelastic_wing::description::MODEL_IDENTIFIER;
+use aeroelastic_wing::fmu::fmi2::{
+    fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2ComponentEnvironment, fmi2Status,
+    fmi2String, fmi2ValueReference, FMI2_CO_SIMULATION,
+};
+use aeroelastic_wing::variables;
+use libloading::{Library, Symbol};
+use std::error::Error;
+use std::ffi::{c_char, c_int, CStr, CString};
+use std::path::Path;
+
+type Instantiate = unsafe extern "C" fn(
+    fmi2String,
+    c_int,
+    fmi2String,
+    fmi2String,
+    *const fmi2CallbackFunctions,
+    c_int,
+    c_int,
+) -> fmi2Component;
+type Setup = unsafe extern "C" fn(fmi2Component, c_int, f64, f64, c_int, f64) -> fmi2Status;
+type Transition = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+type GetReal =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut f64) -> fmi2Status;
+type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, c_int) -> fmi2Status;
+type Free = unsafe extern "C" fn(fmi2Component);
+
+/// The FMU calls its logger with exactly ("%s", message), so a non-variadic function with that
+/// one extra argument receives the same registers on x86-64 System V (Rust cannot define a
+/// variadic function on stable).
+unsafe extern "C" fn print_message(
+    _env: fmi2ComponentEnvironment,
+    name: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    _format: fmi2String,
+    message: *const c_char,
+) {
+    let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+    println!(
+        "  [{} {status:?} {}] {}",
+        text(name),
+        text(category),
+        text(message)
+    );
+}
+
+fn callbacks() -> fmi2CallbackFunctions {
+    type Fixed = unsafe extern "C" fn(
+        fmi2ComponentEnvironment,
+        fmi2String,
+        fmi2Status,
+        fmi2String,
+        fmi2String,
+        *const c_char,
+    );
+    // SAFETY: see `print_message`.
+    let logger: fmi2CallbackLogger =
+        Some(unsafe { std::mem::transmute::<Fixed, _>(print_message as Fixed) });
+    fmi2CallbackFunctions {
+        logger,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
+}
+
+/// Extracts the binary of `fmu` into `dir`, simulates the default wing for 3 s and prints
+/// t, y, alpha and the calculated parameters.
+pub fn run(fmu: &Path, dir: &Path) -> Result<(), Box<dyn Error>> {
+    let so = extract_binary(fmu, dir)?;
+    // SAFETY: the library is our own FMU binary; its initialisers have no preconditions.
+    let lib = unsafe { Library::new(&so)? };
+    println!("demonstration: the default wing at V_inf = 0 through the packaged binary");
+    // SAFETY: the symbol types are those of fmi2FunctionTypes.h.
+    unsafe { simulate(&lib) }
+}
+
+fn extract_binary(fmu: &Path, dir: &Path) -> Result<std::path::PathBuf, Box<dyn Error>> {
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(fmu)?)?;
+    let mut file = archive.by_name(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"))?;
+    std::fs::create_dir_all(dir)?;
+    let so = dir.join(format!("{MODEL_IDENTIFIER}.so"));
+    std::io::copy(&mut file, &mut std::fs::File::create(&so)?)?;
+    Ok(so)
+}
+
+fn vr(name: &str) -> fmi2ValueReference {
+    variables::by_name(name)
+        .expect("a variable of the table")
+        .value_reference()
+}
+
+fn ok(status: fmi2Status, call: &str) -> Result<(), Box<dyn Error>> {
+    match status {
+        fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(()),
+        other => Err(format!("{call} returned {other:?}").into()),
+    }
+}
+
+unsafe fn simulate(lib: &Library) -> Result<(), Box<dyn Error>> {
+    let instantiate: Symbol<Instantiate> = lib.get(b"fmi2Instantiate")?;
+    let setup: Symbol<Setup> = lib.get(b"fmi2SetupExperiment")?;
+    let enter: Symbol<Transition> = lib.get(b"fmi2EnterInitializationMode")?;
+    let exit: Symbol<Transition> = lib.get(b"fmi2ExitInitializationMode")?;
+    let get_real: Symbol<GetReal> = lib.get(b"fmi2GetReal")?;
+    let do_step: Symbol<DoStep> = lib.get(b"fmi2DoStep")?;
+    let terminate: Symbol<Transition> = lib.get(b"fmi2Terminate")?;
+    let free: Symbol<Free> = lib.get(b"fmi2FreeInstance")?;
+
+    let functions = callbacks();
+    let guid = CString::new(variables::guid())?;
+    let c = instantiate(
+        c"demo".as_ptr(),
+        FMI2_CO_SIMULATION,
+        guid.as_ptr(),
+        std::ptr::null(),
+        &functions,
+        0,
+        0,
+    );
+    if c.is_null() {
+        return Err("fmi2Instantiate returned NULL".into());
+    }
+    ok(setup(c, 0, 0.0, 0.0, 1, 3.0), "fmi2SetupExperiment")?;
+    ok(enter(c), "fmi2EnterInitializationMode")?;
+    ok(exit(c), "fmi2ExitInitializationMode")?;
+
+    let calculated = [vr("f_alpha"), vr("f_y"), vr("V_flutter"), vr("f_flutter")];
+    let mut values = [0.0; 4];
+    ok(
+        get_real(c, calculated.as_ptr(), 4, values.as_mut_ptr()),
+        "fmi2GetReal",
+    )?;
+    println!(
+        "  f_alpha = {:.4} Hz, f_y = {:.4} Hz, V_flutter = {:.4} m/s, f_flutter = {:.4} Hz",
+        values[0], values[1], values[2], values[3]
+    );
+    let states = [vr("y"), vr("alpha")];
+    let (h, steps) = (0.001, 3000);
+    println!("  {:>6} {:>12} {:>12}", "t [s]", "y [mm]", "alpha [deg]");
+    for k in 0..=steps {
+        if k % 250 == 0 {
+            let mut y = [0.0; 2];
+            ok(
+                get_real(c, states.as_ptr(), 2, y.as_mut_ptr()),
+                "fmi2GetReal",
+            )?;
+            let t = f64::from(k) * h;
+            println!(
+                "  {t:>6.2} {:>12.4} {:>12.4}",
+                y[0] * 1e3,
+                y[1].to_degrees()
+            );
+        }
+        if k < steps {
+            ok(do_step(c, f64::from(k) * h, h, 1), "fmi2DoStep")?;
+        }
+    }
+    ok(terminate(c), "fmi2Terminate")?;
+    free(c);
+    Ok(())
+}

@@ -1,0 +1,305 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="AeroelasticWing"
+  guid="{98e347e0-3d20-3800-c319-7517f6c53d6d}"
+  description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
+  author="AeroelasticWing contributors"
+  version="0.1.0"
+  copyright="AeroelasticWing contributors"
+  license="MIT OR Apache-2.0"
+  generationTool="aeroelastic-wing 0.1.0 (build-fmu)"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="AeroelasticWing"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canGetAndSetFMUstate="false"
+    canSerializeFMUstate="false"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="1/m2">
+      <BaseUnit m="-2"/>
+    </Unit>
+    <Unit name="1/rad2">
+      <BaseUnit rad="-2"/>
+    </Unit>
+    <Unit name="kg/s">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="kg.m2/s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Solver" description="Fixed-step integrator">
+      <Enumeration>
+        <Item name="rk4" value="1" description="classical fourth-order Runge-Kutta"/>
+        <Item name="houbolt" value="2" description="Houbolt's implicit backward-difference method (the paper's)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="AeroModel" description="Circulatory aerodynamic model">
+      <Enumeration>
+        <Item name="quasi_steady" value="1" description="Theodorsen's C = 1 (the paper's choice)"/>
+        <Item name="unsteady" value="2" description="Wagner's function with R. T. Jones' approximation (two lag states)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Life-cycle events: instantiation, initialization, termination, reset"/>
+    <Category name="logStatusWarning" description="Warnings: flight past the stall angle, no flutter below the search limit"/>
+    <Category name="logStatusError" description="Errors: illegal calls, bad values, invalid parameters, divergence"/>
+    <Category name="logAll" description="Every message"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="V_inf" valueReference="0" description="Freestream velocity (from a tunnel or flight model)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="F_ext" valueReference="1" description="External force on the elastic axis along +y (downward)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="M_ext" valueReference="2" description="External moment about the elastic axis, nose-up (e.g. from a control law)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="y" valueReference="3" description="Plunge displacement of the elastic axis, positive down" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="alpha" valueReference="4" description="Pitch angle, positive nose-up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="y_dot" valueReference="5" description="Plunge rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="alpha_dot" valueReference="6" description="Pitch rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="y_ddot" valueReference="7" description="Plunge acceleration (what the carriage accelerometer measures)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="alpha_ddot" valueReference="8" description="Pitch acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" displayUnit="deg/s2"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="lift" valueReference="9" description="Total aerodynamic lift over the span, positive up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="moment" valueReference="10" description="Total aerodynamic moment about the elastic axis, positive nose-up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="f_alpha" valueReference="11" description="Undamped frequency of the coupled pitch-dominated mode at V = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="f_y" valueReference="12" description="Undamped frequency of the coupled plunge-dominated mode at V = 0" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="V_flutter" valueReference="13" description="Linear flutter speed from an eigenvalue analysis; 0 when the wing does not flutter below 300 m/s (the search limit; a warning is logged)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="f_flutter" valueReference="14" description="Linear flutter frequency; 0 when there is no flutter (see V_flutter)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="m_T" valueReference="15" description="Total mass that plunges (carriage + wing), &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="10.3" min="0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="m_w" valueReference="16" description="Mass that pitches (the wing), &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="1.662" min="0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="I_e" valueReference="17" description="Moment of inertia of the wing about the elastic axis, &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0174" min="0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="r" valueReference="18" description="Distance from the elastic axis to the c.g., positive aft" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0287"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="b" valueReference="19" description="Semichord, &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.1064" min="0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="span" valueReference="20" description="Span s (the loads per unit span are multiplied by it), &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.6" min="0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="a" valueReference="21" description="Elastic-axis position aft of midchord in semichords, -1 &lt; a &lt; 1" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.45" min="-1" max="1"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="K_y" valueReference="22" description="Linear plunge stiffness, &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="2860" min="0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="K_alpha" valueReference="23" description="Linear pitch stiffness, &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="2.57" min="0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="xi" valueReference="24" description="Cubic hardening of the plunge spring: K_y (y + xi y^3) (Fig. 8: 0.09)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="zeta" valueReference="25" description="Cubic hardening of the pitch spring: K_alpha (alpha + zeta alpha^3) (Fig. 8: 50)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad2" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="C_y" valueReference="26" description="Viscous plunge damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/s" start="7.3" min="0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="C_alpha" valueReference="27" description="Viscous pitch damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2/s" start="0.008" min="0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="mu_y" valueReference="28" description="Coulomb coefficient of the plunge carriage (force mu_y m_T g)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0125" min="0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="mu_alpha" valueReference="29" description="Coulomb coefficient of the pitch bearing (moment mu_alpha m_w g r_b)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.0252" min="0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="r_b" valueReference="30" description="Reference length of the pitch friction, the bearing radius (not in the seed)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0127" min="0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="rho" valueReference="31" description="Air density (not in the seed; ISA sea level)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="1.225" min="0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="g" valueReference="32" description="Gravitational acceleration (sets the Coulomb friction loads)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81" min="0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="theta" valueReference="33" description="Static angle of attack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="alpha_stall" valueReference="34" description="Edge of linear aerodynamics, &gt; 0: past it the FMU warns once, it does not stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.2618" min="0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="y0" valueReference="35" description="Initial plunge displacement" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0254"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="alpha0" valueReference="36" description="Initial pitch angle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.175"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="y_dot0" valueReference="37" description="Initial plunge rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="alpha_dot0" valueReference="38" description="Initial pitch rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="h_internal" valueReference="39" description="Largest internal step; 0 = automatic (1/256 of the shorter free-vibration period at V = 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="solver" valueReference="40" description="Fixed-step integrator: rk4 = 1, houbolt = 2" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Solver" start="1"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="aero_model" valueReference="41" description="Aerodynamic model: quasi_steady = 1, unsteady = 2" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="AeroModel" start="1"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="kinematic_nonlinearity" valueReference="42" description="Keep the paper's cos/sin kinematic terms; false gives the classical linear kinematics" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies="1 2 3"/>
+      <Unknown index="9" dependencies="1 2 3"/>
+      <Unknown index="10" dependencies="1 2 3"/>
+      <Unknown index="11" dependencies="1 2 3"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="4" dependencies="36"/>
+      <Unknown index="5" dependencies="37"/>
+      <Unknown index="6" dependencies="38"/>
+      <Unknown index="7" dependencies="39"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,603 @@
+//! The FMU's variables (SPEC section 4): one table from which the getters and setters of every
+//! FMI adapter, the modelDescription files, the documentation and the GUID are all produced.
+//!
+//! The value reference of a variable is its position in [`VARIABLES`], so a lookup is an index.
+
+use crate::model::Inputs;
+use crate::params::{AeroModel, Params, Solver};
+use crate::wing::Outputs;
+
+/// Who computes a variable and who may set it (FMI `causality`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// Set by the user before initialization, fixed afterwards.
+    Parameter,
+    /// Computed by the FMU from the parameters during initialization.
+    CalculatedParameter,
+    /// Set by the master at every communication point.
+    Input,
+    /// Computed by the FMU at every communication point.
+    Output,
+}
+
+/// When a variable may change (FMI `variability`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Constant after initialization.
+    Fixed,
+    /// May change at any time.
+    Continuous,
+    /// Changes only at discrete instants (the only time-varying variability of non-Real types).
+    Discrete,
+}
+
+/// How a variable's initial value is determined (FMI `initial`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    /// The start value is the value.
+    Exact,
+    /// Computed during initialization.
+    Calculated,
+}
+
+/// An enumeration type, declared once in TypeDefinitions.
+#[derive(Debug, PartialEq, Eq)]
+pub struct Enumeration {
+    /// Type name (`SimpleType@name`).
+    pub name: &'static str,
+    /// What the choice is about.
+    pub description: &'static str,
+    /// (item name, value, description), values consecutive from 1.
+    pub items: &'static [(&'static str, i32, &'static str)],
+}
+
+/// The integrator choice: values of the `solver` parameter.
+pub static SOLVER_TYPE: Enumeration = Enumeration {
+    name: "Solver",
+    description: "Fixed-step integrator",
+    items: &[
+        ("rk4", 1, "classical fourth-order Runge-Kutta"),
+        (
+            "houbolt",
+            2,
+            "Houbolt's implicit backward-difference method (the paper's)",
+        ),
+    ],
+};
+
+/// The aerodynamic model: values of the `aero_model` parameter.
+pub static AERO_MODEL_TYPE: Enumeration = Enumeration {
+    name: "AeroModel",
+    description: "Circulatory aerodynamic model",
+    items: &[
+        ("quasi_steady", 1, "Theodorsen's C = 1 (the paper's choice)"),
+        (
+            "unsteady",
+            2,
+            "Wagner's function with R. T. Jones' approximation (two lag states)",
+        ),
+    ],
+};
+
+/// The FMI type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// fmi2Real.
+    Real,
+    /// An enumeration, accessed as fmi2Integer.
+    Enumeration(&'static Enumeration),
+    /// fmi2Boolean.
+    Boolean,
+}
+
+/// The calculated parameters, known after initialization.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Calculated {
+    /// Frequency of the pitch-dominated mode at V = 0 (Hz).
+    pub f_alpha: f64,
+    /// Frequency of the plunge-dominated mode at V = 0 (Hz).
+    pub f_y: f64,
+    /// Linear flutter speed (m/s); 0 when there is none below the search limit.
+    pub v_flutter: f64,
+    /// Linear flutter frequency (Hz); 0 when there is no flutter.
+    pub f_flutter: f64,
+}
+
+/// Where a variable's value lives. Every value travels as `f64`: enumerations as their item
+/// value, Booleans as 0 or 1.
+#[derive(Debug, Clone, Copy)]
+pub enum Binding {
+    /// A field of [`Params`].
+    Parameter {
+        /// Reads the field.
+        get: fn(&Params) -> f64,
+        /// Writes the field (the value is already checked against min/max).
+        set: fn(&mut Params, f64),
+    },
+    /// A field of [`Inputs`].
+    Input {
+        /// Reads the field.
+        get: fn(&Inputs) -> f64,
+        /// Writes the field.
+        set: fn(&mut Inputs, f64),
+    },
+    /// A field of the wing's [`Outputs`].
+    Output(fn(&Outputs) -> f64),
+    /// A field of [`Calculated`].
+    Calculated(fn(&Calculated) -> f64),
+}
+
+/// One row of the table: everything FMI says about a scalar variable.
+#[derive(Debug, Clone, Copy)]
+pub struct Variable {
+    /// Variable name, as the user sees it.
+    pub name: &'static str,
+    /// FMI causality.
+    pub causality: Causality,
+    /// FMI variability.
+    pub variability: Variability,
+    /// FMI initial; `None` for inputs, where the standard forbids the attribute.
+    pub initial: Option<Initial>,
+    /// FMI type.
+    pub kind: Kind,
+    /// Unit (declared in UnitDefinitions), `None` for dimensionless.
+    pub unit: Option<&'static str>,
+    /// Display unit (a DisplayUnit of `unit`).
+    pub display_unit: Option<&'static str>,
+    /// Smallest allowed value, enforced on set.
+    pub min: Option<f64>,
+    /// Largest allowed value, enforced on set.
+    pub max: Option<f64>,
+    /// One sentence for the user.
+    pub description: &'static str,
+    /// Where the value lives.
+    pub binding: Binding,
+}
+
+impl Variable {
+    /// The value reference (the position in [`VARIABLES`]).
+    #[must_use]
+    pub fn value_reference(&self) -> u32 {
+        VARIABLES
+            .iter()
+            .position(|v| v.name == self.name)
+            .expect("a variable of the table") as u32
+    }
+
+    /// The start value written to the modelDescription: the default parameter or 0 for
+    /// inputs; `None` for computed variables (FMI forbids a start for initial = calculated).
+    #[must_use]
+    pub fn start(&self) -> Option<f64> {
+        match self.binding {
+            Binding::Parameter { get, .. } => Some(get(&Params::default())),
+            Binding::Input { get, .. } => Some(get(&Inputs::default())),
+            Binding::Output(_) | Binding::Calculated(_) => None,
+        }
+    }
+
+    /// Why `value` may not be given to this variable, if it may not.
+    #[must_use]
+    pub fn check_range(&self, value: f64) -> Option<String> {
+        if value.is_nan() {
+            return Some(format!("{} = NaN is not a number", self.name));
+        }
+        if let Kind::Enumeration(e) = self.kind {
+            if !e.items.iter().any(|&(_, v, _)| f64::from(v) == value) {
+                return Some(format!(
+                    "{} = {value} is not an item of the enumeration {}",
+                    self.name, e.name
+                ));
+            }
+        }
+        if let Some(min) = self.min.filter(|&min| value < min) {
+            return Some(format!("{} = {value} is below its min = {min}", self.name));
+        }
+        if let Some(max) = self.max.filter(|&max| value > max) {
+            return Some(format!("{} = {value} is above its max = {max}", self.name));
+        }
+        None
+    }
+}
+
+/// A Real variable with the (variability, initial) pair FMI 2.0 prescribes for its causality.
+const fn real(
+    name: &'static str,
+    causality: Causality,
+    unit: Option<&'static str>,
+    description: &'static str,
+    binding: Binding,
+) -> Variable {
+    let (variability, initial) = match causality {
+        Causality::Parameter => (Variability::Fixed, Some(Initial::Exact)),
+        Causality::CalculatedParameter => (Variability::Fixed, Some(Initial::Calculated)),
+        Causality::Input => (Variability::Continuous, None),
+        Causality::Output => (Variability::Continuous, Some(Initial::Calculated)),
+    };
+    Variable {
+        name,
+        causality,
+        variability,
+        initial,
+        kind: Kind::Real,
+        unit,
+        display_unit: None,
+        min: None,
+        max: None,
+        description,
+        binding,
+    }
+}
+
+const fn with_display(mut v: Variable, display_unit: &'static str) -> Variable {
+    v.display_unit = Some(display_unit);
+    v
+}
+
+const fn bounded(mut v: Variable, min: Option<f64>, max: Option<f64>) -> Variable {
+    v.min = min;
+    v.max = max;
+    v
+}
+
+const fn input(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&Inputs) -> f64,
+    set: fn(&mut Inputs, f64),
+) -> Variable {
+    real(
+        name,
+        Causality::Input,
+        Some(unit),
+        description,
+        Binding::Input { get, set },
+    )
+}
+
+const fn output(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&Outputs) -> f64,
+) -> Variable {
+    real(
+        name,
+        Causality::Output,
+        Some(unit),
+        description,
+        Binding::Output(get),
+    )
+}
+
+const fn calculated(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&Calculated) -> f64,
+) -> Variable {
+    real(
+        name,
+        Causality::CalculatedParameter,
+        Some(unit),
+        description,
+        Binding::Calculated(get),
+    )
+}
+
+const fn parameter(
+    name: &'static str,
+    unit: Option<&'static str>,
+    description: &'static str,
+    get: fn(&Params) -> f64,
+    set: fn(&mut Params, f64),
+) -> Variable {
+    real(
+        name,
+        Causality::Parameter,
+        unit,
+        description,
+        Binding::Parameter { get, set },
+    )
+}
+
+/// A parameter that must be >= 0 (the physics also rejects 0 where it must be > 0).
+const fn non_negative(v: Variable) -> Variable {
+    bounded(v, Some(0.0), None)
+}
+
+fn solver_value(p: &Params) -> f64 {
+    match p.solver {
+        Solver::Rk4 => 1.0,
+        Solver::Houbolt => 2.0,
+    }
+}
+
+fn set_solver(p: &mut Params, v: f64) {
+    p.solver = if v == 2.0 {
+        Solver::Houbolt
+    } else {
+        Solver::Rk4
+    };
+}
+
+fn aero_model_value(p: &Params) -> f64 {
+    match p.aero_model {
+        AeroModel::QuasiSteady => 1.0,
+        AeroModel::Unsteady => 2.0,
+    }
+}
+
+fn set_aero_model(p: &mut Params, v: f64) {
+    p.aero_model = if v == 2.0 {
+        AeroModel::Unsteady
+    } else {
+        AeroModel::QuasiSteady
+    };
+}
+
+const fn enumeration(mut v: Variable, e: &'static Enumeration) -> Variable {
+    v.kind = Kind::Enumeration(e);
+    v
+}
+
+const fn boolean(mut v: Variable) -> Variable {
+    v.kind = Kind::Boolean;
+    v
+}
+
+/// Number of variables in the table.
+pub const COUNT: usize = 43;
+
+/// The table: inputs, outputs, calculated parameters, then parameters in the order of SPEC
+/// section 3. The value reference of each is its index.
+#[rustfmt::skip]
+pub static VARIABLES: [Variable; COUNT] = [
+    input("V_inf", "m/s", "Freestream velocity (from a tunnel or flight model)",
+        |i| i.airspeed, |i, v| i.airspeed = v),
+    input("F_ext", "N", "External force on the elastic axis along +y (downward)",
+        |i| i.external_force, |i, v| i.external_force = v),
+    input("M_ext", "N.m", "External moment about the elastic axis, nose-up (e.g. from a control law)",
+        |i| i.external_moment, |i, v| i.external_moment = v),
+    output("y", "m", "Plunge displacement of the elastic axis, positive down", |o| o.plunge),
+    with_display(output("alpha", "rad", "Pitch angle, positive nose-up", |o| o.pitch), "deg"),
+    output("y_dot", "m/s", "Plunge rate", |o| o.plunge_rate),
+    with_display(output("alpha_dot", "rad/s", "Pitch rate", |o| o.pitch_rate), "deg/s"),
+    output("y_ddot", "m/s2", "Plunge acceleration (what the carriage accelerometer measures)",
+        |o| o.plunge_acceleration),
+    with_display(output("alpha_ddot", "rad/s2", "Pitch acceleration", |o| o.pitch_acceleration), "deg/s2"),
+    output("lift", "N", "Total aerodynamic lift over the span, positive up", |o| o.lift),
+    output("moment", "N.m", "Total aerodynamic moment about the elastic axis, positive nose-up",
+        |o| o.moment),
+    calculated("f_alpha", "Hz", "Undamped frequency of the coupled pitch-dominated mode at V = 0",
+        |c| c.f_alpha),
+    calculated("f_y", "Hz", "Undamped frequency of the coupled plunge-dominated mode at V = 0",
+        |c| c.f_y),
+    calculated("V_flutter", "m/s", FLUTTER_SPEED_DESCRIPTION, |c| c.v_flutter),
+    calculated("f_flutter", "Hz", "Linear flutter frequency; 0 when there is no flutter (see V_flutter)",
+        |c| c.f_flutter),
+    non_negative(parameter("m_T", Some("kg"), "Total mass that plunges (carriage + wing), > 0",
+        |p| p.plunge_mass, |p, v| p.plunge_mass = v)),
+    non_negative(parameter("m_w", Some("kg"), "Mass that pitches (the wing), > 0",
+        |p| p.pitch_mass, |p, v| p.pitch_mass = v)),
+    non_negative(parameter("I_e", Some("kg.m2"), "Moment of inertia of the wing about the elastic axis, > 0",
+        |p| p.pitch_inertia, |p, v| p.pitch_inertia = v)),
+    parameter("r", Some("m"), "Distance from the elastic axis to the c.g., positive aft",
+        |p| p.cg_offset, |p, v| p.cg_offset = v),
+    non_negative(parameter("b", Some("m"), "Semichord, > 0", |p| p.semichord, |p, v| p.semichord = v)),
+    non_negative(parameter("span", Some("m"), "Span s (the loads per unit span are multiplied by it), > 0",
+        |p| p.span, |p, v| p.span = v)),
+    bounded(parameter("a", None, "Elastic-axis position aft of midchord in semichords, -1 < a < 1",
+        |p| p.elastic_axis, |p, v| p.elastic_axis = v), Some(-1.0), Some(1.0)),
+    non_negative(parameter("K_y", Some("N/m"), "Linear plunge stiffness, > 0",
+        |p| p.plunge_stiffness, |p, v| p.plunge_stiffness = v)),
+    non_negative(parameter("K_alpha", Some("N.m/rad"), "Linear pitch stiffness, > 0",
+        |p| p.pitch_stiffness, |p, v| p.pitch_stiffness = v)),
+    non_negative(parameter("xi", Some("1/m2"), "Cubic hardening of the plunge spring: K_y (y + xi y^3) (Fig. 8: 0.09)",
+        |p| p.plunge_hardening, |p, v| p.plunge_hardening = v)),
+    non_negative(parameter("zeta", Some("1/rad2"),
+        "Cubic hardening of the pitch spring: K_alpha (alpha + zeta alpha^3) (Fig. 8: 50)",
+        |p| p.pitch_hardening, |p, v| p.pitch_hardening = v)),
+    non_negative(parameter("C_y", Some("kg/s"), "Viscous plunge damping",
+        |p| p.plunge_damping, |p, v| p.plunge_damping = v)),
+    non_negative(parameter("C_alpha", Some("kg.m2/s"), "Viscous pitch damping",
+        |p| p.pitch_damping, |p, v| p.pitch_damping = v)),
+    non_negative(parameter("mu_y", None, "Coulomb coefficient of the plunge carriage (force mu_y m_T g)",
+        |p| p.plunge_friction, |p, v| p.plunge_friction = v)),
+    non_negative(parameter("mu_alpha", None, "Coulomb coefficient of the pitch bearing (moment mu_alpha m_w g r_b)",
+        |p| p.pitch_friction, |p, v| p.pitch_friction = v)),
+    non_negative(parameter("r_b", Some("m"), "Reference length of the pitch friction, the bearing radius (not in the seed)",
+        |p| p.bearing_radius, |p, v| p.bearing_radius = v)),
+    non_negative(parameter("rho", Some("kg/m3"), "Air density (not in the seed; ISA sea level)",
+        |p| p.air_density, |p, v| p.air_density = v)),
+    non_negative(parameter("g", Some("m/s2"), "Gravitational acceleration (sets the Coulomb friction loads)",
+        |p| p.gravity, |p, v| p.gravity = v)),
+    with_display(parameter("theta", Some("rad"), "Static angle of attack",
+        |p| p.static_angle, |p, v| p.static_angle = v), "deg"),
+    with_display(non_negative(parameter("alpha_stall", Some("rad"),
+        "Edge of linear aerodynamics, > 0: past it the FMU warns once, it does not stop",
+        |p| p.stall_angle, |p, v| p.stall_angle = v)), "deg"),
+    parameter("y0", Some("m"), "Initial plunge displacement",
+        |p| p.initial_plunge, |p, v| p.initial_plunge = v),
+    with_display(parameter("alpha0", Some("rad"), "Initial pitch angle",
+        |p| p.initial_pitch, |p, v| p.initial_pitch = v), "deg"),
+    parameter("y_dot0", Some("m/s"), "Initial plunge rate",
+        |p| p.initial_plunge_rate, |p, v| p.initial_plunge_rate = v),
+    with_display(parameter("alpha_dot0", Some("rad/s"), "Initial pitch rate",
+        |p| p.initial_pitch_rate, |p, v| p.initial_pitch_rate = v), "deg/s"),
+    non_negative(parameter("h_internal", Some("s"),
+        "Largest internal step; 0 = automatic (1/256 of the shorter free-vibration period at V = 0)",
+        |p| p.internal_step, |p, v| p.internal_step = v)),
+    enumeration(parameter("solver", None, "Fixed-step integrator: rk4 = 1, houbolt = 2",
+        solver_value, set_solver), &SOLVER_TYPE),
+    enumeration(parameter("aero_model", None, "Aerodynamic model: quasi_steady = 1, unsteady = 2",
+        aero_model_value, set_aero_model), &AERO_MODEL_TYPE),
+    boolean(parameter("kinematic_nonlinearity", None,
+        "Keep the paper's cos/sin kinematic terms; false gives the classical linear kinematics",
+        |p| f64::from(u8::from(p.kinematic_nonlinearity)),
+        |p, v| p.kinematic_nonlinearity = v != 0.0)),
+];
+
+/// Description of `V_flutter`, which also says what 0 means.
+const FLUTTER_SPEED_DESCRIPTION: &str = "Linear flutter speed from an eigenvalue analysis; \
+    0 when the wing does not flutter below 300 m/s (the search limit; a warning is logged)";
+
+/// The variable with value reference `vr`.
+#[must_use]
+pub fn variable(vr: u32) -> Option<&'static Variable> {
+    VARIABLES.get(vr as usize)
+}
+
+/// The variable called `name`.
+#[must_use]
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    VARIABLES.iter().find(|v| v.name == name)
+}
+
+/// The calculated parameters of `params`, and whether the wing flutters below the search limit.
+#[must_use]
+pub fn calculated_parameters(params: &Params) -> (Calculated, bool) {
+    let modes = crate::analysis::natural_frequencies(params);
+    let flutter = crate::analysis::flutter(params);
+    let calculated = Calculated {
+        f_alpha: modes.pitch_hz,
+        f_y: modes.plunge_hz,
+        v_flutter: flutter.map_or(0.0, |f| f.speed),
+        f_flutter: flutter.map_or(0.0, |f| f.frequency_hz),
+    };
+    (calculated, flutter.is_some())
+}
+
+/// The interface as canonical text: one line per variable with every attribute the master
+/// sees, plus the enumeration types. The GUID is its hash.
+#[must_use]
+pub fn canonical_text() -> String {
+    let mut text = String::from("AeroelasticWing\n");
+    for (vr, v) in VARIABLES.iter().enumerate() {
+        text += &format!(
+            "{vr}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}\n",
+            v.name,
+            v.causality,
+            v.variability,
+            v.initial,
+            v.kind,
+            v.unit,
+            v.display_unit,
+            v.start(),
+            v.min,
+            v.max,
+            v.description
+        );
+    }
+    text
+}
+
+/// FNV-1a, 128 bits: small, dependency-free and stable across platforms and releases.
+#[must_use]
+pub fn fnv1a_128(bytes: &[u8]) -> u128 {
+    const OFFSET: u128 = 0x6c62_272e_07bb_0142_62b8_2175_6295_c58d;
+    const PRIME: u128 = 0x0000_0000_0100_0000_0000_0000_0000_013b;
+    bytes
+        .iter()
+        .fold(OFFSET, |h, &b| (h ^ u128::from(b)).wrapping_mul(PRIME))
+}
+
+/// The GUID of the interface, `{8-4-4-4-12}` hex digits: the hash of [`canonical_text`], so it
+/// changes whenever a variable, its attributes or its value reference change.
+#[must_use]
+pub fn guid() -> String {
+    let h = fnv1a_128(canonical_text().as_bytes());
+    let hex = format!("{h:032x}");
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::FLUTTER_SEARCH_LIMIT;
+    use std::collections::HashSet;
+
+    #[test]
+    fn names_are_unique() {
+        let names: HashSet<_> = VARIABLES.iter().map(|v| v.name).collect();
+        assert_eq!(names.len(), COUNT);
+    }
+
+    #[test]
+    fn value_reference_is_the_position() {
+        for (i, v) in VARIABLES.iter().enumerate() {
+            assert_eq!(v.value_reference() as usize, i);
+            assert_eq!(variable(i as u32).map(|v| v.name), Some(v.name));
+        }
+        assert!(variable(COUNT as u32).is_none());
+    }
+
+    #[test]
+    fn every_physical_parameter_is_in_the_table_with_its_default() {
+        let defaults = Params::default();
+        for (name, value) in defaults.named_values() {
+            let v = by_name(name).unwrap_or_else(|| panic!("{name} missing"));
+            assert_eq!(v.causality, Causality::Parameter);
+            assert_eq!(v.start(), Some(value), "{name}");
+        }
+    }
+
+    #[test]
+    fn parameter_setters_write_the_field_their_getters_read() {
+        for v in &VARIABLES {
+            if let Binding::Parameter { get, set } = v.binding {
+                let mut p = Params::default();
+                let value = match v.kind {
+                    Kind::Real => get(&p) + 0.5,
+                    Kind::Enumeration(_) => 3.0 - get(&p),
+                    Kind::Boolean => 1.0 - get(&p),
+                };
+                set(&mut p, value);
+                assert_eq!(get(&p), value, "{}", v.name);
+                assert_ne!(p, Params::default(), "{}", v.name);
+            }
+        }
+    }
+
+    #[test]
+    fn defaults_respect_declared_bounds() {
+        for v in &VARIABLES {
+            if let Some(start) = v.start() {
+                assert_eq!(v.check_range(start), None);
+            }
+        }
+    }
+
+    #[test]
+    fn out_of_range_values_are_named() {
+        let m_t = by_name("m_T").unwrap();
+        assert!(m_t
+            .check_range(-1.0)
+            .unwrap()
+            .contains("m_T = -1 is below its min = 0"));
+        let solver = by_name("solver").unwrap();
+        assert!(solver.check_range(3.0).unwrap().contains("solver = 3"));
+        assert!(by_name("V_inf").unwrap().check_range(f64::NAN).is_some());
+    }
+
+    #[test]
+    fn flutter_description_names_the_search_limit() {
+        let limit = format!("{FLUTTER_SEARCH_LIMIT} m/s");
+        assert!(FLUTTER_SPEED_DESCRIPTION.contains(&limit));
+    }
+
+    #[test]
+    fn guid_has_the_registry_format() {
+        let g = guid();
+        assert_eq!(g.len(), 38);
+        let groups: Vec<usize> = g[1..37].split('-').map(str::len).collect();
+        assert_eq!(groups, [8, 4, 4, 4, 12]);
+    }
+}
