@@ -1,0 +1,385 @@
+//! The FMI 2.0 C API called directly from Rust (the rlib exports the same functions as the
+//! packaged binary): misuse is refused with a logged reason and never crashes.
+
+use aeroelastic_wing::fmu::fmi2::*;
+use aeroelastic_wing::variables;
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::ptr::{null, null_mut};
+use std::sync::Mutex;
+
+/// What the FMU logged: (status, category, message).
+type Log = Mutex<Vec<(fmi2Status, String, String)>>;
+
+/// The FMU always logs ("%s", message), so a logger with exactly that one extra argument
+/// receives the same registers on x86-64 System V (stable Rust cannot define variadics).
+unsafe extern "C" fn record(
+    env: fmi2ComponentEnvironment,
+    _name: fmi2String,
+    status: fmi2Status,
+    category: fmi2String,
+    _format: fmi2String,
+    message: *const c_char,
+) {
+    let log = &*env.cast::<Log>();
+    let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+    log.lock()
+        .unwrap()
+        .push((status, text(category), text(message)));
+}
+
+type Fixed = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    *const c_char,
+);
+
+/// A master's side of one instance: its callbacks and what was logged.
+struct Master {
+    log: Box<Log>,
+    functions: fmi2CallbackFunctions,
+}
+
+impl Master {
+    fn new() -> Self {
+        let log = Box::new(Log::default());
+        // SAFETY: see `record`.
+        let logger = unsafe { std::mem::transmute::<Fixed, _>(record as Fixed) };
+        let functions = fmi2CallbackFunctions {
+            logger: Some(logger),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: (&*log as *const Log).cast_mut().cast::<c_void>(),
+        };
+        Master { log, functions }
+    }
+
+    fn instantiate_with_guid(&self, guid: &str) -> fmi2Component {
+        let guid = CString::new(guid).unwrap();
+        unsafe {
+            fmi2Instantiate(
+                c"test".as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                null(),
+                &self.functions,
+                0,
+                0,
+            )
+        }
+    }
+
+    fn instantiate(&self) -> Instance {
+        let c = self.instantiate_with_guid(&variables::guid());
+        assert!(!c.is_null(), "instantiates: {:?}", self.messages());
+        Instance(c)
+    }
+
+    fn messages(&self) -> Vec<String> {
+        self.log.lock().unwrap().iter().map(|(_, _, m)| m.clone()).collect()
+    }
+
+    fn logged(&self, text: &str) -> bool {
+        self.messages().iter().any(|m| m.contains(text))
+    }
+
+    fn count(&self, status: fmi2Status) -> usize {
+        self.log.lock().unwrap().iter().filter(|(s, _, _)| *s == status).count()
+    }
+}
+
+/// An instance, freed on drop.
+struct Instance(fmi2Component);
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.0) }
+    }
+}
+
+fn vr(name: &str) -> u32 {
+    variables::by_name(name).unwrap().value_reference()
+}
+
+impl Instance {
+    fn set_real(&self, name: &str, value: f64) -> fmi2Status {
+        unsafe { fmi2SetReal(self.0, &vr(name), 1, &value) }
+    }
+
+    fn get_real(&self, name: &str) -> (fmi2Status, f64) {
+        let mut value = f64::NAN;
+        let status = unsafe { fmi2GetReal(self.0, &vr(name), 1, &mut value) };
+        (status, value)
+    }
+
+    fn initialize(&self) -> fmi2Status {
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(self.0, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2OK);
+            assert_eq!(fmi2EnterInitializationMode(self.0), fmi2Status::fmi2OK);
+            fmi2ExitInitializationMode(self.0)
+        }
+    }
+
+    fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { fmi2DoStep(self.0, t, h, 1) }
+    }
+}
+
+const ERROR: fmi2Status = fmi2Status::fmi2Error;
+const OK: fmi2Status = fmi2Status::fmi2OK;
+
+#[test]
+fn types_platform_and_version_are_those_of_the_headers() {
+    unsafe {
+        assert_eq!(CStr::from_ptr(fmi2GetTypesPlatform()), c"default");
+        assert_eq!(CStr::from_ptr(fmi2GetVersion()), c"2.0");
+    }
+}
+
+#[test]
+fn do_step_before_initialization_is_an_error() {
+    let master = Master::new();
+    let c = master.instantiate();
+    assert_eq!(c.step(0.0, 1e-3), ERROR);
+    assert!(master.logged("fmi2DoStep: Illegal call sequence"), "{:?}", master.messages());
+}
+
+#[test]
+fn wrong_guid_returns_null_with_a_logged_reason() {
+    let master = Master::new();
+    let c = master.instantiate_with_guid("{00000000-0000-0000-0000-000000000000}");
+    assert!(c.is_null());
+    assert!(master.logged("wrong GUID {00000000-0000-0000-0000-000000000000}"));
+}
+
+#[test]
+fn model_exchange_is_refused_at_instantiation() {
+    let master = Master::new();
+    let guid = CString::new(variables::guid()).unwrap();
+    let c = unsafe {
+        fmi2Instantiate(c"me".as_ptr(), 0, guid.as_ptr(), null(), &master.functions, 0, 0)
+    };
+    assert!(c.is_null());
+    assert!(master.logged("co-simulation only"));
+}
+
+#[test]
+fn unknown_value_reference_is_an_error_naming_it() {
+    let master = Master::new();
+    let c = master.instantiate();
+    let value = 1.0;
+    assert_eq!(unsafe { fmi2SetReal(c.0, &999, 1, &value) }, ERROR);
+    assert!(master.logged("unknown value reference 999"));
+}
+
+#[test]
+fn reading_a_real_as_an_integer_is_an_error() {
+    let master = Master::new();
+    let c = master.instantiate();
+    c.initialize();
+    let mut value = 0;
+    assert_eq!(unsafe { fmi2GetInteger(c.0, &vr("m_T"), 1, &mut value) }, ERROR);
+    assert!(master.logged("m_T"));
+    assert_eq!(unsafe { fmi2GetInteger(c.0, &vr("solver"), 1, &mut value) }, OK);
+    assert_eq!(value, 1);
+}
+
+#[test]
+fn nan_input_is_an_error() {
+    let master = Master::new();
+    let c = master.instantiate();
+    c.initialize();
+    assert_eq!(c.set_real("V_inf", f64::NAN), ERROR);
+    assert!(master.logged("V_inf = NaN"));
+    assert_eq!(c.step(0.0, 1e-3), OK);
+}
+
+#[test]
+fn value_outside_declared_bounds_is_an_error() {
+    let master = Master::new();
+    let c = master.instantiate();
+    assert_eq!(c.set_real("a", 1.5), ERROR);
+    assert!(master.logged("a = 1.5 is above its max = 1"));
+    assert_eq!(c.set_real("K_y", -2.0), ERROR);
+    assert!(master.logged("K_y = -2 is below its min = 0"));
+    let three = 3;
+    assert_eq!(unsafe { fmi2SetInteger(c.0, &vr("solver"), 1, &three) }, ERROR);
+}
+
+#[test]
+fn bad_parameter_at_exit_initialization_is_an_error_naming_it() {
+    let master = Master::new();
+    let c = master.instantiate();
+    assert_eq!(c.set_real("m_T", 0.0), OK);
+    assert_eq!(c.initialize(), ERROR);
+    assert!(master.logged("m_T = 0"), "{:?}", master.messages());
+    // Only reset gets the instance going again.
+    assert_eq!(c.step(0.0, 1e-3), ERROR);
+    assert_eq!(unsafe { fmi2Reset(c.0) }, OK);
+    assert_eq!(c.initialize(), OK);
+}
+
+#[test]
+fn setting_a_parameter_after_initialization_is_an_error() {
+    let master = Master::new();
+    let c = master.instantiate();
+    c.initialize();
+    assert_eq!(c.set_real("zeta", 50.0), ERROR);
+    assert!(master.logged("parameter zeta has variability fixed"));
+    assert_eq!(c.set_real("y", 0.1), ERROR);
+}
+
+#[test]
+fn parameters_set_before_initialization_take_effect() {
+    let master = Master::new();
+    let c = master.instantiate();
+    assert_eq!(c.set_real("y0", 0.01), OK);
+    assert_eq!(unsafe { fmi2SetupExperiment(c.0, 0, 0.0, 0.0, 0, 0.0) }, OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(c.0) }, OK);
+    assert_eq!(c.set_real("alpha0", 0.05), OK);
+    assert_eq!(c.get_real("alpha"), (OK, 0.05));
+    assert_eq!(unsafe { fmi2ExitInitializationMode(c.0) }, OK);
+    assert_eq!(c.get_real("y"), (OK, 0.01));
+    assert_eq!(c.get_real("alpha"), (OK, 0.05));
+}
+
+#[test]
+fn communication_point_mismatch_is_logged_with_both_values() {
+    let master = Master::new();
+    let c = master.instantiate();
+    c.initialize();
+    assert_eq!(c.step(0.0, 1e-3), OK);
+    assert_eq!(c.step(0.01, 1e-3), ERROR);
+    assert!(
+        master.logged("Expected currentCommunicationPoint = 0.001 but was 0.01"),
+        "{:?}",
+        master.messages()
+    );
+    // Round-off in the master's time is not a mismatch.
+    assert_eq!(c.step(0.001 + 1e-17, 1e-3), OK);
+}
+
+#[test]
+fn stall_is_warned_once() {
+    let master = Master::new();
+    let c = master.instantiate();
+    c.initialize();
+    let h = 1e-3;
+    for k in 0..3000 {
+        let status = c.step(f64::from(k) * h, h);
+        assert!(matches!(status, OK | fmi2Status::fmi2Warning));
+    }
+    assert_eq!(master.count(fmi2Status::fmi2Warning), 1, "{:?}", master.messages());
+    assert!(master.logged("exceeds alpha_stall"));
+}
+
+#[test]
+fn no_flutter_gives_zero_speed_and_a_warning() {
+    let master = Master::new();
+    let c = master.instantiate();
+    // Stiff enough in pitch that the modes never coalesce below the search limit.
+    assert_eq!(c.set_real("K_alpha", 1e6), OK);
+    let stiff = aeroelastic_wing::Params {
+        pitch_stiffness: 1e6,
+        ..Default::default()
+    };
+    assert!(aeroelastic_wing::analysis::flutter(&stiff).is_none(), "premise");
+    let status = c.initialize();
+    assert_eq!(status, fmi2Status::fmi2Warning);
+    assert_eq!(c.get_real("V_flutter"), (OK, 0.0));
+    assert_eq!(c.get_real("f_flutter"), (OK, 0.0));
+    assert!(master.logged("No linear flutter below"));
+}
+
+#[test]
+fn debug_logging_off_silences_even_errors() {
+    let master = Master::new();
+    let c = master.instantiate();
+    assert_eq!(unsafe { fmi2SetDebugLogging(c.0, 0, 0, null()) }, OK);
+    assert_eq!(c.step(0.0, 1e-3), ERROR);
+    assert!(master.messages().is_empty());
+    let categories = [c"logStatusError".as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(c.0, 1, 1, categories.as_ptr()) }, OK);
+    assert_eq!(c.step(0.0, 1e-3), ERROR);
+    assert_eq!(master.messages().len(), 1);
+    let unknown = [c"logNothing".as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(c.0, 1, 1, unknown.as_ptr()) }, ERROR);
+    assert!(master.logged("unknown log category \"logNothing\""));
+}
+
+#[test]
+fn unsupported_functions_are_errors_with_a_reason() {
+    let master = Master::new();
+    let c = master.instantiate();
+    c.initialize();
+    let mut state: fmi2FMUstate = null_mut();
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(c.0, &mut state), ERROR);
+        assert_eq!(fmi2EnterEventMode(c.0), ERROR);
+        assert_eq!(fmi2SetTime(c.0, 1.0), ERROR);
+        assert_eq!(fmi2CancelStep(c.0), ERROR);
+    }
+    assert!(master.logged("fmi2GetFMUstate: not supported"));
+    assert!(master.logged("fmi2EnterEventMode: not supported"));
+}
+
+#[test]
+fn status_functions_report_the_last_successful_time() {
+    let master = Master::new();
+    let c = master.instantiate();
+    c.initialize();
+    c.step(0.0, 0.25);
+    let (mut time, mut terminated) = (0.0, 1);
+    unsafe {
+        assert_eq!(fmi2GetRealStatus(c.0, FMI2_LAST_SUCCESSFUL_TIME, &mut time), OK);
+        assert_eq!(fmi2GetBooleanStatus(c.0, FMI2_TERMINATED, &mut terminated), OK);
+    }
+    assert_eq!((time, terminated), (0.25, 0));
+}
+
+#[test]
+fn null_pointers_do_not_crash() {
+    let master = Master::new();
+    let guid = CString::new(variables::guid()).unwrap();
+    unsafe {
+        // NULL component everywhere.
+        assert_eq!(fmi2DoStep(null_mut(), 0.0, 1e-3, 1), ERROR);
+        assert_eq!(fmi2GetReal(null_mut(), null(), 0, null_mut()), ERROR);
+        assert_eq!(fmi2SetDebugLogging(null_mut(), 1, 0, null()), ERROR);
+        assert_eq!(fmi2Terminate(null_mut()), ERROR);
+        fmi2FreeInstance(null_mut());
+        // NULL name, GUID, callbacks, logger.
+        let no_name = fmi2Instantiate(null(), 1, guid.as_ptr(), null(), &master.functions, 0, 0);
+        assert!(no_name.is_null());
+        assert!(fmi2Instantiate(c"x".as_ptr(), 1, null(), null(), null(), 0, 1).is_null());
+        let silent = fmi2Instantiate(c"x".as_ptr(), 1, guid.as_ptr(), null(), null(), 0, 1);
+        assert!(!silent.is_null());
+        assert_eq!(fmi2DoStep(silent, 0.0, 1e-3, 1), ERROR);
+        fmi2FreeInstance(silent);
+        let no_logger = fmi2CallbackFunctions {
+            logger: None,
+            ..master.functions
+        };
+        let quiet = Instance(fmi2Instantiate(c"x".as_ptr(), 1, guid.as_ptr(), null(), &no_logger, 0, 1));
+        assert!(!quiet.0.is_null());
+        assert_eq!(quiet.step(0.0, 1e-3), ERROR);
+    }
+    let c = master.instantiate();
+    c.initialize();
+    let mut value = 0.0;
+    unsafe {
+        assert_eq!(fmi2GetReal(c.0, null(), 1, &mut value), ERROR);
+        assert_eq!(fmi2GetReal(c.0, &vr("y"), 1, null_mut()), ERROR);
+        assert_eq!(fmi2SetReal(c.0, null(), 1, &value), ERROR);
+        assert_eq!(fmi2GetReal(c.0, null(), 0, null_mut()), OK);
+        assert_eq!(fmi2SetDebugLogging(c.0, 1, 2, null()), ERROR);
+        let with_null = [c"logEvents".as_ptr(), null()];
+        assert_eq!(fmi2SetDebugLogging(c.0, 1, 2, with_null.as_ptr()), ERROR);
+        assert_eq!(fmi2GetRealStatus(c.0, FMI2_LAST_SUCCESSFUL_TIME, null_mut()), ERROR);
+    }
+    assert!(master.logged("argument vr is NULL"));
+    assert!(master.logged("argument categories is NULL"));
+}
