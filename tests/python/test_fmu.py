@@ -1,0 +1,82 @@
+"""The packaged FMU under fmpy, the Python master most users reach for.
+
+Run from the repository root after `cargo build-fmu`:
+
+    /tmp/venv/bin/python -m pytest tests/python
+"""
+
+import io
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+ROOT = Path(__file__).resolve().parents[2]
+FMU = ROOT / "target" / "fmu" / "2.0" / "AeroelasticWing.fmu"
+OUTPUTS = ["y", "alpha", "y_dot", "alpha_dot", "y_ddot", "alpha_ddot", "lift", "moment"]
+
+# Largest difference allowed between fmpy's run and the library's, relative to each output's
+# range. The FMU does the library's arithmetic; only fmpy's step sizes carry round-off
+# (h = t_{k+1} - t_k, e.g. 0.010000000000000009 instead of 0.01), which changes the substeps in
+# the last bits. Measured: at most 4e-15 of the range (moment); 1e-12 leaves room for the
+# growth of such round-off while still catching a real difference, such as the input being
+# sampled at the end of each step instead of its start.
+RELATIVE_TOLERANCE = 1e-12
+
+
+@pytest.fixture(scope="module")
+def fmu():
+    if not FMU.is_file():
+        pytest.fail(f"{FMU} is missing: run `cargo build-fmu` first")
+    return str(FMU)
+
+
+def test_fmpy_finds_no_problems(fmu):
+    assert validate_fmu(fmu) == []
+
+
+def test_every_variable_of_the_spec_is_declared(fmu):
+    names = {v.name for v in read_model_description(fmu).modelVariables}
+    expected = {
+        "V_inf", "F_ext", "M_ext", *OUTPUTS, "f_alpha", "f_y", "V_flutter", "f_flutter",
+        "m_T", "m_w", "I_e", "r", "b", "span", "a", "K_y", "K_alpha", "xi", "zeta", "C_y",
+        "C_alpha", "mu_y", "mu_alpha", "r_b", "rho", "g", "theta", "alpha_stall", "y0",
+        "alpha0", "y_dot0", "alpha_dot0", "h_internal", "solver", "aero_model",
+        "kinematic_nonlinearity",
+    }
+    assert names == expected
+
+
+def library_ramp():
+    """The library's run of the same case (examples/ramp.rs) as a structured array."""
+    csv = subprocess.run(
+        ["cargo", "run", "--release", "-q", "--example", "ramp"],
+        cwd=ROOT, check=True, capture_output=True, text=True,
+    ).stdout
+    return np.genfromtxt(io.StringIO(csv), delimiter=",", names=True)
+
+
+def test_wind_ramp_through_fmpy_matches_the_library(fmu):
+    # A linear ramp 0 -> 16 m/s over 10 s; fmpy interpolates it linearly and sets the value at
+    # the start of each communication step, as examples/ramp.rs does.
+    columns = [("time", np.float64), ("V_inf", np.float64), ("F_ext", np.float64), ("M_ext", np.float64)]
+    ramp = np.array([(0.0, 0.0, 0.0, 0.0), (10.0, 16.0, 0.0, 0.0)], dtype=columns)
+    result = simulate_fmu(
+        fmu,
+        stop_time=10.0,
+        output_interval=0.01,
+        start_values={"xi": 0.09, "zeta": 50.0},
+        input=ramp,
+        output=OUTPUTS,
+    )
+    library = library_ramp()
+    assert len(result) == len(library) == 1001
+    assert np.allclose(result["time"], library["time"], rtol=0, atol=1e-12)
+    for name in OUTPUTS:
+        scale = np.ptp(library[name])
+        diff = np.max(np.abs(result[name] - library[name])) / scale
+        print(f"{name:>10}: max |fmpy - library| / range = {diff:.3e}")
+        assert diff <= RELATIVE_TOLERANCE, name
