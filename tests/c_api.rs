@@ -46,7 +46,7 @@ impl Master {
     fn new() -> Self {
         let log = Box::new(Log::default());
         // SAFETY: see `record`.
-        let logger = unsafe { std::mem::transmute::<Fixed, _>(record as Fixed) };
+        let logger = unsafe { std::mem::transmute::<Fixed, fmi2LoggerFunction>(record as Fixed) };
         let functions = fmi2CallbackFunctions {
             logger: Some(logger),
             allocateMemory: None,
@@ -79,7 +79,12 @@ impl Master {
     }
 
     fn messages(&self) -> Vec<String> {
-        self.log.lock().unwrap().iter().map(|(_, _, m)| m.clone()).collect()
+        self.log
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|(_, _, m)| m.clone())
+            .collect()
     }
 
     fn logged(&self, text: &str) -> bool {
@@ -87,7 +92,12 @@ impl Master {
     }
 
     fn count(&self, status: fmi2Status) -> usize {
-        self.log.lock().unwrap().iter().filter(|(s, _, _)| *s == status).count()
+        self.log
+            .lock()
+            .unwrap()
+            .iter()
+            .filter(|(s, _, _)| *s == status)
+            .count()
     }
 }
 
@@ -117,7 +127,10 @@ impl Instance {
 
     fn initialize(&self) -> fmi2Status {
         unsafe {
-            assert_eq!(fmi2SetupExperiment(self.0, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2OK);
+            assert_eq!(
+                fmi2SetupExperiment(self.0, 0, 0.0, 0.0, 0, 0.0),
+                fmi2Status::fmi2OK
+            );
             assert_eq!(fmi2EnterInitializationMode(self.0), fmi2Status::fmi2OK);
             fmi2ExitInitializationMode(self.0)
         }
@@ -144,7 +157,11 @@ fn do_step_before_initialization_is_an_error() {
     let master = Master::new();
     let c = master.instantiate();
     assert_eq!(c.step(0.0, 1e-3), ERROR);
-    assert!(master.logged("fmi2DoStep: Illegal call sequence"), "{:?}", master.messages());
+    assert!(
+        master.logged("fmi2DoStep: Illegal call sequence"),
+        "{:?}",
+        master.messages()
+    );
 }
 
 #[test]
@@ -160,7 +177,15 @@ fn model_exchange_is_refused_at_instantiation() {
     let master = Master::new();
     let guid = CString::new(variables::guid()).unwrap();
     let c = unsafe {
-        fmi2Instantiate(c"me".as_ptr(), 0, guid.as_ptr(), null(), &master.functions, 0, 0)
+        fmi2Instantiate(
+            c"me".as_ptr(),
+            0,
+            guid.as_ptr(),
+            null(),
+            &master.functions,
+            0,
+            0,
+        )
     };
     assert!(c.is_null());
     assert!(master.logged("co-simulation only"));
@@ -181,9 +206,15 @@ fn reading_a_real_as_an_integer_is_an_error() {
     let c = master.instantiate();
     c.initialize();
     let mut value = 0;
-    assert_eq!(unsafe { fmi2GetInteger(c.0, &vr("m_T"), 1, &mut value) }, ERROR);
+    assert_eq!(
+        unsafe { fmi2GetInteger(c.0, &vr("m_T"), 1, &mut value) },
+        ERROR
+    );
     assert!(master.logged("m_T"));
-    assert_eq!(unsafe { fmi2GetInteger(c.0, &vr("solver"), 1, &mut value) }, OK);
+    assert_eq!(
+        unsafe { fmi2GetInteger(c.0, &vr("solver"), 1, &mut value) },
+        OK
+    );
     assert_eq!(value, 1);
 }
 
@@ -206,7 +237,10 @@ fn value_outside_declared_bounds_is_an_error() {
     assert_eq!(c.set_real("K_y", -2.0), ERROR);
     assert!(master.logged("K_y = -2 is below its min = 0"));
     let three = 3;
-    assert_eq!(unsafe { fmi2SetInteger(c.0, &vr("solver"), 1, &three) }, ERROR);
+    assert_eq!(
+        unsafe { fmi2SetInteger(c.0, &vr("solver"), 1, &three) },
+        ERROR
+    );
 }
 
 #[test]
@@ -272,7 +306,12 @@ fn stall_is_warned_once() {
         let status = c.step(f64::from(k) * h, h);
         assert!(matches!(status, OK | fmi2Status::fmi2Warning));
     }
-    assert_eq!(master.count(fmi2Status::fmi2Warning), 1, "{:?}", master.messages());
+    assert_eq!(
+        master.count(fmi2Status::fmi2Warning),
+        1,
+        "{:?}",
+        master.messages()
+    );
     assert!(master.logged("exceeds alpha_stall"));
 }
 
@@ -286,7 +325,10 @@ fn no_flutter_gives_zero_speed_and_a_warning() {
         pitch_stiffness: 1e6,
         ..Default::default()
     };
-    assert!(aeroelastic_wing::analysis::flutter(&stiff).is_none(), "premise");
+    assert!(
+        aeroelastic_wing::analysis::flutter(&stiff).is_none(),
+        "premise"
+    );
     let status = c.initialize();
     assert_eq!(status, fmi2Status::fmi2Warning);
     assert_eq!(c.get_real("V_flutter"), (OK, 0.0));
@@ -302,11 +344,17 @@ fn debug_logging_off_silences_even_errors() {
     assert_eq!(c.step(0.0, 1e-3), ERROR);
     assert!(master.messages().is_empty());
     let categories = [c"logStatusError".as_ptr()];
-    assert_eq!(unsafe { fmi2SetDebugLogging(c.0, 1, 1, categories.as_ptr()) }, OK);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(c.0, 1, 1, categories.as_ptr()) },
+        OK
+    );
     assert_eq!(c.step(0.0, 1e-3), ERROR);
     assert_eq!(master.messages().len(), 1);
     let unknown = [c"logNothing".as_ptr()];
-    assert_eq!(unsafe { fmi2SetDebugLogging(c.0, 1, 1, unknown.as_ptr()) }, ERROR);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(c.0, 1, 1, unknown.as_ptr()) },
+        ERROR
+    );
     assert!(master.logged("unknown log category \"logNothing\""));
 }
 
@@ -334,8 +382,14 @@ fn status_functions_report_the_last_successful_time() {
     c.step(0.0, 0.25);
     let (mut time, mut terminated) = (0.0, 1);
     unsafe {
-        assert_eq!(fmi2GetRealStatus(c.0, FMI2_LAST_SUCCESSFUL_TIME, &mut time), OK);
-        assert_eq!(fmi2GetBooleanStatus(c.0, FMI2_TERMINATED, &mut terminated), OK);
+        assert_eq!(
+            fmi2GetRealStatus(c.0, FMI2_LAST_SUCCESSFUL_TIME, &mut time),
+            OK
+        );
+        assert_eq!(
+            fmi2GetBooleanStatus(c.0, FMI2_TERMINATED, &mut terminated),
+            OK
+        );
     }
     assert_eq!((time, terminated), (0.25, 0));
 }
@@ -363,7 +417,15 @@ fn null_pointers_do_not_crash() {
             logger: None,
             ..master.functions
         };
-        let quiet = Instance(fmi2Instantiate(c"x".as_ptr(), 1, guid.as_ptr(), null(), &no_logger, 0, 1));
+        let quiet = Instance(fmi2Instantiate(
+            c"x".as_ptr(),
+            1,
+            guid.as_ptr(),
+            null(),
+            &no_logger,
+            0,
+            1,
+        ));
         assert!(!quiet.0.is_null());
         assert_eq!(quiet.step(0.0, 1e-3), ERROR);
     }
@@ -378,7 +440,10 @@ fn null_pointers_do_not_crash() {
         assert_eq!(fmi2SetDebugLogging(c.0, 1, 2, null()), ERROR);
         let with_null = [c"logEvents".as_ptr(), null()];
         assert_eq!(fmi2SetDebugLogging(c.0, 1, 2, with_null.as_ptr()), ERROR);
-        assert_eq!(fmi2GetRealStatus(c.0, FMI2_LAST_SUCCESSFUL_TIME, null_mut()), ERROR);
+        assert_eq!(
+            fmi2GetRealStatus(c.0, FMI2_LAST_SUCCESSFUL_TIME, null_mut()),
+            ERROR
+        );
     }
     assert!(master.logged("argument vr is NULL"));
     assert!(master.logged("argument categories is NULL"));

@@ -3,8 +3,8 @@
 
 use aeroelastic_wing::description::MODEL_IDENTIFIER;
 use aeroelastic_wing::fmu::fmi2::{
-    fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2ComponentEnvironment, fmi2Status,
-    fmi2String, fmi2ValueReference, FMI2_CO_SIMULATION,
+    fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2ComponentEnvironment,
+    fmi2LoggerFunction, fmi2Status, fmi2String, fmi2ValueReference, FMI2_CO_SIMULATION,
 };
 use aeroelastic_wing::variables;
 use libloading::{Library, Symbol};
@@ -59,7 +59,7 @@ fn callbacks() -> fmi2CallbackFunctions {
     );
     // SAFETY: see `print_message`.
     let logger: fmi2CallbackLogger =
-        Some(unsafe { std::mem::transmute::<Fixed, _>(print_message as Fixed) });
+        Some(unsafe { std::mem::transmute::<Fixed, fmi2LoggerFunction>(print_message as Fixed) });
     fmi2CallbackFunctions {
         logger,
         allocateMemory: None,

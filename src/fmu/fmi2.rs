@@ -76,17 +76,17 @@ impl From<Status> for fmi2Status {
     }
 }
 
-/// `fmi2CallbackLogger`: variadic, a printf format followed by its arguments.
-pub type fmi2CallbackLogger = Option<
-    unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    ),
->;
+/// The logger function: variadic, a printf format followed by its arguments.
+pub type fmi2LoggerFunction = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    ...
+);
+/// `fmi2CallbackLogger`: a logger or NULL.
+pub type fmi2CallbackLogger = Option<fmi2LoggerFunction>;
 /// `fmi2CallbackAllocateMemory`.
 pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
 /// `fmi2CallbackFreeMemory`.

@@ -356,7 +356,9 @@ impl Instance {
     pub fn do_step(&mut self, current: f64, step: f64) -> CallResult {
         self.allow("fmi2DoStep", Allowed::STEPPING)?;
         let scale = current.abs().max(self.time.abs()).max(step.abs());
-        if !((current - self.time).abs() <= TIME_TOLERANCE * scale) {
+        // Written so that a NaN communication point counts as a mismatch.
+        let on_time = (current - self.time).abs() <= TIME_TOLERANCE * scale;
+        if !on_time {
             return Err(self.fail(&format!(
                 "fmi2DoStep: Expected currentCommunicationPoint = {} but was {current}",
                 self.time

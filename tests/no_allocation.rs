@@ -1,0 +1,79 @@
+//! The normal step path (set inputs, fmi2DoStep, read outputs) allocates nothing, so a master
+//! with real-time needs can call it.
+
+use aeroelastic_wing::fmu::fmi2::*;
+use aeroelastic_wing::variables;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::ffi::CString;
+use std::ptr::null;
+
+/// The system allocator, counting the allocations of the current thread.
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.with(|n| n.set(n.get() + 1));
+        System.alloc(layout)
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        System.dealloc(ptr, layout);
+    }
+}
+
+#[global_allocator]
+static COUNTING: Counting = Counting;
+
+fn vr(name: &str) -> u32 {
+    variables::by_name(name).unwrap().value_reference()
+}
+
+#[test]
+fn stepping_allocates_nothing() {
+    let guid = CString::new(variables::guid()).unwrap();
+    let functions = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let inputs = [vr("V_inf"), vr("F_ext"), vr("M_ext")];
+    let outputs: Vec<u32> = ["y", "alpha", "y_ddot", "lift", "moment"]
+        .iter()
+        .map(|n| vr(n))
+        .collect();
+    let mut values = [0.0; 5];
+    unsafe {
+        let c = fmi2Instantiate(c"a".as_ptr(), 1, guid.as_ptr(), null(), &functions, 0, 0);
+        // Small initial conditions: no stall warning (whose message would allocate).
+        fmi2SetReal(c, &vr("alpha0"), 1, &0.01);
+        fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
+        fmi2EnterInitializationMode(c);
+        fmi2ExitInitializationMode(c);
+        let before = ALLOCATIONS.with(Cell::get);
+        for k in 0..2000 {
+            let t = f64::from(k) * 1e-3;
+            let u = [10.0, (3.0 * t).sin(), 0.0];
+            assert_eq!(
+                fmi2SetReal(c, inputs.as_ptr(), 3, u.as_ptr()),
+                fmi2Status::fmi2OK
+            );
+            assert_eq!(fmi2DoStep(c, t, 1e-3, 1), fmi2Status::fmi2OK);
+            let status = fmi2GetReal(c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr());
+            assert_eq!(status, fmi2Status::fmi2OK);
+        }
+        let after = ALLOCATIONS.with(Cell::get);
+        fmi2FreeInstance(c);
+        assert_eq!(after - before, 0, "allocations while stepping");
+    }
+    // The counter itself works.
+    let before = ALLOCATIONS.with(Cell::get);
+    let boxed = std::hint::black_box(Box::new(1u64));
+    assert_eq!(ALLOCATIONS.with(Cell::get), before + 1, "{boxed}");
+}
