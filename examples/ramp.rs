@@ -25,7 +25,10 @@ fn main() -> Result<(), Box<dyn Error>> {
     let ramp = |t: f64| Inputs::with_airspeed(TOP_SPEED * t / DURATION);
     let samples = Wing::new(params)?.record(DURATION, STEP, ramp)?;
     let mut out = BufWriter::new(std::io::stdout().lock());
-    writeln!(out, "time,y,alpha,y_dot,alpha_dot,y_ddot,alpha_ddot,lift,moment")?;
+    writeln!(
+        out,
+        "time,y,alpha,y_dot,alpha_dot,y_ddot,alpha_ddot,lift,moment"
+    )?;
     for (t, o) in samples {
         writeln!(
             out,
