@@ -546,3 +546,60 @@ fn kind_name(kind: Kind) -> &'static str {
         Kind::Boolean => "Boolean",
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::RefCell;
+    use std::rc::Rc;
+
+    fn instance() -> (Instance, Rc<RefCell<Vec<String>>>) {
+        let log = Rc::new(RefCell::new(Vec::new()));
+        let sink = Rc::clone(&log);
+        let instance = Instance::new(
+            "unit",
+            true,
+            Box::new(move |_, _, m| sink.borrow_mut().push(m.to_owned())),
+        );
+        (instance, log)
+    }
+
+    #[test]
+    fn each_transition_is_allowed_only_in_its_state() {
+        let (mut i, log) = instance();
+        assert!(i.exit_initialization_mode().is_err());
+        assert!(i.terminate().is_err());
+        assert!(i.enter_initialization_mode().is_ok());
+        assert!(i.setup_experiment(0.0).is_err());
+        assert!(i.enter_initialization_mode().is_err());
+        assert!(i.exit_initialization_mode().is_ok());
+        assert!(i.do_step(0.0, 0.01).is_ok());
+        assert!(i.terminate().is_ok());
+        assert!(i.do_step(0.01, 0.01).is_err());
+        assert_eq!(i.life_state(), LifeState::Terminated);
+        assert!(log.borrow().iter().any(|m| {
+            m == "fmi2DoStep: Illegal call sequence (fmi2DoStep is not allowed in state Terminated)"
+        }));
+        assert!(i.reset().is_ok());
+        assert_eq!(i.life_state(), LifeState::Instantiated);
+    }
+
+    #[test]
+    fn the_start_time_is_the_first_communication_point() {
+        let (mut i, _) = instance();
+        i.setup_experiment(2.5).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        assert!(i.do_step(0.0, 0.01).is_err());
+        assert!(i.do_step(2.5, 0.01).is_ok());
+        assert_eq!(i.time(), 2.51);
+    }
+
+    #[test]
+    fn values_cannot_be_read_before_initialization_mode() {
+        let (mut i, _) = instance();
+        assert!(i.get("fmi2GetReal", Kind::Real, &[0], |_, _| ()).is_err());
+        i.enter_initialization_mode().unwrap();
+        assert!(i.get("fmi2GetReal", Kind::Real, &[0], |_, _| ()).is_ok());
+    }
+}
