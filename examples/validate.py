@@ -1,0 +1,382 @@
+"""Validation of the AeroelasticWing FMU against O'Neil & Strganac (1998), SPEC section 5.
+
+    python examples/validate.py            # every case, all figures, docs/validation.md
+    python examples/validate.py --quick    # coarse sweeps, small serial map (tests); writes to --out
+    python examples/validate.py --fmu path/to/AeroelasticWing.fmu
+
+Prints a table (case, seed value, FMU value, difference, reason) and writes it as Markdown with
+the figures embedded.  Parameters are the seed's (SPEC section 3); nothing is tuned toward the
+paper.  The numbers in the "FMU" column all come from the packaged FMI 2.0 FMU driven by fmpy.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import figures  # noqa: E402
+import lco_map  # noqa: E402
+import wingfmu  # noqa: E402
+from wingfmu import amplitude, classify, fft_peaks, lco_amplitude  # noqa: E402
+
+FULL_OUTPUTS = ("y", "alpha", "y_dot", "alpha_dot")
+NONLIN = {"xi": 0.09}
+V_SEED = 15.0  # m/s, the seed's "slightly above flutter" speed of Figs. 5, 7, 8
+NO_RHO_RB = "rho and r_b are not given in the seed (we use ISA 1.225 kg/m3, r_b = 0.0127 m)"
+
+
+class Table:
+    def __init__(self):
+        self.rows = []
+
+    def add(self, case, quantity, seed, fmu, diff="", note=""):
+        self.rows.append(dict(case=case, quantity=quantity, seed=seed, fmu=fmu, diff=diff, note=note))
+
+    def text(self):
+        cols = ("case", "quantity", "seed", "fmu", "diff", "note")
+        heads = ("case", "quantity", "seed", "FMU", "difference", "reason / note")
+        w = [max(len(h), *(len(str(r[c])) for r in self.rows)) for c, h in zip(cols, heads)]
+        w[-1] = min(w[-1], 70)
+        lines = ["  ".join(h.ljust(x) for h, x in zip(heads, w))]
+        lines.append("  ".join("-" * x for x in w))
+        for r in self.rows:
+            lines.append("  ".join(str(r[c]).ljust(x) for c, x in zip(cols, w)))
+        return "\n".join(lines)
+
+    def markdown(self):
+        out = ["| case | quantity | seed | FMU | difference | reason / note |", "|---|---|---|---|---|---|"]
+        for r in self.rows:
+            out.append("| " + " | ".join(str(r[c]).replace("|", "/") for c in
+                                           ("case", "quantity", "seed", "fmu", "diff", "note")) + " |")
+        return "\n".join(out)
+
+
+def pct(fmu, seed):
+    return f"{100 * (fmu - seed) / seed:+.1f} %"
+
+
+def vg_from_fmu(fmu, v_max, n):
+    """V-g data estimated from FMU free responses (linear springs, no Coulomb friction, linear kinematics).
+
+    Each run starts from a small pitch/plunge displacement; an AR(4) least-squares fit to the sampled
+    (y, alpha) gives the two modes' frequency and damping ratio (wingfmu.modal_estimate).
+    """
+    lin = {"mu_y": 0.0, "mu_alpha": 0.0, "kinematic_nonlinearity": False, "y0": 0.001, "alpha0": 0.01}
+    V = np.linspace(0.0, v_max, n)
+    out = {"V": V.tolist(), "pitch_f": [], "pitch_zeta": [], "plunge_f": [], "plunge_zeta": []}
+    prev = None
+    for v in V:
+        run = fmu.run(lin, V_inf=float(v), t_end=6.0, dt=0.01)
+        modes = wingfmu.modal_estimate(run.t, [run["y"], run["alpha"]])[:2]
+        if len(modes) < 2:
+            modes = (modes + [(float("nan"), float("nan"))] * 2)[:2]
+        if prev is not None:  # follow each mode by continuity in (f, zeta)
+            d = lambda m, p: abs(m[0] - p[0]) + 5 * abs(m[1] - p[1])  # noqa: E731
+            if d(modes[0], prev[1]) + d(modes[1], prev[0]) < d(modes[0], prev[0]) + d(modes[1], prev[1]):
+                modes = [modes[1], modes[0]]
+        prev = modes
+        (fp, zp), (fy, zy) = modes
+        out["pitch_f"].append(fp)
+        out["pitch_zeta"].append(zp)
+        out["plunge_f"].append(fy)
+        out["plunge_zeta"].append(zy)
+    return out
+
+
+def zero_crossing(V, z):
+    for i in range(1, len(V)):
+        if z[i - 1] > 0 >= z[i]:
+            return V[i - 1] + (V[i] - V[i - 1]) * z[i - 1] / (z[i - 1] - z[i])
+    return float("nan")
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--fmu", help="path to AeroelasticWing.fmu (default: $AEROELASTIC_FMU or target/fmu/2.0/)")
+    p.add_argument("--quick", action="store_true", help="coarse sweeps and a small serial map (for tests)")
+    p.add_argument("--out", help="output directory for validation.md and figures/ (default: docs/)")
+    p.add_argument("--json", help="write the measured values as JSON here")
+    p.add_argument("--map", choices=("dask", "serial", "skip"), help="how to run the Fig. 11 map "
+                   "(default: dask, or serial with --quick)")
+    p.add_argument("--scheduler", help="Dask scheduler address for the map (default: LocalCluster)")
+    args = p.parse_args(argv)
+    quick = args.quick
+    out = Path(args.out) if args.out else wingfmu.REPO_ROOT / "docs"
+    figdir = out / "figures"
+    figdir.mkdir(parents=True, exist_ok=True)
+    map_mode = args.map or ("serial" if quick else "dask")
+    path = wingfmu.fmu_path(args.fmu)
+    t_start = time.time()
+    T = Table()
+    R = {"quick": quick, "fmu": str(path)}
+    figs = []
+
+    fmu = wingfmu.WingFMU(path)
+    lin = fmu.linear_analysis()
+    R["linear"] = lin
+    v_f, f_f = lin["V_flutter"], lin["f_flutter"]
+
+    # -- Fig. 4: V = 0, linear springs ---------------------------------------------------------
+    r0 = fmu.run({}, V_inf=0.0, t_end=10.0, dt=0.005, outputs=FULL_OUTPUTS)
+    peaks = sorted(fft_peaks(r0.t, r0["alpha"], 0.0, 8.0, n=2))
+    peaks_y = fft_peaks(r0.t, r0["y"], 0.0, 8.0, n=1)
+    a_first, a_last = amplitude(r0.t, r0["alpha"], 0, 1), lco_amplitude(r0.t, r0["alpha"])
+    R["fig4"] = {"peaks_alpha": peaks, "peak_y": peaks_y, "amp_first_s": a_first, "amp_last_2s": a_last,
+                 "label": classify(r0.t, r0["alpha"])[0]}
+    fa_fft, fy_fft = (peaks + [float("nan")] * 2)[:2]
+    T.add("Fig. 4, V = 0", "f_alpha (FFT of alpha, 0-8 s)", "1.9 Hz", f"{fa_fft:.3f} Hz", pct(fa_fft, 1.9),
+          "FFT resolution of an 8 s window is 0.125 Hz (peak refined by interpolation)")
+    T.add("Fig. 4, V = 0", "f_y (FFT of alpha, 0-8 s)", "2.7 Hz", f"{fy_fft:.3f} Hz", pct(fy_fft, 2.7),
+          "both modes visible in pitch, as in the seed")
+    T.add("Fig. 4, V = 0", "f_alpha, f_y (FMU calculated parameters)", "1.9, 2.7 Hz",
+          f"{lin['f_alpha']:.3f}, {lin['f_y']:.3f} Hz",
+          f"{pct(lin['f_alpha'], 1.9)}, {pct(lin['f_y'], 2.7)}", "undamped coupled modes of the linear model")
+    T.add("Fig. 4, V = 0", "motion", "decaying", f"{R['fig4']['label']} (alpha {math.degrees(a_first):.1f} deg "
+          f"-> {math.degrees(a_last):.2f} deg)", "", "Coulomb friction makes it stick after a few seconds")
+    figures.response(r0, "Fig. 4 analogue: free response at V = 0 m/s, linear springs (xi = zeta = 0)",
+                     figdir / "fig4_v0.png", fft_window=(0.0, 8.0))
+    figs.append(("Fig. 4 analogue: V = 0, linear springs", "fig4_v0.png"))
+
+    # -- Fig. 5: just above / below the linear flutter speed -----------------------------------
+    T.add("Fig. 5", "linear flutter speed (FMU V_flutter)", "15.0 m/s", f"{v_f:.2f} m/s", pct(v_f, 15.0),
+          NO_RHO_RB + "; the seed's analysis may have used other values")
+    T.add("Fig. 5", "flutter frequency (FMU f_flutter)", "2.5 Hz", f"{f_f:.3f} Hz", pct(f_f, 2.5), "")
+    # The linear flutter speed belongs to the linear model: Coulomb friction cannot be linearised, and
+    # its equivalent damping grows as the amplitude falls, so with friction the wing released from the
+    # seed's initial condition still decays (and sticks) just above V_flutter.  The Fig. 5 analogue is
+    # therefore run with the Coulomb coefficients set to zero (everything else the seed's), and the
+    # speed above which the full model grows from the same release is reported separately.
+    nofric = {"mu_y": 0.0, "mu_alpha": 0.0}
+    r_up = fmu.run(nofric, V_inf=1.03 * v_f, t_end=20.0, dt=0.005, outputs=FULL_OUTPUTS)
+    r_dn = fmu.run(nofric, V_inf=0.97 * v_f, t_end=20.0, dt=0.005, outputs=FULL_OUTPUTS)
+    rate_up = wingfmu.envelope_rate(r_up.t, r_up["alpha"], 4.0, None)
+    rate_dn = wingfmu.envelope_rate(r_dn.t, r_dn["alpha"], 4.0, None)
+    f_up = fft_peaks(r_up.t, r_up["alpha"], 10.0, None, n=1)[0]
+    f_up_y = fft_peaks(r_up.t, r_up["y"], 10.0, None, n=1)[0]
+    label = lambda r: "growth" if r > 0 else "decay"  # noqa: E731
+    r_fr = fmu.run({}, V_inf=1.03 * v_f, t_end=20.0, dt=0.005)
+    R["fig5"] = {"V_up": 1.03 * v_f, "V_dn": 0.97 * v_f, "rate_up": rate_up, "rate_dn": rate_dn,
+                 "label_up": label(rate_up), "label_dn": label(rate_dn), "f_up_alpha": f_up, "f_up_y": f_up_y,
+                 "amp_up_first": amplitude(r_up.t, r_up["alpha"], 2, 4), "amp_up_last": lco_amplitude(r_up.t, r_up["alpha"]),
+                 "amp_dn_first": amplitude(r_dn.t, r_dn["alpha"], 2, 4), "amp_dn_last": lco_amplitude(r_dn.t, r_dn["alpha"]),
+                 "friction_amp_first": amplitude(r_fr.t, r_fr["alpha"], 2, 4),
+                 "friction_amp_last": lco_amplitude(r_fr.t, r_fr["alpha"])}
+    T.add("Fig. 5, no Coulomb friction", f"motion at 1.03 V_flutter = {1.03 * v_f:.2f} m/s", "growing",
+          f"{R['fig5']['label_up']} (pitch envelope {rate_up:+.3f} 1/s)", "",
+          "mu_y = mu_alpha = 0: the linear model whose flutter speed V_flutter is")
+    T.add("Fig. 5, no Coulomb friction", f"motion at 0.97 V_flutter = {0.97 * v_f:.2f} m/s", "(decaying below flutter)",
+          f"{R['fig5']['label_dn']} (pitch envelope {rate_dn:+.3f} 1/s)", "", "")
+    T.add("Fig. 5, no Coulomb friction", "frequency of the growing motion (FFT, alpha / y)", "2.5 Hz (same in both DOF)",
+          f"{f_up:.3f} / {f_up_y:.3f} Hz", pct(f_up, 2.5), "")
+    # onset of growth of the full model (with friction) from the seed's release, by bisection
+    def grows(v):
+        r = fmu.run({}, V_inf=v, t_end=20.0, dt=0.005, outputs=("alpha",))
+        return lco_amplitude(r.t, r["alpha"]) > amplitude(r.t, r["alpha"], 2.0, 4.0)
+    lo, hi = v_f, 1.3 * v_f
+    for _ in range(4 if quick else 7):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if grows(mid) else (mid, hi)
+    R["fig5"]["friction_onset"] = hi
+    T.add("Fig. 5, seed's full model (with Coulomb friction)", f"motion at 1.03 V_flutter", "growing",
+          f"decays and sticks (alpha {math.degrees(R['fig5']['friction_amp_first']):.1f} deg at 2-4 s -> "
+          f"{math.degrees(R['fig5']['friction_amp_last']):.2f} deg)", "",
+          f"friction damping grows as amplitude falls; growth from y0, alpha0 needs V > {hi:.2f} m/s "
+          f"({hi / v_f:.3f} V_flutter)")
+    figures.response(r_up, f"Fig. 5 analogue: linear springs, no Coulomb friction, V = 1.03 V_flutter = "
+                     f"{1.03 * v_f:.2f} m/s (FMU V_flutter = {v_f:.2f} m/s)", figdir / "fig5_flutter.png",
+                     fft_window=(10.0, None))
+    figs.append(("Fig. 5 analogue: just above the FMU's linear flutter speed (Coulomb friction off)",
+                 "fig5_flutter.png"))
+
+    # -- Figs. 7, 8: nonlinear springs ---------------------------------------------------------
+    r7 = fmu.run({**NONLIN, "zeta": 1.33}, V_inf=V_SEED, t_end=30.0, dt=0.005, outputs=FULL_OUTPUTS)
+    n_msg = len(fmu.messages)
+    a7, f7 = lco_amplitude(r7.t, r7["alpha"]), fft_peaks(r7.t, r7["alpha"], 20.0, None, n=1)[0]
+    R["fig7"] = {"amp": a7, "f": f7, "label": classify(r7.t, r7["alpha"])[0],
+                 "messages": [m for _, m in fmu.messages]}
+    T.add("Fig. 7, xi 0.09, zeta 1.33, V 15", "LCO pitch amplitude", "tens of deg, >> stall (15 deg)",
+          f"{math.degrees(a7):.1f} deg ({R['fig7']['label']}), {f7:.2f} Hz",
+          "", f"far beyond alpha_stall; FMU log: {fmu.messages[-1][1][:60] if n_msg else 'no warning'}")
+    figures.response(r7, f"Fig. 7 analogue: xi = 0.09, zeta = 1.33, V = {V_SEED:g} m/s "
+                     f"(= {V_SEED / v_f:.2f} V_flutter)", figdir / "fig7_zeta1.33.png", fft_window=(20.0, None))
+    figs.append(("Fig. 7 analogue: xi = 0.09, zeta = 1.33", "fig7_zeta1.33.png"))
+
+    r8 = fmu.run({**NONLIN, "zeta": 50.0}, V_inf=V_SEED, t_end=20.0, dt=0.005, outputs=FULL_OUTPUTS)
+    a8, f8 = lco_amplitude(r8.t, r8["alpha"]), fft_peaks(r8.t, r8["alpha"], 10.0, None, n=1)[0]
+    r8h = fmu.run({**NONLIN, "zeta": 50.0, "solver": "houbolt"}, V_inf=V_SEED, t_end=20.0, dt=0.005)
+    a8h, f8h = lco_amplitude(r8h.t, r8h["alpha"]), fft_peaks(r8h.t, r8h["alpha"], 10.0, None, n=1)[0]
+    r8b = fmu.run({**NONLIN, "zeta": 50.0}, V_inf=1.03 * v_f, t_end=20.0, dt=0.005)
+    a8b, f8b = lco_amplitude(r8b.t, r8b["alpha"]), fft_peaks(r8b.t, r8b["alpha"], 10.0, None, n=1)[0]
+    R["fig8"] = {"amp": a8, "f": f8, "label": classify(r8.t, r8["alpha"])[0], "amp_houbolt": a8h, "f_houbolt": f8h,
+                 "amp_103": a8b, "f_103": f8b, "amp_y": lco_amplitude(r8.t, r8["y"])}
+    T.add("Fig. 8, xi 0.09, zeta 50, V 15", "LCO pitch amplitude", "~14 deg", f"{math.degrees(a8):.2f} deg",
+          pct(math.degrees(a8), 14.0), "")
+    T.add("Fig. 8, xi 0.09, zeta 50, V 15", "LCO frequency", "~3.1 Hz", f"{f8:.3f} Hz", pct(f8, 3.1), "")
+    T.add("Fig. 8, solver = houbolt", "LCO amplitude, frequency", "~14 deg, 3.1 Hz",
+          f"{math.degrees(a8h):.2f} deg, {f8h:.3f} Hz", "", "the paper's integrator; same h_internal rule")
+    T.add(f"Fig. 8 at 1.03 V_flutter = {1.03 * v_f:.2f} m/s", "LCO amplitude, frequency", "~14 deg, 3.1 Hz",
+          f"{math.degrees(a8b):.2f} deg, {f8b:.3f} Hz", "",
+          "the same relative margin above our flutter speed as 15.0 is above the seed's")
+    figures.response(r8, f"Fig. 8 analogue: xi = 0.09, zeta = 50, V = {V_SEED:g} m/s "
+                     f"(= {V_SEED / v_f:.2f} V_flutter)", figdir / "fig8_zeta50.png", fft_window=(10.0, None))
+    figs.append(("Fig. 8 analogue: xi = 0.09, zeta = 50", "fig8_zeta50.png"))
+
+    # -- Fig. 10: zeta = 500, V = 15.2 ----------------------------------------------------------
+    r10 = fmu.run({**NONLIN, "zeta": 500.0}, V_inf=15.2, t_end=20.0, dt=0.005, outputs=FULL_OUTPUTS)
+    a10, f10 = lco_amplitude(r10.t, r10["alpha"]), fft_peaks(r10.t, r10["alpha"], 10.0, None, n=1)[0]
+    R["fig10"] = {"amp": a10, "f": f10, "label": classify(r10.t, r10["alpha"])[0]}
+    T.add("Fig. 10, xi 0.09, zeta 500, V 15.2", "LCO frequency", "2.76 Hz (measured)", f"{f10:.3f} Hz",
+          pct(f10, 2.76), "seed value is a wind-tunnel measurement, not the model")
+    T.add("Fig. 10, xi 0.09, zeta 500, V 15.2", "LCO pitch amplitude", "smaller than Fig. 8",
+          f"{math.degrees(a10):.2f} deg (Fig. 8: {math.degrees(a8):.2f})", "", "")
+    figures.response(r10, "Fig. 10 analogue: xi = 0.09, zeta = 500, V = 15.2 m/s", figdir / "fig10_zeta500.png",
+                     fft_window=(10.0, None))
+    figs.append(("Fig. 10 analogue: xi = 0.09, zeta = 500, V = 15.2 m/s", "fig10_zeta500.png"))
+
+    # -- EA at 30 % chord (text) ----------------------------------------------------------------
+    ea30 = wingfmu.ea_params(2 * 0.30 - 1)
+    l30 = fmu.linear_analysis(ea30)
+    r30 = fmu.run({**ea30, "zeta": 50.0}, V_inf=16.5, t_end=20.0, dt=0.005)
+    a30, f30 = lco_amplitude(r30.t, r30["alpha"]), fft_peaks(r30.t, r30["alpha"], 10.0, None, n=1)[0]
+    R["ea30"] = {**l30, "params": ea30, "lco_amp": a30, "lco_f": f30}
+    ea_note = f"a = -0.40, r = {ea30['r']:.4f} m, I_e = {ea30['I_e']:.5f} kg m2"
+    T.add("EA at 30 % chord", "f_alpha, f_y", "1.96, 2.77 Hz (measured)", f"{l30['f_alpha']:.3f}, {l30['f_y']:.3f} Hz",
+          f"{pct(l30['f_alpha'], 1.96)}, {pct(l30['f_y'], 2.77)}", ea_note)
+    T.add("EA at 30 % chord", "flutter speed, frequency", "16.5 m/s, 2.55 Hz",
+          f"{l30['V_flutter']:.2f} m/s, {l30['f_flutter']:.3f} Hz",
+          f"{pct(l30['V_flutter'], 16.5)}, {pct(l30['f_flutter'], 2.55)}", NO_RHO_RB)
+    T.add("EA at 30 % chord, zeta 50, xi 0, V 16.5", "LCO frequency", "~3.1 Hz", f"{f30:.3f} Hz", pct(f30, 3.1),
+          f"zeta of the test cam not given; we use 50 (amplitude {math.degrees(a30):.1f} deg)")
+
+    # -- Fig. 6: flutter vs elastic axis, V-g --------------------------------------------------
+    x_ea = np.linspace(0.20, 0.40, 9 if quick else 21)
+    vfs, ffs = [], []
+    for x in x_ea:
+        l = fmu.linear_analysis(wingfmu.ea_params(2 * x - 1))
+        vfs.append(l["V_flutter"])
+        ffs.append(l["f_flutter"])
+    vg = vg_from_fmu(fmu, 1.3 * v_f, 8 if quick else 27)
+    v_cross = zero_crossing(vg["V"], [min(a, b) for a, b in zip(vg["pitch_zeta"], vg["plunge_zeta"])])
+    R["fig6"] = {"x_ea": x_ea.tolist(), "V_flutter": vfs, "f_flutter": ffs, "vg": vg, "vg_zero_crossing": v_cross}
+    found = [(x, v) for x, v in zip(x_ea, vfs) if v > 0]
+    none_from = next((x for x, v in zip(x_ea, vfs) if v <= 0), None)
+    T.add("Fig. 6", "flutter speed as the EA moves toward the c.g.", "rises (flutter suppressed)",
+          f"{found[0][1]:.2f} m/s at {100 * found[0][0]:.1f} % -> {found[-1][1]:.2f} m/s at {100 * found[-1][0]:.1f} %"
+          + (f"; none found from {100 * none_from:.1f} %" if none_from is not None else ""),
+          "", "seed Fig. 6 points are measurements; ours is the linear analysis")
+    T.add("Fig. 6 / V-g", "zero damping crossing estimated from FMU runs", f"(FMU V_flutter {v_f:.2f} m/s)",
+          f"{v_cross:.2f} m/s", pct(v_cross, v_f) + " vs V_flutter",
+          "AR(4) fit of free responses without Coulomb friction, linear kinematics")
+    figures.ea_sweep(x_ea, vfs, ffs, vg, figdir / "fig6_ea_sweep_vg.png",
+                     seed_points=[(0.275, 15.0, 2.5), (0.30, 16.5, 2.55)], v_flutter_ref=v_f)
+    figs.append(("Fig. 6 analogue: flutter vs elastic axis, and V-g diagram", "fig6_ea_sweep_vg.png"))
+
+    # -- trends: amplitude vs zeta and vs V ----------------------------------------------------
+    zetas = [20.0, 50.0, 500.0] if quick else [10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0]
+    amp_z = [lco_amplitude((r := fmu.run({**NONLIN, "zeta": z}, V_inf=V_SEED, t_end=16.0, dt=0.01)).t, r["alpha"])
+             for z in zetas]
+    speeds = [14.0, 15.0, 16.0] if quick else [14.0, 14.5, 15.0, 15.5, 16.0, 16.5, 17.0]
+    amp_v = [lco_amplitude((r := fmu.run({**NONLIN, "zeta": 50.0}, V_inf=v, t_end=16.0, dt=0.01)).t, r["alpha"])
+             for v in speeds]
+    R["trends"] = {"zeta": zetas, "amp_zeta": amp_z, "V": speeds, "amp_V": amp_v}
+    T.add("text", "LCO amplitude vs zeta (V 15)", "falls as zeta rises",
+          ", ".join(f"{z:g}: {math.degrees(a):.1f}" for z, a in zip(zetas, amp_z)) + " deg", "",
+          "monotonic" if all(np.diff(amp_z) < 0) else "NOT monotonic")
+    T.add("text", "LCO amplitude vs V (zeta 50)", "grows with V",
+          ", ".join(f"{v:g}: {math.degrees(a):.1f}" for v, a in zip(speeds, amp_v)) + " deg", "",
+          "monotonic" if all(np.diff(amp_v) > 0) else "NOT monotonic")
+    figures.amplitude_trends(zetas, amp_z, speeds, amp_v, figdir / "lco_trends.png", V_SEED)
+    figs.append(("LCO amplitude trends", "lco_trends.png"))
+    fmu.close()
+
+    # -- Fig. 11: LCO map ------------------------------------------------------------------------
+    if map_mode != "skip":
+        cfg = lco_map.QUICK if quick else lco_map.FULL
+        if map_mode == "dask":
+            V, a0, labels, amps, wall = lco_map.run_dask(path, cfg, lco_map.BASE, args.scheduler)
+        else:
+            t0 = time.time()
+            V, a0, labels, amps = lco_map.run_serial(path, cfg, lco_map.BASE)
+            wall = time.time() - t0
+        n_lco, n_dec = int((labels == "lco").sum()), int((labels == "decay").sum())
+        bnd = lco_map.boundary(V, a0, labels)
+        R["fig11"] = {"V": V.tolist(), "alpha0": a0.tolist(), "labels": labels.tolist(), "amp": amps.tolist(),
+                      "wall_s": wall, "mode": map_mode, "boundary": bnd}
+        onset = next((v for v, b in zip(V, bnd) if not math.isnan(b)), float("nan"))
+        mixed = [v for i, v in enumerate(V) if 0 < (labels[i] == "lco").sum() < len(a0)]
+        T.add("Fig. 11, xi 0.09, zeta 500", f"LCO map ({labels.size} runs, {wall:.0f} s wall, {map_mode})",
+              "LCO region, boundary depends on alpha0",
+              f"LCO {n_lco}, decay {n_dec}; first LCO at V = {onset:.2f} m/s; alpha0-dependent for "
+              f"V in [{min(mixed):.2f}, {max(mixed):.2f}] m/s" if mixed else f"LCO {n_lco}, decay {n_dec}",
+              "", f"onset {pct(onset, v_f)} vs linear V_flutter: subcritical LCO (hardening pitch raises f_alpha "
+              "toward f_y)" if onset < v_f else "")
+        figures.lco_map(V, a0, labels, amps, figdir / "fig11_lco_map.png",
+                        f"Fig. 11 analogue: LCO map, xi = 0.09, zeta = 500, y0 = 0.0254 m ({len(V)} x {len(a0)} FMU runs)",
+                        v_flutter=v_f)
+        figs.append(("Fig. 11 analogue: LCO vs V and initial pitch", "fig11_lco_map.png"))
+
+    R["elapsed_s"] = time.time() - t_start
+    print(T.text())
+    print(f"\n{len(T.rows)} rows, {R['elapsed_s']:.1f} s")
+    write_markdown(out / "validation.md", T, figs, R, path)
+    if args.json:
+        Path(args.json).write_text(json.dumps(R, default=float))
+    return R
+
+
+def write_markdown(md_path, T, figs, R, path):
+    lin = R["linear"]
+    text = [
+        "# Validation: the FMU against O'Neil & Strganac (1998)",
+        "",
+        "Generated by `python examples/validate.py` (fmpy driving the packaged FMI 2.0 FMU"
+        + (", **quick mode**" if R["quick"] else "") + "). Do not edit by hand.",
+        "",
+        "Parameters are the seed's defaults (SPEC section 3); nothing is tuned toward the paper. "
+        "Initial condition y0 = 0.0254 m, alpha0 = 0.175 rad unless stated. The seed gives neither the air "
+        "density nor the pitch-friction length r_b, so its numbers need not match ours exactly.",
+        "",
+        f"FMU calculated parameters (defaults): f_alpha = {lin['f_alpha']:.4f} Hz, f_y = {lin['f_y']:.4f} Hz, "
+        f"V_flutter = {lin['V_flutter']:.4f} m/s, f_flutter = {lin['f_flutter']:.4f} Hz.",
+        "",
+        T.markdown(),
+        "",
+        "## How the numbers are measured",
+        "",
+        "- Frequencies: peak of the FFT (mean removed, Hann window, zero-padded 16x, parabolic peak refinement). "
+        "At V = 0 the window is 0-8 s, before Coulomb friction makes the wing stick; both modes are read "
+        "from the pitch signal. LCO frequencies use the second half of each run.",
+        "- LCO amplitude: half the peak-to-peak pitch over the last 2 s.",
+        "- Growth/decay: `classify` compares the amplitude over the last 2 s (A) with the 2 s before (A_prev): "
+        "decay if A < 0.5 deg or A < 0.85 A_prev, growth if A > 1.15 A_prev, LCO otherwise. The Fig. 5 rows also "
+        "give the exponential rate of the pitch envelope (fit of log|alpha| at its peaks, t > 2 s).",
+        "- V-g diagram: estimated from FMU runs (not from the Rust analysis): free responses from y0 = 1 mm, "
+        "alpha0 = 0.01 rad with Coulomb friction off and linear kinematics, sampled every 10 ms for 6 s; a joint "
+        "AR(4) least-squares fit to (y, alpha) gives the two modes' frequencies and damping ratios. Its zero "
+        "crossing is a time-domain check of the FMU's V_flutter. (`cargo run --release --example flutter -- "
+        "vg.csv` prints the same diagram from the Rust eigenvalue analysis.)",
+        "- Fig. 6: the elastic axis moves with the c.g. fixed at 41 % chord: x_ea/c = (1+a)/2, "
+        "r = (0.41 - x_ea/c) 2b, I_e = 0.0160 + m_w r^2; V_flutter and f_flutter are the FMU's calculated "
+        "parameters after initialization (0 = no flutter found).",
+        "- Fig. 11: each grid point is a 15 s run with 5 ms communication steps, classified as above; "
+        "`python examples/lco_map.py` runs it on Dask (`--scheduler ADDRESS` for an existing cluster).",
+        "",
+        "## Figures",
+        "",
+    ]
+    for title, fname in figs:
+        text += [f"### {title}", "", f"![{title}](figures/{fname})", ""]
+    if "fig11" in R:
+        text += [f"Map wall time: {R['fig11']['wall_s']:.1f} s ({R['fig11']['mode']}).", ""]
+    md_path.write_text("\n".join(text))
+
+
+if __name__ == "__main__":
+    main()
