@@ -81,11 +81,15 @@ def ea_sweep(x_ea, v_f, f_f, vg, path, seed_points=None, v_flutter_ref=None):
     fig, ax = plt.subplots(2, 2, figsize=(11, 7))
     x_ea = np.asarray(x_ea) * 100
     v_f = np.asarray(v_f, dtype=float)
-    has = v_f > 0
-    ax[0, 0].plot(x_ea[has], v_f[has], "o-", color="C0", label="FMU V_flutter (linear analysis)")
-    if (~has).any():
-        ax[0, 0].plot(x_ea[~has], np.zeros((~has).sum()), "x", color="k",
-                      label="no flutter found (V_flutter = 0)")
+    f_f = np.asarray(f_f, dtype=float)
+    has = (v_f > 0) & (f_f > 0)
+    div = (v_f > 0) & (f_f == 0)
+    ax[0, 0].plot(x_ea[has], v_f[has], "o-", color="C0", label="FMU V_flutter, flutter (f_flutter > 0)")
+    if div.any():
+        ax[0, 0].plot(x_ea[div], v_f[div], "v--", color="C2", label="FMU V_flutter with f_flutter = 0 (divergence)")
+    none = ~(v_f > 0)
+    if none.any():
+        ax[0, 0].plot(x_ea[none], np.zeros(none.sum()), "x", color="k", label="no instability found (V_flutter = 0)")
     if seed_points:
         ax[0, 0].plot(*zip(*[(100 * x, v) for x, v, _ in seed_points]), "r*", ms=10,
                       label="seed (Fig. 5 / text)")
@@ -94,9 +98,9 @@ def ea_sweep(x_ea, v_f, f_f, vg, path, seed_points=None, v_flutter_ref=None):
     ax[0, 0].set_xlabel("elastic axis x_ea / c (% chord)")
     ax[0, 0].set_ylabel("flutter speed (m/s)")
     ax[0, 0].set_title("flutter speed vs elastic-axis position")
-    ax[0, 0].legend(fontsize=8)
+    ax[0, 0].legend(fontsize=8, loc="upper left")
     ax[0, 0].grid(alpha=0.3)
-    ax[0, 1].plot(x_ea[has], np.asarray(f_f)[has], "s-", color="C1", label="FMU f_flutter")
+    ax[0, 1].plot(x_ea[has], f_f[has], "s-", color="C1", label="FMU f_flutter (flutter points)")
     ax[0, 1].set_xlabel("elastic axis x_ea / c (% chord)")
     ax[0, 1].set_ylabel("flutter frequency (Hz)")
     ax[0, 1].set_title("flutter frequency vs elastic-axis position")

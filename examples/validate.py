@@ -251,12 +251,14 @@ def main(argv=None):
           f"{pct(l30['f_alpha'], 1.96)}, {pct(l30['f_y'], 2.77)}", ea_note)
     T.add("EA at 30 % chord", "flutter speed, frequency", "16.5 m/s, 2.55 Hz",
           f"{l30['V_flutter']:.2f} m/s, {l30['f_flutter']:.3f} Hz",
-          f"{pct(l30['V_flutter'], 16.5)}, {pct(l30['f_flutter'], 2.55)}", NO_RHO_RB)
+          f"{pct(l30['V_flutter'], 16.5)}, {pct(l30['f_flutter'], 2.55)}",
+          ("f_flutter = 0: the FMU's first instability here is static divergence, not flutter; "
+           if l30["f_flutter"] == 0 else "") + NO_RHO_RB)
     T.add("EA at 30 % chord, zeta 50, xi 0, V 16.5", "LCO frequency", "~3.1 Hz", f"{f30:.3f} Hz", pct(f30, 3.1),
           f"zeta of the test cam not given; we use 50 (amplitude {math.degrees(a30):.1f} deg)")
 
     # -- Fig. 6: flutter vs elastic axis, V-g --------------------------------------------------
-    x_ea = np.linspace(0.20, 0.40, 9 if quick else 21)
+    x_ea = np.linspace(0.20, 0.40, 9 if quick else 41)
     vfs, ffs = [], []
     for x in x_ea:
         l = fmu.linear_analysis(wingfmu.ea_params(2 * x - 1))
@@ -265,12 +267,13 @@ def main(argv=None):
     vg = vg_from_fmu(fmu, 1.3 * v_f, 8 if quick else 27)
     v_cross = zero_crossing(vg["V"], [min(a, b) for a, b in zip(vg["pitch_zeta"], vg["plunge_zeta"])])
     R["fig6"] = {"x_ea": x_ea.tolist(), "V_flutter": vfs, "f_flutter": ffs, "vg": vg, "vg_zero_crossing": v_cross}
-    found = [(x, v) for x, v in zip(x_ea, vfs) if v > 0]
-    none_from = next((x for x, v in zip(x_ea, vfs) if v <= 0), None)
+    found = [(x, v) for x, v, f in zip(x_ea, vfs, ffs) if v > 0 and f > 0]
+    div = [(x, v) for x, v, f in zip(x_ea, vfs, ffs) if v > 0 and f == 0]
     T.add("Fig. 6", "flutter speed as the EA moves toward the c.g.", "rises (flutter suppressed)",
           f"{found[0][1]:.2f} m/s at {100 * found[0][0]:.1f} % -> {found[-1][1]:.2f} m/s at {100 * found[-1][0]:.1f} %"
-          + (f"; none found from {100 * none_from:.1f} %" if none_from is not None else ""),
-          "", "seed Fig. 6 points are measurements; ours is the linear analysis")
+          + (f"; from {100 * div[0][0]:.1f} % the first instability is divergence (f_flutter = 0, "
+             f"{div[0][1]:.1f} m/s at {100 * div[0][0]:.1f} %)" if div else ""),
+          "", "seed Fig. 6 points are measurements; ours is the FMU's linear analysis")
     T.add("Fig. 6 / V-g", "zero damping crossing estimated from FMU runs", f"(FMU V_flutter {v_f:.2f} m/s)",
           f"{v_cross:.2f} m/s", pct(v_cross, v_f) + " vs V_flutter",
           "AR(4) fit of free responses without Coulomb friction, linear kinematics")

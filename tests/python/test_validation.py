@@ -82,7 +82,8 @@ def test_lco_amplitude_falls_with_zeta_and_grows_with_speed(results):
 
 
 def test_flutter_speed_rises_as_the_elastic_axis_moves_toward_the_cg(results):
-    v = [x for x in results["fig6"]["V_flutter"] if x > 0]
+    f6 = results["fig6"]
+    v = [x for x, f in zip(f6["V_flutter"], f6["f_flutter"]) if x > 0 and f > 0]  # f = 0: divergence
     assert len(v) >= 3 and np.all(np.diff(v) > 0)
 
 
