@@ -84,8 +84,8 @@ class WingFMU:
         self.unzipdir = extract(str(self.path))
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.vr = {n: v.valueReference for n, v in self.vars.items()}
-        self.defaults = {
-            n: v.start
+        self.defaults = {  # parameter start values from the XML (Real ones as float)
+            n: float(v.start) if v.type == "Real" else v.start
             for n, v in self.vars.items()
             if v.causality == "parameter" and v.start is not None
         }

@@ -95,10 +95,11 @@ def test_map_has_lco_and_decay_regions(results):
 def test_reset_restores_the_default_parameters():
     with wingfmu.WingFMU(FMU) as fmu:
         fmu.run({"zeta": 500.0, "alpha0": 0.05}, V_inf=5.0, t_end=0.1)
-        fmu.slave.reset()
-        got = fmu.slave.getReal([fmu.vr["zeta"], fmu.vr["alpha0"]])
-        assert got == [pytest.approx(fmu.defaults["zeta"]), pytest.approx(fmu.defaults["alpha0"])]
-        fmu._used = False  # already reset
+        fmu.initialize({})  # fmi2Reset, nothing set, initialize
+        got = fmu.get(["zeta", "alpha0", "alpha"])
+        assert got["zeta"] == pytest.approx(fmu.defaults["zeta"])
+        assert got["alpha0"] == pytest.approx(fmu.defaults["alpha0"])
+        assert got["alpha"] == pytest.approx(fmu.defaults["alpha0"])
 
 
 def test_a_reused_instance_reproduces_a_fresh_one():
