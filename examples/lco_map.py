@@ -12,7 +12,7 @@ last 2 s is at least 0.5 deg and within 15 % of the amplitude over the 2 s befor
 
 The FMU's bytes are broadcast to the workers once; each worker thread writes them to a
 temporary file, loads the FMU once (``wingfmu.WingFMU``) and reuses its instance with fmi2Reset.
-Workers return (label, amplitude) only.
+Workers return (label, amplitude) only; one task is one V column of the grid.
 """
 
 from __future__ import annotations
@@ -60,6 +60,11 @@ def map_point(fmu_bytes, digest, V, alpha0, params, t_end, dt):
     run = fmu.run({**params, "alpha0": alpha0}, V_inf=V, t_end=t_end, dt=dt, outputs=("alpha",))
     label, amp = wingfmu.classify(run.t, run["alpha"])
     return label, float(amp)
+
+
+def map_column(fmu_bytes, digest, V, alpha0s, params, t_end, dt):
+    """All alpha0 of one V (one Dask task: fewer, larger tasks keep the scheduler out of the way)."""
+    return [map_point(fmu_bytes, digest, V, a, params, t_end, dt) for a in alpha0s]
 
 
 def grid(cfg):
@@ -116,20 +121,20 @@ def run_dask(fmu_path, cfg, params=BASE, scheduler=None, n_workers=None, progres
         fut_bytes = client.scatter(data, broadcast=True)
         futures, where = [], {}
         for i, v in enumerate(V):
-            for j, a in enumerate(a0):
-                f = client.submit(this.map_point, fut_bytes, digest, float(v), float(a), params,
-                                  cfg["t_end"], cfg["dt"], pure=False)
-                futures.append(f)
-                where[f.key] = (i, j)
+            f = client.submit(this.map_column, fut_bytes, digest, float(v), [float(a) for a in a0], params,
+                              cfg["t_end"], cfg["dt"], pure=False)
+            futures.append(f)
+            where[f.key] = i
         labels = np.empty((len(V), len(a0)), dtype=object)
         amps = np.zeros((len(V), len(a0)))
         done = 0
         for f in as_completed(futures):
-            i, j = where[f.key]
-            labels[i, j], amps[i, j] = f.result()
-            done += 1
+            i = where[f.key]
+            for j, (lab, amp) in enumerate(f.result()):
+                labels[i, j], amps[i, j] = lab, amp
+            done += len(a0)
             if progress:
-                _text_bar(done, len(futures), t_start)
+                _text_bar(done, labels.size, t_start)
         if progress:
             sys.stderr.write("\n")
         wall = time.time() - t_start
