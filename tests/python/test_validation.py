@@ -19,7 +19,6 @@ import validate  # noqa: E402
 import wingfmu  # noqa: E402
 
 FMU = wingfmu.fmu_path()
-pytestmark = pytest.mark.skipif(not FMU.is_file(), reason=f"no FMU at {FMU} (run `cargo build-fmu`)")
 
 MAP_CFG = dict(v=(10.0, 16.0, 4), alpha0_deg=(2.0, 17.0, 3), t_end=12.0, dt=0.01)
 
