@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Runs every test of AeroelasticWing on a fresh Debian machine with a Rust toolchain:
+# installs what the tests need (libclang for the `fmi` crate's bindgen step, a Python venv with
+# fmpy), checks formatting and lints, builds the FMUs, then runs the Rust and the Python tests.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+step() { printf '\n==> %s\n' "$*"; }
+
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
+
+if ! ldconfig -p 2>/dev/null | grep -q 'libclang\(-[0-9.]*\)\?\.so'; then
+  step "installing libclang-dev (bindgen in the fmi crate needs it)"
+  as_root apt-get update -qq
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
+fi
+
+venv=.venv
+if [ ! -x "$venv/bin/python" ]; then
+  step "creating the Python venv $venv"
+  python3 -m venv "$venv"
+fi
+step "installing the Python requirements (fmpy, numpy, matplotlib, dask, pytest)"
+"$venv/bin/python" -m pip install -q --disable-pip-version-check -r examples/requirements.txt
+
+step "cargo fmt --check"
+cargo fmt --all -- --check
+step "cargo clippy"
+cargo clippy --workspace --all-targets -- -D warnings
+
+step "building the FMUs (cargo build-fmu)"
+cargo build-fmu
+
+step "Rust tests"
+cargo test --workspace --release
+step "benchmarks build"
+cargo bench --workspace --no-run
+
+step "Python tests (fmpy)"
+AEROELASTIC_FMU="$PWD/target/fmu/2.0/AeroelasticWing.fmu" "$venv/bin/python" -m pytest tests/python -q
