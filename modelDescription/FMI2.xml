@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AeroelasticWing"
-  guid="{98e347e0-3d20-3800-c319-7517f6c53d6d}"
+  guid="{30c1fecf-9440-90a6-95e3-f6b6775c64b8}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -156,11 +156,11 @@
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="V_flutter" valueReference="13" description="Linear flutter speed from an eigenvalue analysis; 0 when the wing does not flutter below 300 m/s (the search limit; a warning is logged)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="V_flutter" valueReference="13" description="Linear flutter speed from an eigenvalue analysis: the smallest V at which a mode's damping crosses zero (static divergence when f_flutter = 0); 0 when the wing is stable up to 300 m/s (the search limit; a warning is logged)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="f_flutter" valueReference="14" description="Linear flutter frequency; 0 when there is no flutter (see V_flutter)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_flutter" valueReference="14" description="Frequency of the mode that goes unstable at V_flutter; 0 for static divergence or no instability" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 16 -->

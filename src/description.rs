@@ -200,20 +200,11 @@ fn scalar_variable(xml: &mut String, vr: usize, v: &Variable) {
          causality=\"{}\" variability=\"{}\"{initial}>",
         v.name,
         escape(v.description),
-        causality_name(v.causality),
+        v.causality.as_str(),
         variability_name(v.variability),
     );
     let _ = writeln!(xml, "      {}", type_element(v));
     xml.push_str("    </ScalarVariable>\n");
-}
-
-fn causality_name(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-    }
 }
 
 fn variability_name(v: Variability) -> &'static str {
@@ -405,7 +396,7 @@ fn documentation_row(vr: usize, v: &Variable) -> String {
         "<tr><td>{}</td><td>{vr}</td><td>{}</td><td>{kind}</td><td>{unit}</td><td>{start}</td>\
          <td>{}</td><td>{}</td><td>{}</td></tr>\n",
         v.name,
-        causality_name(v.causality),
+        v.causality.as_str(),
         opt(v.min),
         opt(v.max),
         escape(v.description)

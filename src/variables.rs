@@ -20,6 +20,19 @@ pub enum Causality {
     Output,
 }
 
+impl Causality {
+    /// The attribute value the FMI standard spells for it.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
 /// When a variable may change (FMI `variability`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Variability {
@@ -374,7 +387,7 @@ pub static VARIABLES: [Variable; COUNT] = [
     calculated("f_y", "Hz", "Undamped frequency of the coupled plunge-dominated mode at V = 0",
         |c| c.f_y),
     calculated("V_flutter", "m/s", FLUTTER_SPEED_DESCRIPTION, |c| c.v_flutter),
-    calculated("f_flutter", "Hz", "Linear flutter frequency; 0 when there is no flutter (see V_flutter)",
+    calculated("f_flutter", "Hz", "Frequency of the mode that goes unstable at V_flutter; 0 for static divergence or no instability",
         |c| c.f_flutter),
     non_negative(parameter("m_T", Some("kg"), "Total mass that plunges (carriage + wing), > 0",
         |p| p.plunge_mass, |p, v| p.plunge_mass = v)),
@@ -439,8 +452,9 @@ pub static VARIABLES: [Variable; COUNT] = [
 ];
 
 /// Description of `V_flutter`, which also says what 0 means.
-const FLUTTER_SPEED_DESCRIPTION: &str = "Linear flutter speed from an eigenvalue analysis; \
-    0 when the wing does not flutter below 300 m/s (the search limit; a warning is logged)";
+const FLUTTER_SPEED_DESCRIPTION: &str = "Linear flutter speed from an eigenvalue analysis: \
+    the smallest V at which a mode's damping crosses zero (static divergence when f_flutter = 0); \
+    0 when the wing is stable up to 300 m/s (the search limit; a warning is logged)";
 
 /// The variable with value reference `vr`.
 #[must_use]
