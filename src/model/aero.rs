@@ -69,12 +69,14 @@ impl Aerodynamics {
     /// Apparent-mass contribution to the mass matrix (SPEC section 2): the entries
     /// (s pi rho b^2, -s pi rho b^3 a, s pi rho b^4 (1/8 + a^2)) of M11, M12 = M21 and M22.
     #[must_use]
+    #[inline]
     pub fn apparent_mass_entries(&self) -> (f64, f64, f64) {
         self.apparent_entries
     }
 
     /// Downwash at the three-quarter chord, w (m/s).
     #[must_use]
+    #[inline]
     pub fn downwash(&self, state: &State, airspeed: f64) -> f64 {
         state.velocity[PLUNGE]
             + airspeed * (state.pitch() + self.static_angle)
@@ -84,6 +86,7 @@ impl Aerodynamics {
     /// The downwash that the circulation sees: w itself for C = 1, or the Duhamel integral of
     /// Wagner's function, phi(0) w + (V/b) sum A_i B_i z_i, for the unsteady model.
     #[must_use]
+    #[inline]
     pub fn effective_downwash(&self, state: &State, airspeed: f64) -> f64 {
         let w = self.downwash(state, airspeed);
         match self.model {
@@ -100,6 +103,7 @@ impl Aerodynamics {
 
     /// Rates of the lag states, z_i' = w - B_i (V/b) z_i (zero for quasi-steady aerodynamics).
     #[must_use]
+    #[inline]
     pub fn lag_rates(&self, state: &State, airspeed: f64) -> Vector2<f64> {
         match self.model {
             AeroModel::QuasiSteady => Vector2::zeros(),
@@ -117,6 +121,7 @@ impl Aerodynamics {
     /// The aerodynamic loads that do not depend on acceleration, as generalised forces on the
     /// right-hand side of the equations of motion: (-s L, s M) without the apparent-mass terms.
     #[must_use]
+    #[inline]
     pub fn velocity_loads(&self, state: &State, airspeed: f64) -> Vector2<f64> {
         let circulatory_lift =
             self.lift_slope * airspeed * self.effective_downwash(state, airspeed);

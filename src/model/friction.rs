@@ -62,6 +62,7 @@ pub fn contacts_from_velocity(velocity: &Vector2<f64>) -> Contacts {
 /// A slipping DOF feels the friction `-limit * direction`; a stuck DOF has zero acceleration and
 /// feels whatever friction holds it there (its reaction).
 #[must_use]
+#[inline]
 pub fn resolve(
     mass: &Matrix2<f64>,
     applied: &Vector2<f64>,

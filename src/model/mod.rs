@@ -69,6 +69,7 @@ impl Model {
     }
 
     /// cos and sin of alpha + theta in the kinematic terms; (1, 0) with linear kinematics.
+    #[inline]
     fn kinematic_terms(&self, pitch: f64) -> (f64, f64) {
         if self.params.kinematic_nonlinearity {
             let (sin, cos) = trig::sin_cos(pitch + self.params.static_angle);
@@ -85,6 +86,7 @@ impl Model {
         self.mass_matrix_with(cos)
     }
 
+    #[inline]
     fn mass_matrix_with(&self, cos: f64) -> Matrix2<f64> {
         let (a11, a12, a22) = self.aero.apparent_mass_entries();
         let m12 = self.imbalance * cos + a12;
@@ -98,6 +100,7 @@ impl Model {
 
     /// Spring restoring loads (K_y (y + xi y^3), K_alpha (alpha + zeta alpha^3)).
     #[must_use]
+    #[inline]
     pub fn spring_loads(&self, displacement: &Vector2<f64>) -> Vector2<f64> {
         let p = &self.params;
         let (y, alpha) = (displacement[PLUNGE], displacement[PITCH]);
@@ -114,6 +117,7 @@ impl Model {
         self.applied_loads_with(sin, state, inputs)
     }
 
+    #[inline]
     fn applied_loads_with(&self, sin: f64, state: &State, inputs: &Inputs) -> Vector2<f64> {
         let p = &self.params;
         let v = &state.velocity;
@@ -127,6 +131,7 @@ impl Model {
 
     /// Mass matrix and applied loads at one state, sharing one evaluation of sin and cos.
     #[must_use]
+    #[inline(always)]
     pub fn mass_and_loads(&self, state: &State, inputs: &Inputs) -> (Matrix2<f64>, Vector2<f64>) {
         let (cos, sin) = self.kinematic_terms(state.pitch());
         (
@@ -139,6 +144,7 @@ impl Model {
     ///
     /// A stuck DOF neither moves nor accelerates; its friction is the reaction that holds it.
     #[must_use]
+    #[inline(always)]
     pub fn derivative(&self, state: &State, inputs: &Inputs, contacts: &Contacts) -> StateRate {
         let (mass, applied) = self.mass_and_loads(state, inputs);
         let (acceleration, _) = friction::resolve(&mass, &applied, &self.friction_limits, contacts);

@@ -16,7 +16,7 @@ const PIO2_LOW: f64 = 6.077_100_506_506_192e-11;
 
 /// (sin x, cos x).
 #[must_use]
-#[inline]
+#[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() <= std::f64::consts::FRAC_PI_4 {
         return (sin_taylor(x), cos_taylor(x));
@@ -38,43 +38,48 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
-/// sin r for |r| <= pi/4: Taylor series to r^15 (truncation error below 5e-17), as
-/// r - r^3 (1/3! - r^2 (1/5! - r^2 (... - r^2 / 15!))).
+/// sin r for |r| <= pi/4: the Taylor series to r^15 (truncation error below 5e-17), as
+/// r + r u Q(u) with u = r^2, Q evaluated by Estrin's scheme: pairs of terms combine in
+/// parallel, so the dependency chain is four multiply-adds deep instead of Horner's seven.
 #[inline]
 fn sin_taylor(r: f64) -> f64 {
-    const INVERSE_ODD_FACTORIALS: [f64; 6] = [
-        1.0 / 6_227_020_800.0,
-        1.0 / 39_916_800.0,
-        1.0 / 362_880.0,
-        1.0 / 5_040.0,
+    const Q: [f64; 7] = [
+        -1.0 / 6.0,
         1.0 / 120.0,
-        1.0 / 6.0,
+        -1.0 / 5_040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+        -1.0 / 1_307_674_368_000.0,
     ];
-    let r2 = r * r;
-    let p = INVERSE_ODD_FACTORIALS
-        .iter()
-        .fold(1.0 / 1_307_674_368_000.0, |p, inverse| inverse - r2 * p);
-    r - r * r2 * p
+    let u = r * r;
+    let u2 = u * u;
+    let u4 = u2 * u2;
+    let low = (Q[0] + Q[1] * u) + u2 * (Q[2] + Q[3] * u);
+    let high = (Q[4] + Q[5] * u) + u2 * Q[6];
+    r + r * u * (low + u4 * high)
 }
 
-/// cos r for |r| <= pi/4: Taylor series to r^16 (truncation error below 3e-18), as
-/// 1 - r^2 (1/2! - r^2 (1/4! - r^2 (... - r^2 / 16!))).
+/// cos r for |r| <= pi/4: the Taylor series to r^16 (truncation error below 3e-18), as
+/// 1 + u R(u) with u = r^2, R evaluated by Estrin's scheme.
 #[inline]
 fn cos_taylor(r: f64) -> f64 {
-    const INVERSE_EVEN_FACTORIALS: [f64; 7] = [
-        1.0 / 87_178_291_200.0,
-        1.0 / 479_001_600.0,
-        1.0 / 3_628_800.0,
-        1.0 / 40_320.0,
-        1.0 / 720.0,
+    const R: [f64; 8] = [
+        -0.5,
         1.0 / 24.0,
-        0.5,
+        -1.0 / 720.0,
+        1.0 / 40_320.0,
+        -1.0 / 3_628_800.0,
+        1.0 / 479_001_600.0,
+        -1.0 / 87_178_291_200.0,
+        1.0 / 20_922_789_888_000.0,
     ];
-    let r2 = r * r;
-    let p = INVERSE_EVEN_FACTORIALS
-        .iter()
-        .fold(1.0 / 20_922_789_888_000.0, |p, inverse| inverse - r2 * p);
-    1.0 - r2 * p
+    let u = r * r;
+    let u2 = u * u;
+    let u4 = u2 * u2;
+    let low = (R[0] + R[1] * u) + u2 * (R[2] + R[3] * u);
+    let high = (R[4] + R[5] * u) + u2 * (R[6] + R[7] * u);
+    1.0 + u * (low + u4 * high)
 }
 
 #[cfg(test)]

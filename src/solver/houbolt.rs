@@ -57,6 +57,19 @@ pub struct Houbolt {
     known: usize,
     /// The step size the history is spaced by.
     spacing: f64,
+    /// The inverse Jacobian of the last implicit solve, reused while it still converges.
+    iteration: Option<IterationMatrix>,
+}
+
+/// The inverse Jacobian of the discrete equations and what it was computed for. The Jacobian
+/// changes little from one step to the next, so Newton's method with a kept matrix (the
+/// "modified Newton" method) converges in a few residual evaluations instead of recomputing
+/// four finite differences every iteration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct IterationMatrix {
+    inverse: Matrix4<f64>,
+    contacts: Contacts,
+    step: f64,
 }
 
 /// The backward differences of one unknown point against the history.
@@ -75,7 +88,8 @@ impl Houbolt {
 
     /// Forgets the history, e.g. after the state was set from outside.
     pub fn restart(&mut self) {
-        self.known = 0;
+        // Forgetting the kept Jacobian too makes a restarted run repeat the first bit for bit.
+        *self = Houbolt::default();
     }
 
     /// Advances `state` by one step `h`.
@@ -175,9 +189,10 @@ impl Houbolt {
         (r, needed_friction)
     }
 
-    /// Newton's method on the residual, started from a quadratic extrapolation.
+    /// Newton's method on the residual, started from a quadratic extrapolation, with the
+    /// inverse Jacobian kept across steps and refreshed when it no longer contracts fast.
     fn solve(
-        &self,
+        &mut self,
         model: &Model,
         current: &Point,
         inputs: &Inputs,
@@ -194,26 +209,62 @@ impl Houbolt {
         let z = predict(current.aero_lag, older.aero_lag, oldest.aero_lag);
         let mut x = Vector4::new(q[0], q[1], z[0], z[1]);
         let (mut r, mut friction) = self.residual(model, current, &x, inputs, contacts, h);
-        for _ in 0..MAX_NEWTON_ITERATIONS {
-            let mut jacobian = Matrix4::zeros();
-            for j in 0..4 {
-                let delta = 1e-7 * (x[j].abs() + SCALE[j]);
-                let mut shifted = x;
-                shifted[j] += delta;
-                let (r_shifted, _) = self.residual(model, current, &shifted, inputs, contacts, h);
-                jacobian.set_column(j, &((r_shifted - r) / delta));
-            }
-            let Some(correction) = jacobian.lu().solve(&r) else {
-                break;
-            };
+        let reusable = self
+            .iteration
+            .is_some_and(|m| m.contacts == *contacts && m.step == h);
+        let mut fresh = false;
+        if !reusable {
+            self.refresh_jacobian(model, current, &x, &r, inputs, contacts, h);
+            fresh = true;
+        }
+        let mut previous = f64::INFINITY;
+        for iteration in 0..MAX_NEWTON_ITERATIONS {
+            let Some(matrix) = self.iteration else { break };
+            let correction = matrix.inverse * r;
             x -= correction;
             (r, friction) = self.residual(model, current, &x, inputs, contacts, h);
-            let converged = (0..4).all(|j| correction[j].abs() <= 1e-13 * (x[j].abs() + SCALE[j]));
-            if converged {
+            let size = (0..4)
+                .map(|j| correction[j].abs() / (x[j].abs() + SCALE[j]))
+                .fold(0.0, f64::max);
+            if size <= 1e-13 {
                 break;
             }
+            if !fresh && (size > 0.25 * previous || iteration >= 6) {
+                self.refresh_jacobian(model, current, &x, &r, inputs, contacts, h);
+                fresh = true;
+            }
+            previous = size;
         }
         (x, friction)
+    }
+
+    /// Finite-difference Jacobian of the residual at `x` (whose residual is `r`), inverted.
+    #[allow(clippy::too_many_arguments)]
+    fn refresh_jacobian(
+        &mut self,
+        model: &Model,
+        current: &Point,
+        x: &Vector4<f64>,
+        r: &Vector4<f64>,
+        inputs: &Inputs,
+        contacts: &Contacts,
+        h: f64,
+    ) {
+        let mut jacobian = Matrix4::zeros();
+        for j in 0..4 {
+            let delta = 1e-7 * (x[j].abs() + SCALE[j]);
+            let mut shifted = *x;
+            shifted[j] += delta;
+            let (r_shifted, _) = self.residual(model, current, &shifted, inputs, contacts, h);
+            jacobian.set_column(j, &((r_shifted - r) / delta));
+        }
+        if let Some(inverse) = jacobian.try_inverse() {
+            self.iteration = Some(IterationMatrix {
+                inverse,
+                contacts: *contacts,
+                step: h,
+            });
+        }
     }
 
     /// One Houbolt step with the contact modes of t_n; a step in which a mode would change

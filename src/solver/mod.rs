@@ -12,6 +12,9 @@ pub use houbolt::Houbolt;
 pub const STEPS_PER_PERIOD: f64 = 256.0;
 
 /// One integrator with whatever history it carries between steps.
+// Houbolt's history is a few hundred bytes held inline on purpose: a Wing is one flat value with
+// no heap behind it, so copying it is a complete snapshot.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Integrator {
     /// Classical RK4 (no history).

@@ -15,6 +15,7 @@ const MAX_ROOT_ITERATIONS: usize = 60;
 
 /// One plain RK4 step of length `h` with the contact modes held fixed.
 #[must_use]
+#[inline]
 pub fn rk4(model: &Model, state: &State, inputs: &Inputs, contacts: &Contacts, h: f64) -> State {
     let k1 = model.derivative(state, inputs, contacts);
     let k2 = model.derivative(&state.advanced(&k1, 0.5 * h), inputs, contacts);
@@ -64,6 +65,9 @@ fn stopping_fraction(
         forward_velocity(state, contacts, dof).unwrap_or(0.0),
         end_velocity,
     );
+    // Zeroing a residual velocity this small moves the event by ~1e-12 of the step: far below
+    // the integrator's own error, and it only removes (never adds) kinetic energy.
+    let tolerance = 1e-12 * (g_lo.abs() + g_hi.abs());
     let mut side = 0;
     for _ in 0..MAX_ROOT_ITERATIONS {
         if hi - lo <= 1e-14 {
@@ -74,6 +78,9 @@ fn stopping_fraction(
             t = 0.5 * (lo + hi);
         }
         let g = velocity_after(t);
+        if g.abs() <= tolerance {
+            return t;
+        }
         if g > 0.0 {
             lo = t;
             g_lo = g;
@@ -88,8 +95,6 @@ fn stopping_fraction(
                 g_lo *= 0.5;
             }
             side = 1;
-        } else {
-            return t;
         }
     }
     hi
