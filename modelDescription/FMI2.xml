@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AeroelasticWing"
-  guid="{30c1fecf-9440-90a6-95e3-f6b6775c64b8}"
+  guid="{97803e17-cf4d-63e5-61d6-f181e3e43ff4}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -104,8 +104,8 @@
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="V_inf" valueReference="0" description="Freestream velocity (from a tunnel or flight model)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="V_inf" valueReference="0" description="Freestream velocity (from a tunnel or flight model), &gt;= 0" causality="input" variability="continuous">
+      <Real unit="m/s" start="0" min="0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="F_ext" valueReference="1" description="External force on the elastic axis along +y (downward)" causality="input" variability="continuous">

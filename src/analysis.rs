@@ -7,7 +7,7 @@
 //! With unsteady aerodynamics the two lag states join the state vector.
 
 use crate::model::aero::{JONES_A, JONES_B};
-use crate::model::{Inputs, Model, State, PITCH, PLUNGE};
+use crate::model::{Inputs, Model, PITCH, PLUNGE};
 use crate::params::{AeroModel, Params};
 use nalgebra::{Complex, DMatrix, Matrix2, Vector2};
 use std::f64::consts::PI;
@@ -77,6 +77,8 @@ pub struct Linearization {
     downwash_v: Vector2<f64>,
     /// Decay rates B_i V / b of the lag states.
     lag_decay: Vector2<f64>,
+    /// V / b, the rate of reduced time.
+    lag_rate: f64,
 }
 
 /// The static equilibrium under constant inputs: the cubic pitch equation first (pitch does not
@@ -148,7 +150,7 @@ impl Linearization {
             AeroModel::QuasiSteady => (1.0, Vector2::zeros()),
             AeroModel::Unsteady => (
                 1.0 - JONES_A[0] - JONES_A[1],
-                Vector2::new(JONES_A[0] * JONES_B[0], JONES_A[1] * JONES_B[1]) * (v / b),
+                Vector2::new(JONES_A[0] * JONES_B[0], JONES_A[1] * JONES_B[1]),
             ),
         };
         let downwash_q = Vector2::new(0.0, v);
@@ -178,6 +180,7 @@ impl Linearization {
             downwash_q,
             downwash_v,
             lag_decay: Vector2::new(JONES_B[0], JONES_B[1]) * (v / b),
+            lag_rate: v / b,
         }
     }
 
@@ -209,10 +212,10 @@ impl Linearization {
                 for j in 0..2 {
                     a[(2 + i, 4 + j)] = lag[(i, j)];
                 }
-                // z_i' = w - B_i (V/b) z_i
+                // z_i' = (V/b) (w - B_i z_i)
                 for j in 0..2 {
-                    a[(4 + i, j)] = self.downwash_q[j];
-                    a[(4 + i, 2 + j)] = self.downwash_v[j];
+                    a[(4 + i, j)] = self.lag_rate * self.downwash_q[j];
+                    a[(4 + i, 2 + j)] = self.lag_rate * self.downwash_v[j];
                 }
                 a[(4 + i, 4 + i)] = -self.lag_decay[i];
             }
@@ -379,23 +382,4 @@ fn mode_point(eigenvalue: Complex<f64>) -> ModePoint {
         frequency_hz: eigenvalue.im / (2.0 * PI),
         eigenvalue,
     }
-}
-
-/// The linear state derivative of a small perturbation, for checks against the nonlinear model.
-#[must_use]
-pub fn perturbation_rate(lin: &Linearization, perturbation: &State) -> Vec<f64> {
-    let mut x = vec![
-        perturbation.displacement[0],
-        perturbation.displacement[1],
-        perturbation.velocity[0],
-        perturbation.velocity[1],
-    ];
-    if lin.aero_model == AeroModel::Unsteady {
-        x.extend([perturbation.aero_lag[0], perturbation.aero_lag[1]]);
-    }
-    let a = lin.state_matrix();
-    (&a * nalgebra::DVector::from_vec(x))
-        .iter()
-        .copied()
-        .collect()
 }

@@ -366,8 +366,8 @@ pub const COUNT: usize = 43;
 /// section 3. The value reference of each is its index.
 #[rustfmt::skip]
 pub static VARIABLES: [Variable; COUNT] = [
-    input("V_inf", "m/s", "Freestream velocity (from a tunnel or flight model)",
-        |i| i.airspeed, |i, v| i.airspeed = v),
+    non_negative(input("V_inf", "m/s", "Freestream velocity (from a tunnel or flight model), >= 0",
+        |i| i.airspeed, |i, v| i.airspeed = v)),
     input("F_ext", "N", "External force on the elastic axis along +y (downward)",
         |i| i.external_force, |i, v| i.external_force = v),
     input("M_ext", "N.m", "External moment about the elastic axis, nose-up (e.g. from a control law)",

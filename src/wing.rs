@@ -40,7 +40,10 @@ pub enum StepError {
         /// Its value.
         value: f64,
     },
-    /// The interval is negative, zero-or-less or not finite.
+    /// The freestream comes from behind: thin-airfoil theory assumes it meets the leading edge.
+    #[error("input V_inf = {0} m/s must be >= 0 (the flow meets the leading edge)")]
+    NegativeAirspeed(f64),
+    /// The interval is zero, negative or not finite.
     #[error("communication step {0} s must be a finite number > 0")]
     BadInterval(f64),
     /// The solution left the floating-point range; the state is kept at the last good instant.
@@ -253,6 +256,9 @@ fn check_inputs(inputs: &Inputs) -> Result<(), StepError> {
             return Err(StepError::NonFiniteInput { name, value });
         }
     }
+    if inputs.airspeed < 0.0 {
+        return Err(StepError::NegativeAirspeed(inputs.airspeed));
+    }
     Ok(())
 }
 
@@ -274,6 +280,9 @@ mod tests {
             )
             .unwrap_err();
         assert!(err.to_string().contains("M_ext = NaN"), "{err}");
+        assert_eq!(wing, before);
+        let err = wing.advance(0.01, Inputs::with_airspeed(-3.0)).unwrap_err();
+        assert!(err.to_string().contains("V_inf = -3"), "{err}");
         assert_eq!(wing, before);
     }
 
@@ -298,7 +307,9 @@ mod tests {
         })
         .unwrap();
         let mut result = Ok(Outputs::default());
+        let mut last_good = wing.clone();
         for _ in 0..20_000 {
+            last_good = wing.clone();
             result = wing.advance(0.05, Inputs::with_airspeed(200.0));
             if result.is_err() {
                 break;
@@ -309,6 +320,10 @@ mod tests {
             "{result:?}"
         );
         assert!(wing.state().is_finite());
+        assert_eq!(
+            wing, last_good,
+            "a failed step must leave the wing where it was"
+        );
     }
 
     #[test]

@@ -95,25 +95,24 @@ fn fft_of_free_response_finds_the_eigenvalue_frequencies() {
     }
 }
 
+/// RK4 only: Houbolt's method damps numerically by design, so it does not conserve energy.
 #[test]
 fn energy_is_conserved_without_damping_friction_or_wind() {
-    for solver in [Solver::Rk4] {
-        let p = Params {
-            plunge_hardening: 0.09,
-            pitch_hardening: 50.0,
-            solver,
-            ..frictionless_undamped()
-        };
-        let mut wing = Wing::new(p).unwrap();
-        let initial = wing.energy();
-        let mut worst: f64 = 0.0;
-        for _ in 0..10_000 {
-            wing.advance(0.001, Inputs::default()).unwrap();
-            worst = worst.max((wing.energy() - initial).abs() / initial);
-        }
-        println!("{solver:?}: largest relative energy drift over 10 s: {worst:e}");
-        assert!(worst < 1e-6, "{solver:?}: drift {worst:e}");
+    let mut wing = Wing::new(Params {
+        plunge_hardening: 0.09,
+        pitch_hardening: 50.0,
+        solver: Solver::Rk4,
+        ..frictionless_undamped()
+    })
+    .unwrap();
+    let initial = wing.energy();
+    let mut worst: f64 = 0.0;
+    for _ in 0..10_000 {
+        wing.advance(0.001, Inputs::default()).unwrap();
+        worst = worst.max((wing.energy() - initial).abs() / initial);
     }
+    println!("RK4: largest relative energy drift over 10 s: {worst:e}");
+    assert!(worst < 1e-6, "drift {worst:e}");
 }
 
 #[test]

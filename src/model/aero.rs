@@ -84,7 +84,7 @@ impl Aerodynamics {
     }
 
     /// The downwash that the circulation sees: w itself for C = 1, or the Duhamel integral of
-    /// Wagner's function, phi(0) w + (V/b) sum A_i B_i z_i, for the unsteady model.
+    /// Wagner's function, phi(0) w + sum A_i B_i z_i, for the unsteady model.
     #[must_use]
     #[inline]
     pub fn effective_downwash(&self, state: &State, airspeed: f64) -> f64 {
@@ -92,16 +92,18 @@ impl Aerodynamics {
         match self.model {
             AeroModel::QuasiSteady => w,
             AeroModel::Unsteady => {
-                let rate = airspeed / self.semichord;
                 (1.0 - JONES_A[0] - JONES_A[1]) * w
-                    + rate
-                        * (JONES_A[0] * JONES_B[0] * state.aero_lag[0]
-                            + JONES_A[1] * JONES_B[1] * state.aero_lag[1])
+                    + JONES_A[0] * JONES_B[0] * state.aero_lag[0]
+                    + JONES_A[1] * JONES_B[1] * state.aero_lag[1]
             }
         }
     }
 
-    /// Rates of the lag states, z_i' = w - B_i (V/b) z_i (zero for quasi-steady aerodynamics).
+    /// Rates of the lag states, z_i' = (V/b) (w - B_i z_i) (zero for quasi-steady aerodynamics).
+    ///
+    /// Jones' lags live in reduced time tau = int V dt / b, so their time rates carry V/b as a
+    /// factor: the air, not the clock, makes the wake age. With no wind they hold still, and a
+    /// tunnel that starts up sees Wagner's indicial response from phi(0) on.
     #[must_use]
     #[inline]
     pub fn lag_rates(&self, state: &State, airspeed: f64) -> Vector2<f64> {
@@ -111,8 +113,8 @@ impl Aerodynamics {
                 let w = self.downwash(state, airspeed);
                 let rate = airspeed / self.semichord;
                 Vector2::new(
-                    w - JONES_B[0] * rate * state.aero_lag[0],
-                    w - JONES_B[1] * rate * state.aero_lag[1],
+                    rate * (w - JONES_B[0] * state.aero_lag[0]),
+                    rate * (w - JONES_B[1] * state.aero_lag[1]),
                 )
             }
         }

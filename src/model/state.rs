@@ -49,7 +49,8 @@ pub struct State {
     pub displacement: Vector2<f64>,
     /// (y', alpha') in m/s and rad/s.
     pub velocity: Vector2<f64>,
-    /// The two lag states of the Jones approximation of Wagner's function (m).
+    /// The two lag states of the Jones approximation of Wagner's function (m/s, filtered
+    /// downwash).
     pub aero_lag: Vector2<f64>,
 }
 
