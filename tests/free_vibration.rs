@@ -187,6 +187,36 @@ fn friction_brings_the_wing_to_rest_and_holds_it_there() {
 }
 
 #[test]
+fn a_stuck_dof_is_never_held_beyond_the_coulomb_limit() {
+    // A heavy pitch friction: the bearing sticks while the plunge mode swings it by inertia.
+    for solver in [Solver::Rk4, Solver::Houbolt] {
+        let mut wing = Wing::new(Params {
+            pitch_friction: 0.5,
+            solver,
+            ..Params::default()
+        })
+        .unwrap();
+        let model = *wing.model();
+        let (mut held, mut worst) = (0, 0.0_f64);
+        for _ in 0..5000 {
+            wing.advance(0.001, Inputs::default()).unwrap();
+            if wing.contacts()[1].is_stuck() {
+                held += 1;
+                let holding =
+                    model.friction_loads(wing.state(), &Inputs::default(), wing.contacts());
+                worst = worst.max(holding[1].abs() / model.friction_limits()[1]);
+            }
+        }
+        println!("{solver:?}: pitch stuck at {held} of 5000 points, holding at most {worst:.6} of the limit");
+        assert!(held > 1000, "{solver:?}: the case should stick");
+        assert!(
+            worst <= 1.0 + 1e-9,
+            "{solver:?}: held at {worst} of the limit"
+        );
+    }
+}
+
+#[test]
 fn a_wing_released_inside_the_friction_band_never_moves() {
     let p = Params::default();
     let within = 0.5 * p.pitch_friction_moment() / p.pitch_stiffness;

@@ -67,6 +67,32 @@ fn houbolt_converges_with_second_order() {
     assert!((order - 2.0).abs() < 0.3, "order {order}");
 }
 
+/// Stick-slip events (a pitch bearing with heavy friction that sticks and breaks loose while the
+/// plunge mode swings) are located exactly, so RK4 keeps its order through them.
+#[test]
+fn rk4_keeps_fourth_order_through_stick_slip_events() {
+    let end = |steps: usize| {
+        let duration = 2.0;
+        let mut wing = Wing::new(Params {
+            pitch_friction: 0.5,
+            internal_step: duration / steps as f64,
+            ..Params::default()
+        })
+        .unwrap();
+        wing.advance(duration, Inputs::default()).unwrap();
+        let s = wing.state();
+        nalgebra::Vector2::new(s.plunge() * 1e3, s.pitch() * 1e3)
+    };
+    let reference = end(204_800);
+    let errors: Vec<f64> = [3200, 6400, 12_800]
+        .iter()
+        .map(|&n| (end(n) - reference).norm())
+        .collect();
+    let orders: Vec<f64> = errors.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
+    println!("RK4 with stick-slip: errors {errors:?}, orders {orders:?}");
+    assert!(orders.iter().all(|o| (o - 4.0).abs() < 0.3), "{orders:?}");
+}
+
 #[test]
 fn rk4_and_houbolt_agree_on_the_fig8_limit_cycle() {
     let cycle = |solver| {

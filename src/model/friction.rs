@@ -97,26 +97,36 @@ pub fn resolve(
     (acceleration, friction)
 }
 
+/// Slack of [`settle`] between events: round-off never frees a DOF held at its limit.
+pub const HOLDING_SLACK: f64 = 1e-12;
+/// Slack of [`settle`] at a breakaway event: the DOF that reached its limit lets go.
+pub const BREAKAWAY_SLACK: f64 = -1e-9;
+
 /// Decides which stuck DOFs break loose: those whose holding friction would exceed the Coulomb
 /// limit. A DOF that breaks loose slips in the direction the other loads push it.
 ///
 /// Releases one DOF at a time, the one most over its limit, because freeing one changes the load
 /// on the other through the inertial coupling; a release that would not actually move the DOF
 /// the way it slips is not made.
+///
+/// `slack` is the relative excess over the limit that releases a DOF: a hair above zero
+/// normally, so that round-off does not free a DOF held exactly at its limit, and a hair below
+/// zero at a breakaway event, where the integrator has just brought the load to the limit.
 pub fn settle(
     mass: &Matrix2<f64>,
     applied: &Vector2<f64>,
     limits: &Vector2<f64>,
     contacts: &mut Contacts,
+    slack: f64,
 ) {
     for _ in 0..2 {
         let (_, friction) = resolve(mass, applied, limits, contacts);
         let mut worst: Option<(usize, f64)> = None;
         for dof in [PLUNGE, PITCH] {
             if contacts[dof].is_stuck() {
-                // Relative excess over the limit; a zero limit releases on any load at all.
+                // Excess over the limit; a zero limit releases on any load at all.
                 let excess = friction[dof].abs() - limits[dof];
-                if excess > 1e-12 * limits[dof] && worst.is_none_or(|(_, e)| excess > e) {
+                if excess > slack * limits[dof] && worst.is_none_or(|(_, e)| excess > e) {
                     worst = Some((dof, excess));
                 }
             }
@@ -127,7 +137,10 @@ pub fn settle(
             direction: -friction[dof].signum(),
         };
         let (acceleration, _) = resolve(mass, applied, limits, &trial);
-        if acceleration[dof] * -friction[dof].signum() > 0.0 {
+        // At a breakaway event the load has only just reached the limit, so the freed DOF starts
+        // from zero acceleration: a round-off sign there must not keep it stuck.
+        let breakaway = slack < 0.0;
+        if breakaway || acceleration[dof] * -friction[dof].signum() > 0.0 {
             *contacts = trial;
         } else {
             return;
@@ -159,7 +172,7 @@ mod tests {
         let limits = Vector2::new(1.0, 0.01);
         let applied = Vector2::new(0.5, 0.005);
         let mut contacts = [Contact::Stuck, Contact::Stuck];
-        settle(&mass(), &applied, &limits, &mut contacts);
+        settle(&mass(), &applied, &limits, &mut contacts, HOLDING_SLACK);
         assert_eq!(contacts, [Contact::Stuck, Contact::Stuck]);
         let (acceleration, friction) = resolve(&mass(), &applied, &limits, &contacts);
         assert_eq!(acceleration, Vector2::zeros());
@@ -171,7 +184,7 @@ mod tests {
         let limits = Vector2::new(1.0, 0.01);
         let applied = Vector2::new(-3.0, 0.0);
         let mut contacts = [Contact::Stuck, Contact::Stuck];
-        settle(&mass(), &applied, &limits, &mut contacts);
+        settle(&mass(), &applied, &limits, &mut contacts, HOLDING_SLACK);
         assert_eq!(contacts[PLUNGE], Contact::Slipping { direction: -1.0 });
         let (acceleration, _) = resolve(&mass(), &applied, &limits, &contacts);
         assert!(acceleration[PLUNGE] < 0.0);

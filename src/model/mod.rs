@@ -163,11 +163,33 @@ impl Model {
 
     /// Releases the stuck DOFs that the present loads pull free (see [`friction::settle`]).
     pub fn settle_contacts(&self, state: &State, inputs: &Inputs, contacts: &mut Contacts) {
+        self.settle_with(state, inputs, contacts, friction::HOLDING_SLACK);
+    }
+
+    /// Releases the stuck DOF whose load has just reached its Coulomb limit (a breakaway event).
+    pub fn break_loose(&self, state: &State, inputs: &Inputs, contacts: &mut Contacts) {
+        self.settle_with(state, inputs, contacts, friction::BREAKAWAY_SLACK);
+    }
+
+    fn settle_with(&self, state: &State, inputs: &Inputs, contacts: &mut Contacts, slack: f64) {
         if !contacts.iter().any(friction::Contact::is_stuck) {
             return;
         }
         let (mass, applied) = self.mass_and_loads(state, inputs);
-        friction::settle(&mass, &applied, &self.friction_limits, contacts);
+        friction::settle(&mass, &applied, &self.friction_limits, contacts, slack);
+    }
+
+    /// The friction loads (N, N m) with the given contact modes: the Coulomb limit against a
+    /// slipping DOF, the holding reaction on a stuck one.
+    #[must_use]
+    pub fn friction_loads(
+        &self,
+        state: &State,
+        inputs: &Inputs,
+        contacts: &Contacts,
+    ) -> Vector2<f64> {
+        let (mass, applied) = self.mass_and_loads(state, inputs);
+        friction::resolve(&mass, &applied, &self.friction_limits, contacts).1
     }
 
     /// Total aerodynamic lift and moment at `state` moving with `rate`.

@@ -191,6 +191,7 @@ impl Houbolt {
 
     /// Newton's method on the residual, started from a quadratic extrapolation, with the
     /// inverse Jacobian kept across steps and refreshed when it no longer contracts fast.
+    /// `None` when it does not converge.
     fn solve(
         &mut self,
         model: &Model,
@@ -198,7 +199,7 @@ impl Houbolt {
         inputs: &Inputs,
         contacts: &Contacts,
         h: f64,
-    ) -> (Vector4<f64>, Vector2<f64>) {
+    ) -> Option<(Vector4<f64>, Vector2<f64>)> {
         let [older, oldest] = &self.history;
         let predict = |n: Vector2<f64>, n1: Vector2<f64>, n2: Vector2<f64>| n * 3.0 - n1 * 3.0 + n2;
         let q = predict(
@@ -208,7 +209,7 @@ impl Houbolt {
         );
         let z = predict(current.aero_lag, older.aero_lag, oldest.aero_lag);
         let mut x = Vector4::new(q[0], q[1], z[0], z[1]);
-        let (mut r, mut friction) = self.residual(model, current, &x, inputs, contacts, h);
+        let (mut r, _) = self.residual(model, current, &x, inputs, contacts, h);
         let reusable = self
             .iteration
             .is_some_and(|m| m.contacts == *contacts && m.step == h);
@@ -219,15 +220,16 @@ impl Houbolt {
         }
         let mut previous = f64::INFINITY;
         for iteration in 0..MAX_NEWTON_ITERATIONS {
-            let Some(matrix) = self.iteration else { break };
+            let matrix = self.iteration?;
             let correction = matrix.inverse * r;
             x -= correction;
+            let friction;
             (r, friction) = self.residual(model, current, &x, inputs, contacts, h);
             let size = (0..4)
                 .map(|j| correction[j].abs() / (x[j].abs() + SCALE[j]))
                 .fold(0.0, f64::max);
             if size <= 1e-13 {
-                break;
+                return Some((x, friction));
             }
             if !fresh && (size > 0.25 * previous || iteration >= 6) {
                 self.refresh_jacobian(model, current, &x, &r, inputs, contacts, h);
@@ -235,7 +237,7 @@ impl Houbolt {
             }
             previous = size;
         }
-        (x, friction)
+        None
     }
 
     /// Finite-difference Jacobian of the residual at `x` (whose residual is `r`), inverted.
@@ -268,9 +270,10 @@ impl Houbolt {
     }
 
     /// One Houbolt step with the contact modes of t_n; a step in which a mode would change
-    /// (a velocity reverses against friction, or a stuck DOF breaks loose) is taken by the
-    /// event-exact RK4 stepper instead. Stopping a DOF inside an implicit step would be an
-    /// impulse on the coupled mass matrix, which can add kinetic energy to the other DOF.
+    /// (a velocity reverses against friction, or a stuck DOF breaks loose), or whose Newton
+    /// solve fails, is taken by the event-exact RK4 stepper instead. Stopping a DOF inside an
+    /// implicit step would be an impulse on the coupled mass matrix, which can add kinetic
+    /// energy to the other DOF.
     fn implicit_step(
         &mut self,
         model: &Model,
@@ -289,7 +292,11 @@ impl Houbolt {
                 modes[dof] = Contact::Slipping { direction: 1.0 };
             }
         }
-        let (next, friction) = self.solve(model, &current, inputs, &modes, h);
+        let Some((next, friction)) = self.solve(model, &current, inputs, &modes, h) else {
+            // Never seen in practice; the explicit step is always there to fall back on.
+            rk4::step(model, state, contacts, inputs, h);
+            return;
+        };
         let (new_state, _) = self.state_at(&current, &next, h);
         let mode_changes = [PLUNGE, PITCH].into_iter().any(|dof| match modes[dof] {
             Contact::Slipping { direction } => {

@@ -1,9 +1,11 @@
 //! Classical fourth-order Runge-Kutta with exact stick/slip events.
 //!
-//! The Coulomb term switches sign where a velocity passes zero, and a Runge-Kutta step across
-//! that switch loses its order and can chatter. So a step that would carry a slipping DOF through
-//! zero velocity is cut where that velocity vanishes (found by regula falsi on the step length),
-//! the DOF is set exactly at rest, and the friction model decides whether it sticks or slips back.
+//! The Coulomb term switches where a velocity passes zero or a holding load reaches the limit, and
+//! a Runge-Kutta step across such a switch loses its order and can chatter. So a step is cut at
+//! every friction event (found by regula falsi on the step length): where a slipping DOF's
+//! velocity vanishes, the DOF is set exactly at rest and the friction model decides whether it
+//! sticks or slips back; where a stuck DOF's holding load reaches the Coulomb limit, it breaks
+//! loose.
 
 use crate::model::friction::{Contact, Contacts};
 use crate::model::{Inputs, Model, State, PITCH, PLUNGE};
@@ -37,36 +39,48 @@ pub fn align_contacts(state: &State, contacts: &mut Contacts) {
     }
 }
 
-/// Velocity of `dof` along its slip direction (positive while it keeps slipping that way).
-fn forward_velocity(state: &State, contacts: &Contacts, dof: usize) -> Option<f64> {
+/// How far `dof` is from its next friction event, positive until it happens: the velocity
+/// along its slip direction while it slips (it stops at zero), the unused part of the Coulomb
+/// limit while it is stuck (it breaks loose at zero).
+fn event_margin(
+    model: &Model,
+    state: &State,
+    inputs: &Inputs,
+    contacts: &Contacts,
+    dof: usize,
+) -> f64 {
     match contacts[dof] {
-        Contact::Slipping { direction } => Some(state.velocity[dof] * direction),
-        Contact::Stuck => None,
+        Contact::Slipping { direction } => state.velocity[dof] * direction,
+        Contact::Stuck => {
+            let holding = model.friction_loads(state, inputs, contacts)[dof];
+            model.friction_limits()[dof] - holding.abs()
+        }
     }
 }
 
-/// The fraction of a step of length `h` after which `dof` stops, given that it is moving
-/// forward at the start and backward at the end (Illinois variant of regula falsi).
-fn stopping_fraction(
+/// The fraction of a step of length `h` at which the event margin of `dof` reaches zero, given
+/// that it is positive at the start and `end_margin` < 0 at the end (Illinois variant of
+/// regula falsi on the length of an RK4 step).
+fn event_fraction(
     model: &Model,
     state: &State,
     inputs: &Inputs,
     contacts: &Contacts,
     h: f64,
     dof: usize,
-    end_velocity: f64,
+    end_margin: f64,
 ) -> f64 {
-    let velocity_after = |fraction: f64| {
+    let margin_after = |fraction: f64| {
         let s = rk4(model, state, inputs, contacts, fraction * h);
-        forward_velocity(&s, contacts, dof).unwrap_or(0.0)
+        event_margin(model, &s, inputs, contacts, dof)
     };
     let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
     let (mut g_lo, mut g_hi) = (
-        forward_velocity(state, contacts, dof).unwrap_or(0.0),
-        end_velocity,
+        event_margin(model, state, inputs, contacts, dof),
+        end_margin,
     );
-    // Zeroing a residual velocity this small moves the event by ~1e-12 of the step: far below
-    // the integrator's own error, and it only removes (never adds) kinetic energy.
+    // A residual margin this small moves the event by ~1e-12 of the step: far below the
+    // integrator's own error. Zeroing a velocity that small only removes kinetic energy.
     let tolerance = 1e-12 * (g_lo.abs() + g_hi.abs());
     let mut side = 0;
     for _ in 0..MAX_ROOT_ITERATIONS {
@@ -77,7 +91,7 @@ fn stopping_fraction(
         if !(t > lo && t < hi) {
             t = 0.5 * (lo + hi);
         }
-        let g = velocity_after(t);
+        let g = margin_after(t);
         if g.abs() <= tolerance {
             return t;
         }
@@ -88,7 +102,7 @@ fn stopping_fraction(
                 g_hi *= 0.5;
             }
             side = -1;
-        } else if g < 0.0 {
+        } else {
             hi = t;
             g_hi = g;
             if side == 1 {
@@ -108,37 +122,33 @@ pub fn step(model: &Model, state: &mut State, contacts: &mut Contacts, inputs: &
     for _ in 0..MAX_EVENTS {
         model.settle_contacts(state, inputs, contacts);
         let trial = rk4(model, state, inputs, contacts, remaining);
-        let mut first_stop: Option<(usize, f64)> = None;
+        let mut first_event: Option<(usize, f64)> = None;
         // A DOF without friction needs no event: its equations are smooth through v = 0.
         let with_friction = [PLUNGE, PITCH]
             .into_iter()
             .filter(|&d| model.friction_limits()[d] > 0.0);
         for dof in with_friction {
-            if let Some(end_velocity) = forward_velocity(&trial, contacts, dof) {
-                if end_velocity < 0.0 {
-                    let fraction = stopping_fraction(
-                        model,
-                        state,
-                        inputs,
-                        contacts,
-                        remaining,
-                        dof,
-                        end_velocity,
-                    );
-                    if first_stop.is_none_or(|(_, f)| fraction < f) {
-                        first_stop = Some((dof, fraction));
-                    }
+            let end_margin = event_margin(model, &trial, inputs, contacts, dof);
+            if end_margin < 0.0 {
+                let fraction =
+                    event_fraction(model, state, inputs, contacts, remaining, dof, end_margin);
+                if first_event.is_none_or(|(_, f)| fraction < f) {
+                    first_event = Some((dof, fraction));
                 }
             }
         }
-        let Some((dof, fraction)) = first_stop else {
+        let Some((dof, fraction)) = first_event else {
             *state = trial;
             return;
         };
         let taken = fraction * remaining;
         *state = rk4(model, state, inputs, contacts, taken);
-        state.velocity[dof] = 0.0;
-        contacts[dof] = Contact::Stuck;
+        if contacts[dof].is_stuck() {
+            model.break_loose(state, inputs, contacts);
+        } else {
+            state.velocity[dof] = 0.0;
+            contacts[dof] = Contact::Stuck;
+        }
         remaining -= taken;
         if remaining <= 1e-14 * h {
             return;
