@@ -3,38 +3,54 @@
 
 use aeroelastic_wing::fmu::fmi2::*;
 use aeroelastic_wing::variables;
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
 
 /// What the FMU logged: (status, category, message).
 type Log = Mutex<Vec<(fmi2Status, String, String)>>;
 
-/// The FMU always logs ("%s", message), so a logger with exactly that one extra argument
-/// receives the same registers on x86-64 System V (stable Rust cannot define variadics).
-unsafe extern "C" fn record(
-    env: fmi2ComponentEnvironment,
-    _name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    _format: fmi2String,
-    message: *const c_char,
-) {
-    let log = &*env.cast::<Log>();
-    let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-    log.lock()
-        .unwrap()
-        .push((status, text(category), text(message)));
+#[link(name = "fmi2_logger", kind = "static")]
+extern "C" {
+    /// The C-variadic logger of `support/fmi2_logger.c` (built by `build.rs`): formats the
+    /// message and passes it to [`fmi2_log_message`].
+    fn fmi2_forwarding_logger(
+        env: fmi2ComponentEnvironment,
+        instance: fmi2String,
+        status: fmi2Status,
+        category: fmi2String,
+        message: fmi2String,
+        ...
+    );
 }
 
-type Fixed = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    fmi2Status,
-    fmi2String,
-    fmi2String,
-    *const c_char,
-);
+/// Called by `fmi2_forwarding_logger` with the formatted message; `env` is the [`Log`].
+#[no_mangle]
+extern "C" fn fmi2_log_message(
+    env: *mut c_void,
+    _instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    let status = match status {
+        0 => fmi2Status::fmi2OK,
+        1 => fmi2Status::fmi2Warning,
+        2 => fmi2Status::fmi2Discard,
+        3 => fmi2Status::fmi2Error,
+        4 => fmi2Status::fmi2Fatal,
+        _ => fmi2Status::fmi2Pending,
+    };
+    // SAFETY: env is the Log of the Master that instantiated the FMU, and the strings are the
+    // FMU's NUL-terminated category and the C side's formatted buffer.
+    unsafe {
+        let log = &*env.cast::<Log>();
+        let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+        log.lock()
+            .unwrap()
+            .push((status, text(category), text(message)));
+    }
+}
 
 /// A master's side of one instance: its callbacks and what was logged.
 struct Master {
@@ -45,10 +61,8 @@ struct Master {
 impl Master {
     fn new() -> Self {
         let log = Box::new(Log::default());
-        // SAFETY: see `record`.
-        let logger = unsafe { std::mem::transmute::<Fixed, fmi2LoggerFunction>(record as Fixed) };
         let functions = fmi2CallbackFunctions {
-            logger: Some(logger),
+            logger: Some(fmi2_forwarding_logger),
             allocateMemory: None,
             freeMemory: None,
             stepFinished: None,

@@ -3,13 +3,13 @@
 
 use aeroelastic_wing::description::MODEL_IDENTIFIER;
 use aeroelastic_wing::fmu::fmi2::{
-    fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2ComponentEnvironment,
-    fmi2LoggerFunction, fmi2Status, fmi2String, fmi2ValueReference, FMI2_CO_SIMULATION,
+    fmi2CallbackFunctions, fmi2Component, fmi2ComponentEnvironment, fmi2Status, fmi2String,
+    fmi2ValueReference, FMI2_CO_SIMULATION,
 };
 use aeroelastic_wing::variables;
 use libloading::{Library, Symbol};
 use std::error::Error;
-use std::ffi::{c_char, c_int, CStr, CString};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::Path;
 
 type Instantiate = unsafe extern "C" fn(
@@ -28,40 +28,59 @@ type GetReal =
 type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, c_int) -> fmi2Status;
 type Free = unsafe extern "C" fn(fmi2Component);
 
-/// The FMU calls its logger with exactly ("%s", message), so a non-variadic function with that
-/// one extra argument receives the same registers on x86-64 System V (Rust cannot define a
-/// variadic function on stable).
-unsafe extern "C" fn print_message(
-    _env: fmi2ComponentEnvironment,
-    name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    _format: fmi2String,
+extern "C" {
+    /// The C-variadic logger of `support/fmi2_logger.c` (compiled by `build.rs`): formats the
+    /// message and passes it to [`fmi2_log_message`].
+    fn fmi2_forwarding_logger(
+        env: fmi2ComponentEnvironment,
+        instance: fmi2String,
+        status: fmi2Status,
+        category: fmi2String,
+        message: fmi2String,
+        ...
+    );
+}
+
+/// Called by `fmi2_forwarding_logger` with the formatted message: prints it.
+#[no_mangle]
+extern "C" fn fmi2_log_message(
+    _env: *mut c_void,
+    instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
     message: *const c_char,
 ) {
-    let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+    let text = |p: *const c_char| {
+        if p.is_null() {
+            String::new()
+        } else {
+            // SAFETY: a non-NULL pointer from the C side is a NUL-terminated string.
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    };
+    // The names of fmi2Status, as the demonstration printed them before.
+    let status = [
+        "fmi2OK",
+        "fmi2Warning",
+        "fmi2Discard",
+        "fmi2Error",
+        "fmi2Fatal",
+        "fmi2Pending",
+    ]
+    .get(usize::try_from(status).unwrap_or(usize::MAX))
+    .copied()
+    .unwrap_or("fmi2Status?");
     println!(
-        "  [{} {status:?} {}] {}",
-        text(name),
+        "  [{} {status} {}] {}",
+        text(instance),
         text(category),
         text(message)
     );
 }
 
 fn callbacks() -> fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        *const c_char,
-    );
-    // SAFETY: see `print_message`.
-    let logger: fmi2CallbackLogger =
-        Some(unsafe { std::mem::transmute::<Fixed, fmi2LoggerFunction>(print_message as Fixed) });
     fmi2CallbackFunctions {
-        logger,
+        logger: Some(fmi2_forwarding_logger),
         allocateMemory: None,
         freeMemory: None,
         stepFinished: None,

@@ -1,0 +1,16 @@
+//! Compiles the C-variadic test logger (`support/fmi2_logger.c`) into a static library that
+//! only the integration tests link (with `#[link]`): no `rustc-link-lib` is printed, so the
+//! FMU's cdylib neither links nor exports it.
+
+fn main() {
+    println!("cargo:rerun-if-changed=support/fmi2_logger.c");
+    cc::Build::new()
+        .file("support/fmi2_logger.c")
+        .warnings(true)
+        .extra_warnings(true)
+        .warnings_into_errors(true)
+        .cargo_metadata(false)
+        .compile("fmi2_logger");
+    let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR for build scripts");
+    println!("cargo:rustc-link-search=native={out}");
+}
