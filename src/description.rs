@@ -3,6 +3,7 @@
 //!
 //! Plain string formatting: the document is small and its structure fixed by the standard.
 
+use crate::fmu::instance::{Category, LOG_ALL, LOG_ALL_DESCRIPTION};
 use crate::variables::{
     self, Binding, Causality, Enumeration, Initial, Kind, Variability, Variable, AERO_MODEL_TYPE,
     SOLVER_TYPE, VARIABLES,
@@ -56,23 +57,6 @@ const UNITS: [Unit; 19] = [
     unit("kg/s", 1, 0, -1, 0),
     unit("kg.m2/s", 1, 2, -1, 0),
     unit("kg/m3", 1, -3, 0, 0),
-];
-
-/// The log categories: (name, description). fmi2SetDebugLogging accepts exactly these.
-pub const LOG_CATEGORIES: [(&str, &str); 4] = [
-    (
-        "logEvents",
-        "Life-cycle events: instantiation, initialization, termination, reset",
-    ),
-    (
-        "logStatusWarning",
-        "Warnings: flight past the stall angle, no flutter below the search limit",
-    ),
-    (
-        "logStatusError",
-        "Errors: illegal calls, bad values, invalid parameters, divergence",
-    ),
-    ("logAll", "Every message"),
 ];
 
 /// The version of this crate, written into the modelDescription.
@@ -170,7 +154,8 @@ fn enumeration_type(xml: &mut String, e: &Enumeration) {
 
 fn log_categories(xml: &mut String) {
     xml.push_str("  <LogCategories>\n");
-    for (name, description) in LOG_CATEGORIES {
+    let categories = Category::ALL.iter().map(|c| (c.name(), c.description()));
+    for (name, description) in categories.chain([(LOG_ALL, LOG_ALL_DESCRIPTION)]) {
         let _ = writeln!(
             xml,
             "    <Category name=\"{name}\" description=\"{description}\"/>"

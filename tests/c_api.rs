@@ -373,6 +373,27 @@ fn debug_logging_off_silences_even_errors() {
 }
 
 #[test]
+fn debug_logging_off_for_listed_categories_leaves_the_others_on() {
+    let master = Master::new();
+    let c = master.instantiate();
+    assert_eq!(unsafe { fmi2SetDebugLogging(c.0, 1, 0, null()) }, OK);
+    let events = [c"logEvents".as_ptr()];
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(c.0, 0, 1, events.as_ptr()) },
+        OK
+    );
+    assert_eq!(c.step(0.0, 1e-3), ERROR);
+    assert_eq!(
+        master.count(fmi2Status::fmi2Error),
+        1,
+        "{:?}",
+        master.messages()
+    );
+    assert_eq!(c.initialize(), OK);
+    assert_eq!(master.messages().len(), 1, "{:?}", master.messages());
+}
+
+#[test]
 fn unsupported_functions_are_errors_with_a_reason() {
     let master = Master::new();
     let c = master.instantiate();

@@ -8,7 +8,7 @@
 
 #![allow(non_snake_case, non_camel_case_types)]
 
-use super::instance::{CallResult, Category, Instance, Status};
+use super::instance::{CallResult, Instance, Status};
 use crate::description::MODEL_IDENTIFIER;
 use crate::variables::{self, Kind, SOLVER_TYPE};
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
@@ -138,11 +138,7 @@ fn master_sink(functions: Option<fmi2CallbackFunctions>, name: &str) -> super::i
     let name = c_string(name);
     Box::new(move |status, category, message| {
         let Some(logger) = logger else { return };
-        let category = match category {
-            Category::Events => c"logEvents",
-            Category::Warning => c"logStatusWarning",
-            Category::Error => c"logStatusError",
-        };
+        let category = c_string(category.name());
         let message = c_string(message);
         // SAFETY: the master promised a valid logger; every pointer is a live C string.
         unsafe {

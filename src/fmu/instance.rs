@@ -86,6 +86,9 @@ pub enum Category {
 }
 
 impl Category {
+    /// Every category, in the order of the modelDescription.
+    pub const ALL: [Category; 3] = [Category::Events, Category::Warning, Category::Error];
+
     /// The category's name in the modelDescription.
     #[must_use]
     pub fn name(self) -> &'static str {
@@ -96,6 +99,26 @@ impl Category {
         }
     }
 
+    /// The category's description in the modelDescription: what is logged under it.
+    #[must_use]
+    pub fn description(self) -> &'static str {
+        match self {
+            Category::Events => {
+                "Life-cycle events: instantiation, initialization, termination, reset"
+            }
+            Category::Warning => {
+                "Warnings: flight past the stall angle, no flutter below the search limit"
+            }
+            Category::Error => "Errors: illegal calls, bad values, invalid parameters, divergence",
+        }
+    }
+
+    /// The category called `name` in the modelDescription.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Category> {
+        Category::ALL.into_iter().find(|c| c.name() == name)
+    }
+
     fn bit(self) -> u8 {
         match self {
             Category::Events => 1,
@@ -104,6 +127,13 @@ impl Category {
         }
     }
 }
+
+/// The name of the pseudo-category that stands for all of [`Category::ALL`] in
+/// fmi2SetDebugLogging (listed in the modelDescription after the real ones).
+pub const LOG_ALL: &str = "logAll";
+
+/// The description of [`LOG_ALL`] in the modelDescription.
+pub const LOG_ALL_DESCRIPTION: &str = "Every message";
 
 /// Where log messages go: the adapter's bridge to the master's callback.
 pub type LogSink = Box<dyn Fn(Status, Category, &str)>;
@@ -207,33 +237,34 @@ impl Instance {
         Status::Error
     }
 
-    /// fmi2SetDebugLogging: `logging_on = false` silences every category (as in the Reference
-    /// FMUs); `true` with no categories reports all; `true` with a list switches those on.
+    /// fmi2SetDebugLogging (FMI 2.0 section 2.1.5): with no categories `logging_on` switches
+    /// every category on or off; with a list it switches only the listed ones (`logAll` stands
+    /// for all of them) and leaves the others as they were.
     ///
     /// # Errors
-    /// A category that is not in the modelDescription.
+    /// A category that is not in the modelDescription; the filter is then left unchanged.
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> CallResult {
-        if !logging_on {
-            self.filter = LogFilter(0);
-            return Ok(Status::Ok);
-        }
-        if categories.is_empty() {
-            self.filter = LogFilter::ALL;
-            return Ok(Status::Ok);
-        }
+        let mut bits = 0;
         for &name in categories {
-            self.filter.0 |= match name {
-                "logEvents" => Category::Events.bit(),
-                "logStatusWarning" => Category::Warning.bit(),
-                "logStatusError" => Category::Error.bit(),
-                "logAll" => LogFilter::ALL.0,
-                _ => {
+            bits |= match Category::from_name(name) {
+                Some(category) => category.bit(),
+                None if name == LOG_ALL => LogFilter::ALL.0,
+                None => {
+                    let known: Vec<&str> = Category::ALL.iter().map(|c| c.name()).collect();
                     return Err(self.fail(&format!(
-                        "fmi2SetDebugLogging: unknown log category \"{name}\" (known: logEvents, \
-                         logStatusWarning, logStatusError, logAll)"
-                    )))
+                        "fmi2SetDebugLogging: unknown log category \"{name}\" (known: {}, {LOG_ALL})",
+                        known.join(", ")
+                    )));
                 }
             };
+        }
+        if categories.is_empty() {
+            bits = LogFilter::ALL.0;
+        }
+        if logging_on {
+            self.filter.0 |= bits;
+        } else {
+            self.filter.0 &= !bits;
         }
         Ok(Status::Ok)
     }
