@@ -104,7 +104,7 @@ impl Category {
     pub fn description(self) -> &'static str {
         match self {
             Category::Events => {
-                "Life-cycle events: instantiation, initialization, termination, reset"
+                "Life-cycle events: entering and leaving initialization, termination, reset"
             }
             Category::Warning => {
                 "Warnings: flight past the stall angle, no flutter below the search limit"
