@@ -3,6 +3,7 @@
 
 mod packaged;
 
+use aeroelastic_wing::variables::{Causality, Kind, VARIABLES};
 use aeroelastic_wing::{Inputs, Outputs, Params, Wing};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -274,17 +275,86 @@ fn instances_in_two_threads_give_identical_results() {
     assert!(max_difference(&runs[0], &run_library(fig8_params(), &steps)) <= 1e-12);
 }
 
+/// Sets a wing and inputs that differ from the start values in every kind of variable: the
+/// Fig. 8 springs, unsteady aerodynamics, linear kinematics, and all three inputs.
+fn set_non_default(import: &Fmi2Import, inst: &mut InstanceCS) {
+    let p = fig8_params();
+    let reals = ["xi", "zeta", "V_inf", "F_ext", "M_ext"].map(|n| vr(import, n));
+    inst.set_real(
+        &reals,
+        &[
+            p.plunge_hardening,
+            p.pitch_hardening,
+            FIG8_AIRSPEED,
+            0.5,
+            -0.01,
+        ],
+    )
+    .expect("parameters and inputs are set");
+    inst.set_integer(&[vr(import, "aero_model")], &[2])
+        .expect("aero_model is set");
+    inst.set_boolean(&[vr(import, "kinematic_nonlinearity")], &[0])
+        .expect("kinematic_nonlinearity is set");
+}
+
+/// Asserts that every parameter and input of `inst` is at its start value in the table.
+fn assert_at_start_values(inst: &mut InstanceCS) {
+    let settable = VARIABLES
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input));
+    for v in settable {
+        let vr = [v.value_reference()];
+        let value = match v.kind {
+            Kind::Real => {
+                let mut x = [f64::NAN];
+                inst.get_real(&vr, &mut x).expect("a real is read");
+                x[0]
+            }
+            Kind::Enumeration(_) => {
+                let mut x = [-1];
+                inst.get_integer(&vr, &mut x)
+                    .expect("an enumeration is read");
+                f64::from(x[0])
+            }
+            Kind::Boolean => {
+                let mut x = [-1];
+                inst.get_boolean(&vr, &mut x).expect("a Boolean is read");
+                f64::from(x[0])
+            }
+        };
+        assert_eq!(Some(value), v.start(), "{} after fmi2Reset", v.name);
+    }
+}
+
 #[test]
-fn a_reset_instance_runs_again_to_the_same_result() {
+fn a_reset_instance_is_at_its_start_values_and_runs_again_to_the_same_result() {
     let import = import();
     let steps = uniform(1e-3, 2.0);
-    let mut inst = fig8_instance(&import, "reset");
+    let mut inst = import
+        .instantiate_cs("reset", false, true)
+        .expect("instantiates");
+    set_non_default(&import, &mut inst);
+    Common::setup_experiment(&mut inst, None, 0.0, Some(10.0)).expect("setup");
+    Common::enter_initialization_mode(&mut inst).expect("enter init");
+    Common::exit_initialization_mode(&mut inst).expect("exit init");
     let first = run_fmu(&import, &mut inst, &steps);
+    assert!(first.iter().any(|(_, o)| o[0] != 0.0), "the wing moves");
     fmi::traits::FmiInstance::terminate(&mut inst).expect("terminate");
     fmi::traits::FmiInstance::reset(&mut inst).expect("reset");
-    start(&import, &mut inst);
+    // Nothing is set before the read-back: initialization mode is where reads are first allowed.
+    Common::setup_experiment(&mut inst, None, 0.0, Some(10.0)).expect("setup");
+    Common::enter_initialization_mode(&mut inst).expect("enter init");
+    assert_at_start_values(&mut inst);
+    set_non_default(&import, &mut inst);
+    Common::exit_initialization_mode(&mut inst).expect("exit init");
     let second = run_fmu(&import, &mut inst, &steps);
-    assert_eq!(first, second);
+    let bits = |run: &[(f64, [f64; 8])]| -> Vec<u64> {
+        run.iter()
+            .flat_map(|(t, o)| std::iter::once(t).chain(o))
+            .map(|x| x.to_bits())
+            .collect()
+    };
+    assert_eq!(bits(&first), bits(&second), "the rerun is bit-identical");
 }
 
 #[test]
