@@ -168,7 +168,7 @@ def amplitude_trends(zetas, amp_zeta, speeds, amp_speed, path, v_fix):
     ax[1].set_ylabel("LCO pitch amplitude (deg)")
     ax[1].set_title("xi = 0.09, zeta = 50", fontsize=10)
     ax[1].grid(alpha=0.3)
-    fig.suptitle("LCO amplitude falls as zeta rises and grows with V")
+    fig.suptitle("LCO pitch amplitude vs cubic pitch stiffness zeta (left) and vs V (right)")
     fig.tight_layout()
     _save(fig, path)
 

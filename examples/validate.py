@@ -16,6 +16,7 @@ import json
 import math
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -97,38 +98,26 @@ def zero_crossing(V, z):
     return float("nan")
 
 
-def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--fmu", help="path to AeroelasticWing.fmu (default: $AEROELASTIC_FMU or target/fmu/2.0/)")
-    p.add_argument("--quick", action="store_true", help="coarse sweeps and a small serial map (for tests)")
-    p.add_argument("--out", help="output directory for validation.md and figures/ (default: docs/)")
-    p.add_argument("--json", help="write the measured values as JSON here")
-    p.add_argument("--map", choices=("dask", "serial", "skip"), help="how to run the Fig. 11 map "
-                   "(default: dask, or serial with --quick)")
-    p.add_argument("--scheduler", help="Dask scheduler address for the map (default: LocalCluster)")
-    args = p.parse_args(argv)
-    quick = args.quick
-    out = Path(args.out) if args.out else wingfmu.REPO_ROOT / "docs"
-    figdir = out / "figures"
-    figdir.mkdir(parents=True, exist_ok=True)
-    map_mode = args.map or ("serial" if quick else "dask")
-    path = wingfmu.fmu_path(args.fmu)
-    t_start = time.time()
-    T = Table()
-    R = {"quick": quick, "fmu": str(path)}
-    figs = []
+@dataclass
+class Suite:
+    """What every case reads and adds to: the FMU, the table, the measured values, the figures."""
 
-    fmu = wingfmu.WingFMU(path)
-    lin = fmu.linear_analysis()
-    R["linear"] = lin
-    v_f, f_f = lin["V_flutter"], lin["f_flutter"]
+    fmu: wingfmu.WingFMU
+    T: Table
+    R: dict
+    figs: list
+    figdir: Path
+    quick: bool
 
-    # -- Fig. 4: V = 0, linear springs ---------------------------------------------------------
+
+def fig4(c: Suite):
+    """Fig. 4: V = 0, linear springs."""
+    fmu, T, R, figs, figdir = c.fmu, c.T, c.R, c.figs, c.figdir
+    lin = R["linear"]
     r0 = fmu.run({}, V_inf=0.0, t_end=10.0, dt=0.005, outputs=FULL_OUTPUTS)
     peaks = sorted(fft_peaks(r0.t, r0["alpha"], 0.0, 8.0, n=2))
-    peaks_y = fft_peaks(r0.t, r0["y"], 0.0, 8.0, n=1)
     a_first, a_last = amplitude(r0.t, r0["alpha"], 0, 1), lco_amplitude(r0.t, r0["alpha"])
-    R["fig4"] = {"peaks_alpha": peaks, "peak_y": peaks_y, "amp_first_s": a_first, "amp_last_2s": a_last,
+    R["fig4"] = {"peaks_alpha": peaks, "amp_first_s": a_first, "amp_last_2s": a_last,
                  "label": classify(r0.t, r0["alpha"])[0]}
     fa_fft, fy_fft = (peaks + [float("nan")] * 2)[:2]
     T.add("Fig. 4, V = 0", "f_alpha (FFT of alpha, 0-8 s)", "1.9 Hz", f"{fa_fft:.3f} Hz", pct(fa_fft, 1.9),
@@ -144,7 +133,12 @@ def main(argv=None):
                      figdir / "fig4_v0.png", fft_window=(0.0, 8.0))
     figs.append(("Fig. 4 analogue: V = 0, linear springs", "fig4_v0.png"))
 
-    # -- Fig. 5: just above / below the linear flutter speed -----------------------------------
+
+def fig5(c: Suite):
+    """Fig. 5: just above / below the linear flutter speed, and the onset of growth with friction."""
+    fmu, T, R, figs, figdir = c.fmu, c.T, c.R, c.figs, c.figdir
+    quick, lin = c.quick, R["linear"]
+    v_f, f_f = lin["V_flutter"], lin["f_flutter"]
     T.add("Fig. 5", "linear flutter speed (FMU V_flutter)", "15.0 m/s", f"{v_f:.2f} m/s", pct(v_f, 15.0),
           NO_RHO_RB + "; the seed's analysis may have used other values")
     T.add("Fig. 5", "flutter frequency (FMU f_flutter)", "2.5 Hz", f"{f_f:.3f} Hz", pct(f_f, 2.5), "")
@@ -180,22 +174,32 @@ def main(argv=None):
         r = fmu.run({}, V_inf=v, t_end=20.0, dt=0.005, outputs=("alpha",))
         return lco_amplitude(r.t, r["alpha"]) > amplitude(r.t, r["alpha"], 2.0, 4.0)
     lo, hi = v_f, 1.3 * v_f
-    for _ in range(4 if quick else 7):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (lo, mid) if grows(mid) else (mid, hi)
-    R["fig5"]["friction_onset"] = hi
-    T.add("Fig. 5, seed's full model (with Coulomb friction)", f"motion at 1.03 V_flutter", "growing",
-          f"decays and sticks (alpha {math.degrees(R['fig5']['friction_amp_first']):.1f} deg at 2-4 s -> "
-          f"{math.degrees(R['fig5']['friction_amp_last']):.2f} deg)", "",
-          f"friction damping grows as amplitude falls; growth from y0, alpha0 needs V > {hi:.2f} m/s "
-          f"({hi / v_f:.3f} V_flutter)")
+    if grows(hi):  # the bisection's invariant: growth at hi, none at lo
+        for _ in range(4 if quick else 7):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (lo, mid) if grows(mid) else (mid, hi)
+        R["fig5"]["friction_onset"] = hi
+        onset = f"growth from y0, alpha0 needs V > {hi:.2f} m/s ({hi / v_f:.3f} V_flutter)"
+    else:
+        R["fig5"]["friction_onset"] = None
+        onset = f"no growth from y0, alpha0 below 1.3 V_flutter = {hi:.2f} m/s"
+    label_fr = classify(r_fr.t, r_fr["alpha"])[0]
+    R["fig5"]["friction_label"] = label_fr
+    why = "friction damping grows as amplitude falls; " if label_fr == "decay" else ""
+    T.add("Fig. 5, seed's full model (with Coulomb friction)", "motion at 1.03 V_flutter", "growing",
+          f"{label_fr} (alpha {math.degrees(R['fig5']['friction_amp_first']):.1f} deg at 2-4 s -> "
+          f"{math.degrees(R['fig5']['friction_amp_last']):.2f} deg)", "", why + onset)
     figures.response(r_up, f"Fig. 5 analogue: linear springs, no Coulomb friction, V = 1.03 V_flutter = "
                      f"{1.03 * v_f:.2f} m/s (FMU V_flutter = {v_f:.2f} m/s)", figdir / "fig5_flutter.png",
                      fft_window=(10.0, None))
     figs.append(("Fig. 5 analogue: just above the FMU's linear flutter speed (Coulomb friction off)",
                  "fig5_flutter.png"))
 
-    # -- Figs. 7, 8: nonlinear springs ---------------------------------------------------------
+
+def fig7(c: Suite):
+    """Fig. 7: nonlinear springs, zeta = 1.33."""
+    fmu, T, R, figs, figdir = c.fmu, c.T, c.R, c.figs, c.figdir
+    v_f = R["linear"]["V_flutter"]
     r7 = fmu.run({**NONLIN, "zeta": 1.33}, V_inf=V_SEED, t_end=30.0, dt=0.005, outputs=FULL_OUTPUTS)
     n_msg = len(fmu.messages)
     a7, f7 = lco_amplitude(r7.t, r7["alpha"]), fft_peaks(r7.t, r7["alpha"], 20.0, None, n=1)[0]
@@ -208,6 +212,11 @@ def main(argv=None):
                      f"(= {V_SEED / v_f:.2f} V_flutter)", figdir / "fig7_zeta1.33.png", fft_window=(20.0, None))
     figs.append(("Fig. 7 analogue: xi = 0.09, zeta = 1.33", "fig7_zeta1.33.png"))
 
+
+def fig8(c: Suite):
+    """Fig. 8: nonlinear springs, zeta = 50 (both solvers, and at 1.03 V_flutter)."""
+    fmu, T, R, figs, figdir = c.fmu, c.T, c.R, c.figs, c.figdir
+    v_f = R["linear"]["V_flutter"]
     r8 = fmu.run({**NONLIN, "zeta": 50.0}, V_inf=V_SEED, t_end=20.0, dt=0.005, outputs=FULL_OUTPUTS)
     a8, f8 = lco_amplitude(r8.t, r8["alpha"]), fft_peaks(r8.t, r8["alpha"], 10.0, None, n=1)[0]
     r8h = fmu.run({**NONLIN, "zeta": 50.0, "solver": "houbolt"}, V_inf=V_SEED, t_end=20.0, dt=0.005)
@@ -228,19 +237,25 @@ def main(argv=None):
                      f"(= {V_SEED / v_f:.2f} V_flutter)", figdir / "fig8_zeta50.png", fft_window=(10.0, None))
     figs.append(("Fig. 8 analogue: xi = 0.09, zeta = 50", "fig8_zeta50.png"))
 
-    # -- Fig. 10: zeta = 500, V = 15.2 ----------------------------------------------------------
+
+def fig10(c: Suite):
+    """Fig. 10: zeta = 500, V = 15.2 (after Fig. 8, whose amplitude it is compared with)."""
+    fmu, T, R, figs, figdir = c.fmu, c.T, c.R, c.figs, c.figdir
     r10 = fmu.run({**NONLIN, "zeta": 500.0}, V_inf=15.2, t_end=20.0, dt=0.005, outputs=FULL_OUTPUTS)
     a10, f10 = lco_amplitude(r10.t, r10["alpha"]), fft_peaks(r10.t, r10["alpha"], 10.0, None, n=1)[0]
     R["fig10"] = {"amp": a10, "f": f10, "label": classify(r10.t, r10["alpha"])[0]}
     T.add("Fig. 10, xi 0.09, zeta 500, V 15.2", "LCO frequency", "2.76 Hz (measured)", f"{f10:.3f} Hz",
           pct(f10, 2.76), "seed value is a wind-tunnel measurement, not the model")
     T.add("Fig. 10, xi 0.09, zeta 500, V 15.2", "LCO pitch amplitude", "smaller than Fig. 8",
-          f"{math.degrees(a10):.2f} deg (Fig. 8: {math.degrees(a8):.2f})", "", "")
+          f"{math.degrees(a10):.2f} deg (Fig. 8: {math.degrees(R['fig8']['amp']):.2f})", "", "")
     figures.response(r10, "Fig. 10 analogue: xi = 0.09, zeta = 500, V = 15.2 m/s", figdir / "fig10_zeta500.png",
                      fft_window=(10.0, None))
     figs.append(("Fig. 10 analogue: xi = 0.09, zeta = 500, V = 15.2 m/s", "fig10_zeta500.png"))
 
-    # -- EA at 30 % chord (text) ----------------------------------------------------------------
+
+def ea_30_percent(c: Suite):
+    """The elastic axis at 30 % chord (text of the seed)."""
+    fmu, T, R = c.fmu, c.T, c.R
     ea30 = wingfmu.ea_params(2 * 0.30 - 1)
     l30 = fmu.linear_analysis(ea30)
     r30 = fmu.run({**ea30, "zeta": 50.0}, V_inf=16.5, t_end=20.0, dt=0.005)
@@ -257,7 +272,12 @@ def main(argv=None):
     T.add("EA at 30 % chord, zeta 50, xi 0, V 16.5", "LCO frequency", "~3.1 Hz", f"{f30:.3f} Hz", pct(f30, 3.1),
           f"zeta of the test cam not given; we use 50 (amplitude {math.degrees(a30):.1f} deg)")
 
-    # -- Fig. 6: flutter vs elastic axis, V-g --------------------------------------------------
+
+def fig6(c: Suite):
+    """Fig. 6: flutter vs elastic axis, and the V-g diagram."""
+    fmu, T, R, figs, figdir = c.fmu, c.T, c.R, c.figs, c.figdir
+    quick = c.quick
+    v_f = R["linear"]["V_flutter"]
     x_ea = np.linspace(0.20, 0.40, 9 if quick else 41)
     vfs, ffs = [], []
     for x in x_ea:
@@ -269,8 +289,11 @@ def main(argv=None):
     R["fig6"] = {"x_ea": x_ea.tolist(), "V_flutter": vfs, "f_flutter": ffs, "vg": vg, "vg_zero_crossing": v_cross}
     found = [(x, v) for x, v, f in zip(x_ea, vfs, ffs) if v > 0 and f > 0]
     div = [(x, v) for x, v, f in zip(x_ea, vfs, ffs) if v > 0 and f == 0]
+    trend = (f"{found[0][1]:.2f} m/s at {100 * found[0][0]:.1f} % -> {found[-1][1]:.2f} m/s at "
+             f"{100 * found[-1][0]:.1f} %" if found
+             else f"no flutter for the EA in [{100 * x_ea[0]:.1f}, {100 * x_ea[-1]:.1f}] %")
     T.add("Fig. 6", "flutter speed as the EA moves toward the c.g.", "rises (flutter suppressed)",
-          f"{found[0][1]:.2f} m/s at {100 * found[0][0]:.1f} % -> {found[-1][1]:.2f} m/s at {100 * found[-1][0]:.1f} %"
+          trend
           + (f"; from {100 * div[0][0]:.1f} % the first instability is divergence (f_flutter = 0, "
              f"{div[0][1]:.1f} m/s at {100 * div[0][0]:.1f} %)" if div else ""),
           "", "seed Fig. 6 points are measurements; ours is the FMU's linear analysis")
@@ -281,7 +304,11 @@ def main(argv=None):
                      seed_points=[(0.275, 15.0, 2.5), (0.30, 16.5, 2.55)], v_flutter_ref=v_f)
     figs.append(("Fig. 6 analogue: flutter vs elastic axis, and V-g diagram", "fig6_ea_sweep_vg.png"))
 
-    # -- trends: amplitude vs zeta and vs V ----------------------------------------------------
+
+def trends(c: Suite):
+    """Trends: LCO amplitude vs zeta and vs V."""
+    fmu, T, R, figs, figdir = c.fmu, c.T, c.R, c.figs, c.figdir
+    quick = c.quick
     zetas = [20.0, 50.0, 500.0] if quick else [10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0]
     amp_z = [lco_amplitude((r := fmu.run({**NONLIN, "zeta": z}, V_inf=V_SEED, t_end=16.0, dt=0.01)).t, r["alpha"])
              for z in zetas]
@@ -297,38 +324,69 @@ def main(argv=None):
           "monotonic" if all(np.diff(amp_v) > 0) else "NOT monotonic")
     figures.amplitude_trends(zetas, amp_z, speeds, amp_v, figdir / "lco_trends.png", V_SEED)
     figs.append(("LCO amplitude trends", "lco_trends.png"))
-    fmu.close()
 
-    # -- Fig. 11: LCO map ------------------------------------------------------------------------
+
+def fig11(c: Suite, path, map_mode, scheduler):
+    """Fig. 11: the LCO map, on Dask or serially (`map_mode`), from the FMU at `path`."""
+    T, R, figs, figdir, quick = c.T, c.R, c.figs, c.figdir, c.quick
+    v_f = R["linear"]["V_flutter"]
+    cfg = lco_map.QUICK if quick else lco_map.FULL
+    if map_mode == "dask":
+        V, a0, labels, amps, wall = lco_map.run_dask(path, cfg, lco_map.BASE, scheduler)
+    else:
+        t0 = time.time()
+        V, a0, labels, amps = lco_map.run_serial(path, cfg, lco_map.BASE)
+        wall = time.time() - t0
+    n_lco, n_dec = int((labels == "lco").sum()), int((labels == "decay").sum())
+    bnd = lco_map.boundary(V, a0, labels)
+    R["fig11"] = {"V": V.tolist(), "alpha0": a0.tolist(), "labels": labels.tolist(), "amp": amps.tolist(),
+                  "wall_s": wall, "mode": map_mode, "boundary": bnd}
+    onset = next((v for v, b in zip(V, bnd) if not math.isnan(b)), float("nan"))
+    mixed = [v for i, v in enumerate(V) if 0 < (labels[i] == "lco").sum() < len(a0)]
+    T.add("Fig. 11, xi 0.09, zeta 500", f"LCO map ({labels.size} runs, {wall:.0f} s wall, {map_mode})",
+          "LCO region, boundary depends on alpha0",
+          f"LCO {n_lco}, decay {n_dec}; first LCO at V = {onset:.2f} m/s; alpha0-dependent for "
+          f"V in [{min(mixed):.2f}, {max(mixed):.2f}] m/s" if mixed else f"LCO {n_lco}, decay {n_dec}",
+          "", f"onset {pct(onset, v_f)} vs linear V_flutter: subcritical LCO (hardening pitch raises f_alpha "
+          "toward f_y)" if onset < v_f else "")
+    figures.lco_map(V, a0, labels, amps, figdir / "fig11_lco_map.png",
+                    f"Fig. 11 analogue: LCO map, xi = 0.09, zeta = 500, y0 = 0.0254 m ({len(V)} x {len(a0)} FMU runs)",
+                    v_flutter=v_f)
+    figs.append(("Fig. 11 analogue: LCO vs V and initial pitch", "fig11_lco_map.png"))
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--fmu", help="path to AeroelasticWing.fmu (default: $AEROELASTIC_FMU or target/fmu/2.0/)")
+    p.add_argument("--quick", action="store_true", help="coarse sweeps and a small serial map (for tests)")
+    p.add_argument("--out", help="output directory for validation.md and figures/ (default: docs/)")
+    p.add_argument("--json", help="write the measured values as JSON here")
+    p.add_argument("--map", choices=("dask", "serial", "skip"), help="how to run the Fig. 11 map "
+                   "(default: dask, or serial with --quick)")
+    p.add_argument("--scheduler", help="Dask scheduler address for the map (default: LocalCluster)")
+    args = p.parse_args(argv)
+    quick = args.quick
+    out = Path(args.out) if args.out else wingfmu.REPO_ROOT / "docs"
+    figdir = out / "figures"
+    figdir.mkdir(parents=True, exist_ok=True)
+    map_mode = args.map or ("serial" if quick else "dask")
+    path = wingfmu.fmu_path(args.fmu)
+    t_start = time.time()
+    R = {"quick": quick, "fmu": str(path)}
+    fmu = wingfmu.WingFMU(path)
+    R["linear"] = fmu.linear_analysis()
+    c = Suite(fmu=fmu, T=Table(), R=R, figs=[], figdir=figdir, quick=quick)
+    # The order is the table's; fig10 reads fig8's amplitude.
+    for case in (fig4, fig5, fig7, fig8, fig10, ea_30_percent, fig6, trends):
+        case(c)
+    fmu.close()
     if map_mode != "skip":
-        cfg = lco_map.QUICK if quick else lco_map.FULL
-        if map_mode == "dask":
-            V, a0, labels, amps, wall = lco_map.run_dask(path, cfg, lco_map.BASE, args.scheduler)
-        else:
-            t0 = time.time()
-            V, a0, labels, amps = lco_map.run_serial(path, cfg, lco_map.BASE)
-            wall = time.time() - t0
-        n_lco, n_dec = int((labels == "lco").sum()), int((labels == "decay").sum())
-        bnd = lco_map.boundary(V, a0, labels)
-        R["fig11"] = {"V": V.tolist(), "alpha0": a0.tolist(), "labels": labels.tolist(), "amp": amps.tolist(),
-                      "wall_s": wall, "mode": map_mode, "boundary": bnd}
-        onset = next((v for v, b in zip(V, bnd) if not math.isnan(b)), float("nan"))
-        mixed = [v for i, v in enumerate(V) if 0 < (labels[i] == "lco").sum() < len(a0)]
-        T.add("Fig. 11, xi 0.09, zeta 500", f"LCO map ({labels.size} runs, {wall:.0f} s wall, {map_mode})",
-              "LCO region, boundary depends on alpha0",
-              f"LCO {n_lco}, decay {n_dec}; first LCO at V = {onset:.2f} m/s; alpha0-dependent for "
-              f"V in [{min(mixed):.2f}, {max(mixed):.2f}] m/s" if mixed else f"LCO {n_lco}, decay {n_dec}",
-              "", f"onset {pct(onset, v_f)} vs linear V_flutter: subcritical LCO (hardening pitch raises f_alpha "
-              "toward f_y)" if onset < v_f else "")
-        figures.lco_map(V, a0, labels, amps, figdir / "fig11_lco_map.png",
-                        f"Fig. 11 analogue: LCO map, xi = 0.09, zeta = 500, y0 = 0.0254 m ({len(V)} x {len(a0)} FMU runs)",
-                        v_flutter=v_f)
-        figs.append(("Fig. 11 analogue: LCO vs V and initial pitch", "fig11_lco_map.png"))
+        fig11(c, path, map_mode, args.scheduler)
 
     R["elapsed_s"] = time.time() - t_start
-    print(T.text())
-    print(f"\n{len(T.rows)} rows, {R['elapsed_s']:.1f} s")
-    write_markdown(out / "validation.md", T, figs, R, path)
+    print(c.T.text())
+    print(f"\n{len(c.T.rows)} rows, {R['elapsed_s']:.1f} s")
+    write_markdown(out / "validation.md", c.T, c.figs, R, path)
     if args.json:
         Path(args.json).write_text(json.dumps(R, default=float))
     return R

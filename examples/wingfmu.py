@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 import os
 import shutil
+import sys
 from ctypes import byref
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -32,6 +33,21 @@ I_CG = 0.0160  # kg m^2, wing inertia about its c.g.
 #: Enumeration literals of the FMU.
 SOLVER = {"rk4": 1, "houbolt": 2}
 AERO_MODEL = {"quasi_steady": 1, "unsteady": 2}
+
+
+_warned_no_logger_proxy = False
+
+
+def _warn_no_logger_proxy(error: Exception) -> None:
+    """Says once per process that FMU messages will arrive unformatted, and why."""
+    global _warned_no_logger_proxy
+    if not _warned_no_logger_proxy:
+        _warned_no_logger_proxy = True
+        print(
+            f"wingfmu: fmpy's logger proxy is unavailable ({error!r}); "
+            "FMU log messages will show as '%s' instead of their text",
+            file=sys.stderr,
+        )
 
 
 def fmu_path(arg: str | os.PathLike | None = None) -> Path:
@@ -115,16 +131,19 @@ class WingFMU:
             self.messages.append((int(status), message.decode("utf-8", "replace")))
 
         cb = fmi2CallbackFunctions()
-        cb.logger = fmi2CallbackLoggerTYPE(logger)
+        # Kept alive here: once the proxy replaces cb.logger, nothing else refers to it.
+        self._logger_ref = fmi2CallbackLoggerTYPE(logger)
+        cb.logger = self._logger_ref
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:  # formats the variadic message in C, as fmpy's own callbacks do
+        # ctypes cannot receive C variadic arguments, so without fmpy's native proxy (which
+        # formats the message in C, as fmpy's own callbacks do) `message` is the bare "%s".
+        try:
             from fmpy.logging import addLoggerProxy
 
             addLoggerProxy(byref(cb))
-        except Exception:  # pragma: no cover - proxy missing on exotic platforms
-            pass
-        self._logger_ref = logger
+        except Exception as error:  # pragma: no cover - proxy missing on exotic platforms
+            _warn_no_logger_proxy(error)
         return cb
 
     def close(self):

@@ -1,8 +1,11 @@
 """The packaged FMU under fmpy, the Python master most users reach for.
 
-Run from the repository root after `cargo build-fmu`:
+Run from the repository root after `cargo build-fmu`, with the venv scripts/test-all.sh makes:
 
-    /tmp/venv/bin/python -m pytest tests/python
+    .venv/bin/python -m pytest tests/python
+
+The FMU comes from $AEROELASTIC_FMU or target/fmu/2.0/AeroelasticWing.fmu (the `fmu` fixture
+of conftest.py).
 """
 
 import io
@@ -10,12 +13,10 @@ import subprocess
 from pathlib import Path
 
 import numpy as np
-import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 ROOT = Path(__file__).resolve().parents[2]
-FMU = ROOT / "target" / "fmu" / "2.0" / "AeroelasticWing.fmu"
 OUTPUTS = ["y", "alpha", "y_dot", "alpha_dot", "y_ddot", "alpha_ddot", "lift", "moment"]
 
 # Largest difference allowed between fmpy's run and the library's, relative to each output's
@@ -25,13 +26,6 @@ OUTPUTS = ["y", "alpha", "y_dot", "alpha_dot", "y_ddot", "alpha_ddot", "lift", "
 # growth of such round-off while still catching a real difference, such as the input being
 # sampled at the end of each step instead of its start.
 RELATIVE_TOLERANCE = 1e-12
-
-
-@pytest.fixture(scope="module")
-def fmu():
-    if not FMU.is_file():
-        pytest.fail(f"{FMU} is missing: run `cargo build-fmu` first")
-    return str(FMU)
 
 
 def test_fmpy_finds_no_problems(fmu):
