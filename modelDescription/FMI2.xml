@@ -96,7 +96,7 @@
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logEvents" description="Life-cycle events: instantiation, initialization, termination, reset"/>
+    <Category name="logEvents" description="Life-cycle events: entering and leaving initialization, termination, reset"/>
     <Category name="logStatusWarning" description="Warnings: flight past the stall angle, no flutter below the search limit"/>
     <Category name="logStatusError" description="Errors: illegal calls, bad values, invalid parameters, divergence"/>
     <Category name="logAll" description="Every message"/>
