@@ -35,6 +35,23 @@ fn vr(name: &str) -> u32 {
 
 #[test]
 fn stepping_allocates_nothing() {
+    // Every solver with every aerodynamic model (enumeration values: rk4 = 1, houbolt = 2;
+    // quasi_steady = 1, unsteady = 2).
+    for (solver, aero_model) in [(1, 1), (2, 1), (1, 2), (2, 2)] {
+        assert_eq!(
+            allocations_while_stepping(solver, aero_model),
+            0,
+            "solver {solver}, aero_model {aero_model}"
+        );
+    }
+    // The counter itself works.
+    let before = ALLOCATIONS.with(Cell::get);
+    let boxed = std::hint::black_box(Box::new(1u64));
+    assert_eq!(ALLOCATIONS.with(Cell::get), before + 1, "{boxed}");
+}
+
+/// Allocations made by 2000 rounds of SetReal, DoStep and GetReal after initialization.
+fn allocations_while_stepping(solver: i32, aero_model: i32) -> usize {
     let guid = CString::new(variables::guid()).unwrap();
     let functions = fmi2CallbackFunctions {
         logger: None,
@@ -53,6 +70,12 @@ fn stepping_allocates_nothing() {
         let c = fmi2Instantiate(c"a".as_ptr(), 1, guid.as_ptr(), null(), &functions, 0, 0);
         // Small initial conditions: no stall warning (whose message would allocate).
         fmi2SetReal(c, &vr("alpha0"), 1, &0.01);
+        let enumerations = [vr("solver"), vr("aero_model")];
+        let choice = [solver, aero_model];
+        assert_eq!(
+            fmi2SetInteger(c, enumerations.as_ptr(), 2, choice.as_ptr()),
+            fmi2Status::fmi2OK
+        );
         fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
         fmi2EnterInitializationMode(c);
         fmi2ExitInitializationMode(c);
@@ -70,10 +93,6 @@ fn stepping_allocates_nothing() {
         }
         let after = ALLOCATIONS.with(Cell::get);
         fmi2FreeInstance(c);
-        assert_eq!(after - before, 0, "allocations while stepping");
+        after - before
     }
-    // The counter itself works.
-    let before = ALLOCATIONS.with(Cell::get);
-    let boxed = std::hint::black_box(Box::new(1u64));
-    assert_eq!(ALLOCATIONS.with(Cell::get), before + 1, "{boxed}");
 }
