@@ -29,6 +29,8 @@ fn main() -> Result<(), Box<dyn Error>> {
         out,
         "time,y,alpha,y_dot,alpha_dot,y_ddot,alpha_ddot,lift,moment"
     )?;
+    // Written out field by field, not through the FMU's variable table, so that the comparison
+    // with the FMU also checks the table's bindings.
     for (t, o) in samples {
         writeln!(
             out,

@@ -44,6 +44,8 @@ fn vr(import: &Fmi2Import, name: &str) -> u32 {
         .value_reference
 }
 
+/// The library's outputs in the order of [`OUTPUTS`], mapped by hand rather than through the
+/// variable table, so that a wrong binding in the table shows up as a difference.
 fn as_array(o: &Outputs) -> [f64; 8] {
     [
         o.plunge,
