@@ -5,8 +5,9 @@
 //! springs, viscous and Coulomb damping, kinematic nonlinearities and Theodorsen aerodynamics, with
 //! fixed-step integrators (RK4, Houbolt) and a linear flutter analysis.
 //!
-//! The crate is a plain Rust library ([`Wing`], [`Params`], [`analysis`]) and, built as a
-//! `cdylib`, the binary of the `AeroelasticWing` FMI co-simulation FMUs.
+//! The crate is a plain Rust library ([`Wing`], [`Params`], [`analysis`]) with no FMI in it
+//! and no C symbols; the `AeroelasticWing` FMUs are built from it by the `aeroelastic-wing-fmu`
+//! crate (`fmus/wing`) on the `fmi-export` layer.
 //!
 //! ```
 //! use aeroelastic_wing::{analysis, Inputs, Params, Wing};
@@ -22,12 +23,9 @@
 #![warn(missing_docs)]
 
 pub mod analysis;
-pub mod description;
-pub mod fmu;
 pub mod model;
 pub mod params;
 pub mod solver;
-pub mod variables;
 pub mod wing;
 
 pub use model::{Inputs, State};

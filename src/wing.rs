@@ -68,7 +68,13 @@ pub enum StepError {
 /// assert!(out.pitch.abs() < 0.2);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-#[derive(Debug, Clone, PartialEq)]
+///
+/// A `Wing` serializes (serde) to its parameters and its dynamic state — time, state, friction
+/// contact modes and the integrator's history — bit for bit; deserializing rebuilds the
+/// equations from the parameters, validating them, so that a `Wing` is only ever made from
+/// parameters that describe a wing.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(into = "WingRecord", try_from = "WingRecord")]
 pub struct Wing {
     model: Model,
     max_step: f64,
@@ -76,6 +82,41 @@ pub struct Wing {
     state: State,
     contacts: Contacts,
     integrator: Integrator,
+}
+
+/// What a [`Wing`] serializes to: everything that is not computed from the parameters.
+#[derive(Serialize, Deserialize)]
+struct WingRecord {
+    params: Params,
+    time: f64,
+    state: State,
+    contacts: Contacts,
+    integrator: Integrator,
+}
+
+impl From<Wing> for WingRecord {
+    fn from(wing: Wing) -> Self {
+        WingRecord {
+            params: *wing.params(),
+            time: wing.time,
+            state: wing.state,
+            contacts: wing.contacts,
+            integrator: wing.integrator,
+        }
+    }
+}
+
+impl TryFrom<WingRecord> for Wing {
+    type Error = ParamError;
+
+    fn try_from(record: WingRecord) -> Result<Self, ParamError> {
+        let mut wing = Wing::new(record.params)?;
+        wing.time = record.time;
+        wing.state = record.state;
+        wing.contacts = record.contacts;
+        wing.integrator = record.integrator;
+        Ok(wing)
+    }
 }
 
 impl Wing {

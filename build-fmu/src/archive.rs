@@ -1,6 +1,5 @@
 //! The FMU archive: its entries, a reproducible zip of them, and the check of the result.
 
-use aeroelastic_wing::description::{self, MODEL_IDENTIFIER};
 use std::error::Error;
 use std::io::{Cursor, Write};
 use std::path::Path;
@@ -10,20 +9,43 @@ use zip::{CompressionMethod, DateTime, ZipArchive, ZipWriter};
 /// One file of the archive: its path inside the zip and its bytes.
 pub type Entry = (String, Vec<u8>);
 
-/// The files of the FMI 2.0 FMU, sorted by path.
-pub fn fmi2_entries(model_description: &str, binary: &[u8]) -> Vec<Entry> {
+/// How one FMI version lays out an archive.
+pub struct Version {
+    /// The folder under `target/fmu/` ("2.0").
+    pub name: &'static str,
+    /// The file of `modelDescription/<model>/` that becomes `modelDescription.xml`.
+    pub model_description: &'static str,
+    /// The folder of the Linux x86-64 binary inside the archive.
+    pub binaries: &'static str,
+}
+
+/// The versions every FMU is packaged for.
+pub const VERSIONS: [Version; 1] = [Version {
+    name: "2.0",
+    model_description: "FMI2.xml",
+    binaries: "binaries/linux64",
+}];
+
+/// The files of one FMU archive, sorted by path.
+pub fn entries(
+    version: &Version,
+    identifier: &str,
+    model_description: &str,
+    binary: &[u8],
+    documentation: &str,
+) -> Vec<Entry> {
     let mut entries = vec![
         (
             "modelDescription.xml".to_owned(),
             model_description.as_bytes().to_vec(),
         ),
         (
-            format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
+            format!("{}/{identifier}.so", version.binaries),
             binary.to_vec(),
         ),
         (
             "documentation/index.html".to_owned(),
-            description::documentation_html().into_bytes(),
+            documentation.as_bytes().to_vec(),
         ),
     ];
     entries.sort();
@@ -68,6 +90,10 @@ pub fn check(fmu: &Path, entries: &[Entry]) -> Result<(), Box<dyn Error>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn fmi2_entries(xml: &str, binary: &[u8]) -> Vec<Entry> {
+        entries(&VERSIONS[0], "AeroelasticWing", xml, binary, "<html/>")
+    }
 
     #[test]
     fn the_same_sources_give_the_same_bytes() {

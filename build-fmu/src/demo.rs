@@ -1,12 +1,10 @@
 //! A short run of the packaged binary through its C API, as a master would do it: proof that
 //! the FMU loads, instantiates with its GUID, initializes and steps.
 
-use aeroelastic_wing::description::MODEL_IDENTIFIER;
-use aeroelastic_wing::fmu::fmi2::{
+use fmi_export::fmi2::{
     fmi2CallbackFunctions, fmi2Component, fmi2ComponentEnvironment, fmi2Status, fmi2String,
     fmi2ValueReference, FMI2_CO_SIMULATION,
 };
-use aeroelastic_wing::variables;
 use libloading::{Library, Symbol};
 use std::error::Error;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
@@ -91,27 +89,50 @@ fn callbacks() -> fmi2CallbackFunctions {
 /// Extracts the binary of `fmu` into `dir`, simulates the default wing for 3 s and prints
 /// t, y, alpha and the calculated parameters.
 pub fn run(fmu: &Path, dir: &Path) -> Result<(), Box<dyn Error>> {
-    let so = extract_binary(fmu, dir)?;
+    let (so, description) = extract(fmu, dir)?;
     // SAFETY: the library is our own FMU binary; its initialisers have no preconditions.
     let lib = unsafe { Library::new(&so)? };
     println!("demonstration: the default wing at V_inf = 0 through the packaged binary");
     // SAFETY: the symbol types are those of fmi2FunctionTypes.h.
-    unsafe { simulate(&lib) }
+    unsafe { simulate(&lib, &Description(description)) }
 }
 
-fn extract_binary(fmu: &Path, dir: &Path) -> Result<std::path::PathBuf, Box<dyn Error>> {
+/// The binary of `fmu`, extracted into `dir`, and its modelDescription.xml.
+fn extract(fmu: &Path, dir: &Path) -> Result<(std::path::PathBuf, String), Box<dyn Error>> {
     let mut archive = zip::ZipArchive::new(std::fs::File::open(fmu)?)?;
-    let mut file = archive.by_name(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"))?;
+    let mut description = String::new();
+    std::io::Read::read_to_string(
+        &mut archive.by_name("modelDescription.xml")?,
+        &mut description,
+    )?;
+    let identifier = Description(description.clone()).attribute("modelIdentifier")?;
+    let mut file = archive.by_name(&format!("binaries/linux64/{identifier}.so"))?;
     std::fs::create_dir_all(dir)?;
-    let so = dir.join(format!("{MODEL_IDENTIFIER}.so"));
+    let so = dir.join(format!("{identifier}.so"));
     std::io::copy(&mut file, &mut std::fs::File::create(&so)?)?;
-    Ok(so)
+    Ok((so, description))
 }
 
-fn vr(name: &str) -> fmi2ValueReference {
-    variables::by_name(name)
-        .expect("a variable of the table")
-        .value_reference()
+/// What the demonstration reads from a modelDescription.xml, as a master would: the GUID and
+/// value references by name (found in the text the packager wrote, one element per line).
+struct Description(String);
+
+impl Description {
+    /// The first `name="value"` in the document.
+    fn attribute(&self, name: &str) -> Result<String, Box<dyn Error>> {
+        let key = format!("{name}=\"");
+        let start = self.0.find(&key).ok_or(format!("no {name} attribute"))? + key.len();
+        let end = self.0[start..].find('"').ok_or("unterminated attribute")?;
+        Ok(self.0[start..start + end].to_owned())
+    }
+
+    /// The value reference of the variable called `name`.
+    fn vr(&self, name: &str) -> Result<fmi2ValueReference, Box<dyn Error>> {
+        let key = format!("<ScalarVariable name=\"{name}\" valueReference=\"");
+        let start = self.0.find(&key).ok_or(format!("no variable {name}"))? + key.len();
+        let end = self.0[start..].find('"').ok_or("unterminated attribute")?;
+        Ok(self.0[start..start + end].parse()?)
+    }
 }
 
 fn ok(status: fmi2Status, call: &str) -> Result<(), Box<dyn Error>> {
@@ -121,7 +142,7 @@ fn ok(status: fmi2Status, call: &str) -> Result<(), Box<dyn Error>> {
     }
 }
 
-unsafe fn simulate(lib: &Library) -> Result<(), Box<dyn Error>> {
+unsafe fn simulate(lib: &Library, md: &Description) -> Result<(), Box<dyn Error>> {
     let instantiate: Symbol<Instantiate> = lib.get(b"fmi2Instantiate")?;
     let setup: Symbol<Setup> = lib.get(b"fmi2SetupExperiment")?;
     let enter: Symbol<Transition> = lib.get(b"fmi2EnterInitializationMode")?;
@@ -132,7 +153,7 @@ unsafe fn simulate(lib: &Library) -> Result<(), Box<dyn Error>> {
     let free: Symbol<Free> = lib.get(b"fmi2FreeInstance")?;
 
     let functions = callbacks();
-    let guid = CString::new(variables::guid())?;
+    let guid = CString::new(md.attribute("guid")?)?;
     let c = instantiate(
         c"demo".as_ptr(),
         FMI2_CO_SIMULATION,
@@ -149,7 +170,12 @@ unsafe fn simulate(lib: &Library) -> Result<(), Box<dyn Error>> {
     ok(enter(c), "fmi2EnterInitializationMode")?;
     ok(exit(c), "fmi2ExitInitializationMode")?;
 
-    let calculated = [vr("f_alpha"), vr("f_y"), vr("V_flutter"), vr("f_flutter")];
+    let calculated = [
+        md.vr("f_alpha")?,
+        md.vr("f_y")?,
+        md.vr("V_flutter")?,
+        md.vr("f_flutter")?,
+    ];
     let mut values = [0.0; 4];
     ok(
         get_real(c, calculated.as_ptr(), 4, values.as_mut_ptr()),
@@ -159,7 +185,7 @@ unsafe fn simulate(lib: &Library) -> Result<(), Box<dyn Error>> {
         "  f_alpha = {:.4} Hz, f_y = {:.4} Hz, V_flutter = {:.4} m/s, f_flutter = {:.4} Hz",
         values[0], values[1], values[2], values[3]
     );
-    let states = [vr("y"), vr("alpha")];
+    let states = [md.vr("y")?, md.vr("alpha")?];
     let (h, steps) = (0.001, 3000);
     println!("  {:>6} {:>12} {:>12}", "t [s]", "y [mm]", "alpha [deg]");
     for k in 0..=steps {

@@ -1,17 +1,18 @@
-//! `cargo build-fmu [-- --no-demo]`: builds the AeroelasticWing cdylib in release mode, lays out
-//! and zips the FMI 2.0 co-simulation FMU reproducibly, writes `modelDescription/FMI2.xml`,
-//! checks the archive and its binary, and runs a short demonstration through the packaged
-//! binary's C API.
+//! `cargo build-fmu [-- --no-demo]`: builds every FMU crate of the workspace in release mode,
+//! writes their modelDescription files under `modelDescription/<model>/`, lays out and zips
+//! each FMU reproducibly for FMI 2.0, checks the archives and their binaries, and runs a short
+//! demonstration of the wing through its packaged binary's C API.
 
 mod archive;
 mod demo;
+mod fmus;
 
-use aeroelastic_wing::description::{self, MODEL_IDENTIFIER};
+use fmus::{Fmu, FMUS};
 use std::error::Error;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// Libraries the FMU's binary may need: the C runtime, which every Linux master has.
+/// Libraries an FMU's binary may need: the C runtime, which every Linux master has.
 const ALLOWED_LIBRARIES: [&str; 7] = [
     "linux-vdso",
     "libc.so",
@@ -26,23 +27,43 @@ fn main() -> Result<(), Box<dyn Error>> {
     let demo = !std::env::args().any(|a| a == "--no-demo");
     let root = workspace_root();
     let target = target_dir(&root);
-    let binary = build_library(&root, &target)?;
-    check_dependencies(&binary)?;
-    let xml = description::model_description_fmi2();
-    std::fs::write(root.join("modelDescription/FMI2.xml"), &xml)?;
-    let entries = archive::fmi2_entries(&xml, &std::fs::read(&binary)?);
-    let bytes = archive::zip(&entries)?;
-    let fmu = target
-        .join("fmu/2.0")
-        .join(format!("{MODEL_IDENTIFIER}.fmu"));
-    std::fs::create_dir_all(fmu.parent().expect("a directory"))?;
-    std::fs::write(&fmu, &bytes)?;
-    archive::check(&fmu, &entries)?;
-    println!("FMU: {}", fmu.display());
-    if demo {
-        demo::run(&fmu, &target.join("fmu/2.0/demo"))?;
+    build(&root, FMUS)?;
+    for fmu in FMUS {
+        let paths = package(fmu, &root, &target)?;
+        if demo && fmu.demonstrate {
+            demo::run(&paths[0], &target.join("fmu/2.0/demo"))?;
+        }
     }
     Ok(())
+}
+
+/// Packages one FMU whose crate is built: its archives, in the order FMI 2.0, FMI 3.0.
+fn package(fmu: &Fmu, root: &Path, target: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>> {
+    let binary = target.join(format!("release/lib{}.so", fmu.lib));
+    if !binary.is_file() {
+        return Err(format!("the build did not produce {}", binary.display()).into());
+    }
+    check_dependencies(&binary)?;
+    let described = root.join("modelDescription").join(fmu.identifier);
+    describe(fmu, target, &described)?;
+    let binary = std::fs::read(&binary)?;
+    let mut written = Vec::new();
+    for version in &archive::VERSIONS {
+        let xml = std::fs::read_to_string(described.join(version.model_description))?;
+        let html = std::fs::read_to_string(described.join("index.html"))?;
+        let entries = archive::entries(version, fmu.identifier, &xml, &binary, &html);
+        let bytes = archive::zip(&entries)?;
+        let path = target
+            .join("fmu")
+            .join(version.name)
+            .join(format!("{}.fmu", fmu.identifier));
+        std::fs::create_dir_all(path.parent().expect("a directory"))?;
+        std::fs::write(&path, &bytes)?;
+        archive::check(&path, &entries)?;
+        println!("FMU: {}", path.display());
+        written.push(path);
+    }
+    Ok(written)
 }
 
 fn workspace_root() -> PathBuf {
@@ -56,21 +77,29 @@ fn target_dir(root: &Path) -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
 }
 
-/// `cargo build --release --lib -p aeroelastic-wing`, and the path of the shared library.
-fn build_library(root: &Path, target: &Path) -> Result<PathBuf, Box<dyn Error>> {
+/// `cargo build --release -p <each FMU crate>`: their shared libraries and describe tools.
+fn build(root: &Path, fmus: &[Fmu]) -> Result<(), Box<dyn Error>> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let status = Command::new(cargo)
-        .current_dir(root)
-        .args(["build", "--release", "--lib", "-p", "aeroelastic-wing"])
-        .status()?;
+    let mut command = Command::new(cargo);
+    command.current_dir(root).args(["build", "--release"]);
+    for fmu in fmus {
+        command.args(["-p", fmu.package]);
+    }
+    let status = command.status()?;
     if !status.success() {
-        return Err(format!("cargo build of the FMU binary failed: {status}").into());
+        return Err(format!("cargo build of the FMU crates failed: {status}").into());
     }
-    let binary = target.join("release/libaeroelastic_wing.so");
-    if !binary.is_file() {
-        return Err(format!("the build did not produce {}", binary.display()).into());
+    Ok(())
+}
+
+/// Runs the FMU crate's describe tool, which writes its modelDescription files into `dir`.
+fn describe(fmu: &Fmu, target: &Path, dir: &Path) -> Result<(), Box<dyn Error>> {
+    let tool = target.join("release").join(fmu.describe);
+    let status = Command::new(&tool).arg(dir).status()?;
+    if !status.success() {
+        return Err(format!("{} failed: {status}", tool.display()).into());
     }
-    Ok(binary)
+    Ok(())
 }
 
 /// Fails if `ldd` lists a library beyond the C runtime: the FMU must load on any Linux.

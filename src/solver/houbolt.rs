@@ -26,6 +26,7 @@ use super::rk4;
 use crate::model::friction::{Contact, Contacts};
 use crate::model::{Inputs, Model, State, PITCH, PLUNGE};
 use nalgebra::{Matrix4, Vector2, Vector4};
+use serde::{Deserialize, Serialize};
 
 /// Newton iterations allowed per implicit solve.
 const MAX_NEWTON_ITERATIONS: usize = 25;
@@ -33,7 +34,7 @@ const MAX_NEWTON_ITERATIONS: usize = 25;
 const SCALE: [f64; 4] = [1e-3, 1e-3, 1e-3, 1e-3];
 
 /// Displacements and lag states of one earlier step.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 struct Point {
     displacement: Vector2<f64>,
     aero_lag: Vector2<f64>,
@@ -49,7 +50,7 @@ impl Point {
 }
 
 /// The history Houbolt's method carries between steps.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Houbolt {
     /// Points at t_{n-1} and t_{n-2}.
     history: [Point; 2],
@@ -65,7 +66,7 @@ pub struct Houbolt {
 /// changes little from one step to the next, so Newton's method with a kept matrix (the
 /// "modified Newton" method) converges in a few residual evaluations instead of recomputing
 /// four finite differences every iteration.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 struct IterationMatrix {
     inverse: Matrix4<f64>,
     contacts: Contacts,

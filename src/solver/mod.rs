@@ -7,6 +7,7 @@ use crate::model::friction::Contacts;
 use crate::model::{Inputs, Model, State};
 use crate::params::Solver;
 pub use houbolt::Houbolt;
+use serde::{Deserialize, Serialize};
 
 /// Steps per period of the faster free-vibration mode: the paper's rule (after Lee & LeBlanc).
 pub const STEPS_PER_PERIOD: f64 = 256.0;
@@ -15,7 +16,7 @@ pub const STEPS_PER_PERIOD: f64 = 256.0;
 // Houbolt's history is a few hundred bytes held inline on purpose: a Wing is one flat value with
 // no heap behind it, so copying it is a complete snapshot.
 #[allow(clippy::large_enum_variant)]
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum Integrator {
     /// Classical RK4 (no history).
     Rk4,

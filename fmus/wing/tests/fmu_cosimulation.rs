@@ -3,11 +3,12 @@
 
 mod packaged;
 
-use aeroelastic_wing::variables::{Causality, Kind, VARIABLES};
 use aeroelastic_wing::{Inputs, Outputs, Params, Wing};
+use aeroelastic_wing_fmu::variables::VARIABLES;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
+use fmi_export::variables::{Causality, Kind};
 
 /// The outputs in table order, as the FMU reports them.
 const OUTPUTS: [&str; 8] = [
@@ -303,9 +304,10 @@ fn set_non_default(import: &Fmi2Import, inst: &mut InstanceCS) {
 fn assert_at_start_values(inst: &mut InstanceCS) {
     let settable = VARIABLES
         .iter()
-        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input));
-    for v in settable {
-        let vr = [v.value_reference()];
+        .enumerate()
+        .filter(|(_, v)| matches!(v.causality, Causality::Parameter | Causality::Input));
+    for (vr, v) in settable {
+        let vr = [vr as u32];
         let value = match v.kind {
             Kind::Real => {
                 let mut x = [f64::NAN];

@@ -1,8 +1,10 @@
-//! The FMI 2.0 C API called directly from Rust (the rlib exports the same functions as the
-//! packaged binary): misuse is refused with a logged reason and never crashes.
+//! The FMI 2.0 C API called directly from Rust (the FMU crate's rlib exports the same functions
+//! as the packaged binary): misuse is refused with a logged reason and never crashes.
 
-use aeroelastic_wing::fmu::fmi2::*;
-use aeroelastic_wing::variables;
+use aeroelastic_wing_fmu::fmi2_exports::*;
+use aeroelastic_wing_fmu::WingFmu;
+use fmi_export::fmi2::*;
+use fmi_export::variables;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
@@ -87,7 +89,7 @@ impl Master {
     }
 
     fn instantiate(&self) -> Instance {
-        let c = self.instantiate_with_guid(&variables::guid());
+        let c = self.instantiate_with_guid(&variables::token::<WingFmu>());
         assert!(!c.is_null(), "instantiates: {:?}", self.messages());
         Instance(c)
     }
@@ -125,7 +127,7 @@ impl Drop for Instance {
 }
 
 fn vr(name: &str) -> u32 {
-    variables::by_name(name).unwrap().value_reference()
+    variables::value_reference::<WingFmu>(name).unwrap()
 }
 
 impl Instance {
@@ -189,7 +191,7 @@ fn wrong_guid_returns_null_with_a_logged_reason() {
 #[test]
 fn model_exchange_is_refused_at_instantiation() {
     let master = Master::new();
-    let guid = CString::new(variables::guid()).unwrap();
+    let guid = CString::new(variables::token::<WingFmu>()).unwrap();
     let c = unsafe {
         fmi2Instantiate(
             c"me".as_ptr(),
@@ -398,15 +400,13 @@ fn unsupported_functions_are_errors_with_a_reason() {
     let master = Master::new();
     let c = master.instantiate();
     c.initialize();
-    let mut state: fmi2FMUstate = null_mut();
     unsafe {
-        assert_eq!(fmi2GetFMUstate(c.0, &mut state), ERROR);
         assert_eq!(fmi2EnterEventMode(c.0), ERROR);
         assert_eq!(fmi2SetTime(c.0, 1.0), ERROR);
         assert_eq!(fmi2CancelStep(c.0), ERROR);
     }
-    assert!(master.logged("fmi2GetFMUstate: not supported"));
     assert!(master.logged("fmi2EnterEventMode: not supported"));
+    assert!(master.logged("fmi2CancelStep: not supported"));
 }
 
 #[test]
@@ -432,7 +432,7 @@ fn status_functions_report_the_last_successful_time() {
 #[test]
 fn null_pointers_do_not_crash() {
     let master = Master::new();
-    let guid = CString::new(variables::guid()).unwrap();
+    let guid = CString::new(variables::token::<WingFmu>()).unwrap();
     unsafe {
         // NULL component everywhere.
         assert_eq!(fmi2DoStep(null_mut(), 0.0, 1e-3, 1), ERROR);

@@ -1,68 +1,13 @@
-//! The FMU's variables (SPEC section 4): one table from which the getters and setters of every
-//! FMI adapter, the modelDescription files, the documentation and the GUID are all produced.
+//! The wing FMU's variables (SPEC section 4): one table from which the getters and setters of
+//! both FMI adapters, the modelDescription files, the documentation and the instantiation
+//! token are all produced (by `fmi-export`).
 //!
 //! The value reference of a variable is its position in [`VARIABLES`], so a lookup is an index.
 
-use crate::model::Inputs;
-use crate::params::{AeroModel, Params, Solver};
-use crate::wing::Outputs;
-
-/// Who computes a variable and who may set it (FMI `causality`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    /// Set by the user before initialization, fixed afterwards.
-    Parameter,
-    /// Computed by the FMU from the parameters during initialization.
-    CalculatedParameter,
-    /// Set by the master at every communication point.
-    Input,
-    /// Computed by the FMU at every communication point.
-    Output,
-}
-
-impl Causality {
-    /// The attribute value the FMI standard spells for it.
-    #[must_use]
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-        }
-    }
-}
-
-/// When a variable may change (FMI `variability`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    /// Constant after initialization.
-    Fixed,
-    /// May change at any time.
-    Continuous,
-    /// Changes only at discrete instants (the only time-varying variability of non-Real types).
-    Discrete,
-}
-
-/// How a variable's initial value is determined (FMI `initial`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Initial {
-    /// The start value is the value.
-    Exact,
-    /// Computed during initialization.
-    Calculated,
-}
-
-/// An enumeration type, declared once in TypeDefinitions.
-#[derive(Debug, PartialEq, Eq)]
-pub struct Enumeration {
-    /// Type name (`SimpleType@name`).
-    pub name: &'static str,
-    /// What the choice is about.
-    pub description: &'static str,
-    /// (item name, value, description), values consecutive from 1.
-    pub items: &'static [(&'static str, i32, &'static str)],
-}
+use crate::WingFmu;
+use aeroelastic_wing::{AeroModel, Inputs, Outputs, Params, Solver};
+use fmi_export::{Binding, Dependencies, Enumeration, Variable};
+use serde::{Deserialize, Serialize};
 
 /// The integrator choice: values of the `solver` parameter.
 pub static SOLVER_TYPE: Enumeration = Enumeration {
@@ -92,19 +37,8 @@ pub static AERO_MODEL_TYPE: Enumeration = Enumeration {
     ],
 };
 
-/// The FMI type of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Kind {
-    /// fmi2Real.
-    Real,
-    /// An enumeration, accessed as fmi2Integer.
-    Enumeration(&'static Enumeration),
-    /// fmi2Boolean.
-    Boolean,
-}
-
 /// The calculated parameters, known after initialization.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Calculated {
     /// Frequency of the pitch-dominated mode at V = 0 (Hz).
     pub f_alpha: f64,
@@ -116,140 +50,14 @@ pub struct Calculated {
     pub f_flutter: f64,
 }
 
-/// Where a variable's value lives. Every value travels as `f64`: enumerations as their item
-/// value, Booleans as 0 or 1.
-#[derive(Debug, Clone, Copy)]
-pub enum Binding {
-    /// A field of [`Params`].
-    Parameter {
-        /// Reads the field.
-        get: fn(&Params) -> f64,
-        /// Writes the field (the value is already checked against min/max).
-        set: fn(&mut Params, f64),
-    },
-    /// A field of [`Inputs`].
-    Input {
-        /// Reads the field.
-        get: fn(&Inputs) -> f64,
-        /// Writes the field.
-        set: fn(&mut Inputs, f64),
-    },
-    /// A field of the wing's [`Outputs`].
-    Output(fn(&Outputs) -> f64),
-    /// A field of [`Calculated`].
-    Calculated(fn(&Calculated) -> f64),
+type Var = Variable<WingFmu>;
+
+const fn with_display(v: Var, display_unit: &'static str) -> Var {
+    v.displayed(display_unit)
 }
 
-/// One row of the table: everything FMI says about a scalar variable.
-#[derive(Debug, Clone, Copy)]
-pub struct Variable {
-    /// Variable name, as the user sees it.
-    pub name: &'static str,
-    /// FMI causality.
-    pub causality: Causality,
-    /// FMI variability.
-    pub variability: Variability,
-    /// FMI initial; `None` for inputs, where the standard forbids the attribute.
-    pub initial: Option<Initial>,
-    /// FMI type.
-    pub kind: Kind,
-    /// Unit (declared in UnitDefinitions), `None` for dimensionless.
-    pub unit: Option<&'static str>,
-    /// Display unit (a DisplayUnit of `unit`).
-    pub display_unit: Option<&'static str>,
-    /// Smallest allowed value, enforced on set.
-    pub min: Option<f64>,
-    /// Largest allowed value, enforced on set.
-    pub max: Option<f64>,
-    /// One sentence for the user.
-    pub description: &'static str,
-    /// Where the value lives.
-    pub binding: Binding,
-}
-
-impl Variable {
-    /// The value reference (the position in [`VARIABLES`]).
-    #[must_use]
-    pub fn value_reference(&self) -> u32 {
-        VARIABLES
-            .iter()
-            .position(|v| v.name == self.name)
-            .expect("a variable of the table") as u32
-    }
-
-    /// The start value written to the modelDescription: the default parameter or 0 for
-    /// inputs; `None` for computed variables (FMI forbids a start for initial = calculated).
-    #[must_use]
-    pub fn start(&self) -> Option<f64> {
-        match self.binding {
-            Binding::Parameter { get, .. } => Some(get(&Params::default())),
-            Binding::Input { get, .. } => Some(get(&Inputs::default())),
-            Binding::Output(_) | Binding::Calculated(_) => None,
-        }
-    }
-
-    /// Why `value` may not be given to this variable, if it may not.
-    #[must_use]
-    pub fn check_range(&self, value: f64) -> Option<String> {
-        if value.is_nan() {
-            return Some(format!("{} = NaN is not a number", self.name));
-        }
-        if let Kind::Enumeration(e) = self.kind {
-            if !e.items.iter().any(|&(_, v, _)| f64::from(v) == value) {
-                return Some(format!(
-                    "{} = {value} is not an item of the enumeration {}",
-                    self.name, e.name
-                ));
-            }
-        }
-        if let Some(min) = self.min.filter(|&min| value < min) {
-            return Some(format!("{} = {value} is below its min = {min}", self.name));
-        }
-        if let Some(max) = self.max.filter(|&max| value > max) {
-            return Some(format!("{} = {value} is above its max = {max}", self.name));
-        }
-        None
-    }
-}
-
-/// A Real variable with the (variability, initial) pair FMI 2.0 prescribes for its causality.
-const fn real(
-    name: &'static str,
-    causality: Causality,
-    unit: Option<&'static str>,
-    description: &'static str,
-    binding: Binding,
-) -> Variable {
-    let (variability, initial) = match causality {
-        Causality::Parameter => (Variability::Fixed, Some(Initial::Exact)),
-        Causality::CalculatedParameter => (Variability::Fixed, Some(Initial::Calculated)),
-        Causality::Input => (Variability::Continuous, None),
-        Causality::Output => (Variability::Continuous, Some(Initial::Calculated)),
-    };
-    Variable {
-        name,
-        causality,
-        variability,
-        initial,
-        kind: Kind::Real,
-        unit,
-        display_unit: None,
-        min: None,
-        max: None,
-        description,
-        binding,
-    }
-}
-
-const fn with_display(mut v: Variable, display_unit: &'static str) -> Variable {
-    v.display_unit = Some(display_unit);
-    v
-}
-
-const fn bounded(mut v: Variable, min: Option<f64>, max: Option<f64>) -> Variable {
-    v.min = min;
-    v.max = max;
-    v
+const fn bounded(v: Var, min: Option<f64>, max: Option<f64>) -> Var {
+    v.bounded(min, max)
 }
 
 const fn input(
@@ -258,44 +66,44 @@ const fn input(
     description: &'static str,
     get: fn(&Inputs) -> f64,
     set: fn(&mut Inputs, f64),
-) -> Variable {
-    real(
-        name,
-        Causality::Input,
-        Some(unit),
-        description,
-        Binding::Input { get, set },
-    )
+) -> Var {
+    Variable::new(name, Some(unit), description, Binding::Input { get, set })
 }
 
+/// An output; `integrated` ones (the states) depend on no input at a communication point,
+/// the others (accelerations, loads) on every input, since they are solved from the equations
+/// of motion with the current inputs.
 const fn output(
     name: &'static str,
     unit: &'static str,
     description: &'static str,
     get: fn(&Outputs) -> f64,
-) -> Variable {
-    real(
-        name,
-        Causality::Output,
-        Some(unit),
-        description,
-        Binding::Output(get),
-    )
+) -> Var {
+    Variable::new(name, Some(unit), description, Binding::Output(get))
+        .depends_on(Dependencies::Inputs)
+}
+
+/// A state output: integrated, so independent of the inputs at a communication point, and at
+/// initialization given by its initial-value parameter alone.
+const fn state(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&Outputs) -> f64,
+    initial: &'static [&'static str],
+) -> Var {
+    output(name, unit, description, get)
+        .depends_on(Dependencies::Nothing)
+        .initially_depends_on(Dependencies::Named(initial))
 }
 
 const fn calculated(
     name: &'static str,
     unit: &'static str,
     description: &'static str,
-    get: fn(&Calculated) -> f64,
-) -> Variable {
-    real(
-        name,
-        Causality::CalculatedParameter,
-        Some(unit),
-        description,
-        Binding::Calculated(get),
-    )
+    get: fn(&WingFmu) -> f64,
+) -> Var {
+    Variable::new(name, Some(unit), description, Binding::Calculated(get))
 }
 
 const fn parameter(
@@ -304,19 +112,13 @@ const fn parameter(
     description: &'static str,
     get: fn(&Params) -> f64,
     set: fn(&mut Params, f64),
-) -> Variable {
-    real(
-        name,
-        Causality::Parameter,
-        unit,
-        description,
-        Binding::Parameter { get, set },
-    )
+) -> Var {
+    Variable::new(name, unit, description, Binding::Parameter { get, set })
 }
 
 /// A parameter that must be >= 0 (the physics also rejects 0 where it must be > 0).
-const fn non_negative(v: Variable) -> Variable {
-    bounded(v, Some(0.0), None)
+const fn non_negative(v: Var) -> Var {
+    v.non_negative()
 }
 
 fn solver_value(p: &Params) -> f64 {
@@ -349,14 +151,12 @@ fn set_aero_model(p: &mut Params, v: f64) {
     };
 }
 
-const fn enumeration(mut v: Variable, e: &'static Enumeration) -> Variable {
-    v.kind = Kind::Enumeration(e);
-    v
+const fn enumeration(v: Var, e: &'static Enumeration) -> Var {
+    v.enumeration(e)
 }
 
-const fn boolean(mut v: Variable) -> Variable {
-    v.kind = Kind::Boolean;
-    v
+const fn boolean(v: Var) -> Var {
+    v.boolean()
 }
 
 /// Number of variables in the table.
@@ -365,17 +165,17 @@ pub const COUNT: usize = 43;
 /// The table: inputs, outputs, calculated parameters, then parameters in the order of SPEC
 /// section 3. The value reference of each is its index.
 #[rustfmt::skip]
-pub static VARIABLES: [Variable; COUNT] = [
+pub static VARIABLES: [Var; COUNT] = [
     non_negative(input("V_inf", "m/s", "Freestream velocity (from a tunnel or flight model), >= 0",
         |i| i.airspeed, |i, v| i.airspeed = v)),
     input("F_ext", "N", "External force on the elastic axis along +y (downward)",
         |i| i.external_force, |i, v| i.external_force = v),
     input("M_ext", "N.m", "External moment about the elastic axis, nose-up (e.g. from a control law)",
         |i| i.external_moment, |i, v| i.external_moment = v),
-    output("y", "m", "Plunge displacement of the elastic axis, positive down", |o| o.plunge),
-    with_display(output("alpha", "rad", "Pitch angle, positive nose-up", |o| o.pitch), "deg"),
-    output("y_dot", "m/s", "Plunge rate", |o| o.plunge_rate),
-    with_display(output("alpha_dot", "rad/s", "Pitch rate", |o| o.pitch_rate), "deg/s"),
+    state("y", "m", "Plunge displacement of the elastic axis, positive down", |o| o.plunge, &["y0"]),
+    with_display(state("alpha", "rad", "Pitch angle, positive nose-up", |o| o.pitch, &["alpha0"]), "deg"),
+    state("y_dot", "m/s", "Plunge rate", |o| o.plunge_rate, &["y_dot0"]),
+    with_display(state("alpha_dot", "rad/s", "Pitch rate", |o| o.pitch_rate, &["alpha_dot0"]), "deg/s"),
     output("y_ddot", "m/s2", "Plunge acceleration (what the carriage accelerometer measures)",
         |o| o.plunge_acceleration),
     with_display(output("alpha_ddot", "rad/s2", "Pitch acceleration", |o| o.pitch_acceleration), "deg/s2"),
@@ -383,12 +183,12 @@ pub static VARIABLES: [Variable; COUNT] = [
     output("moment", "N.m", "Total aerodynamic moment about the elastic axis, positive nose-up",
         |o| o.moment),
     calculated("f_alpha", "Hz", "Undamped frequency of the coupled pitch-dominated mode at V = 0",
-        |c| c.f_alpha),
+        |m| m.calculated().f_alpha),
     calculated("f_y", "Hz", "Undamped frequency of the coupled plunge-dominated mode at V = 0",
-        |c| c.f_y),
-    calculated("V_flutter", "m/s", FLUTTER_SPEED_DESCRIPTION, |c| c.v_flutter),
+        |m| m.calculated().f_y),
+    calculated("V_flutter", "m/s", FLUTTER_SPEED_DESCRIPTION, |m| m.calculated().v_flutter),
     calculated("f_flutter", "Hz", "Frequency of the mode that goes unstable at V_flutter; 0 for static divergence or no instability",
-        |c| c.f_flutter),
+        |m| m.calculated().f_flutter),
     non_negative(parameter("m_T", Some("kg"), "Total mass that plunges (carriage + wing), > 0",
         |p| p.plunge_mass, |p, v| p.plunge_mass = v)),
     non_negative(parameter("m_w", Some("kg"), "Mass that pitches (the wing), > 0",
@@ -456,23 +256,11 @@ const FLUTTER_SPEED_DESCRIPTION: &str = "Linear flutter speed from an eigenvalue
     the smallest V at which a mode's damping crosses zero (static divergence when f_flutter = 0); \
     0 when the wing is stable up to 300 m/s (the search limit; a warning is logged)";
 
-/// The variable with value reference `vr`.
-#[must_use]
-pub fn variable(vr: u32) -> Option<&'static Variable> {
-    VARIABLES.get(vr as usize)
-}
-
-/// The variable called `name`.
-#[must_use]
-pub fn by_name(name: &str) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.name == name)
-}
-
 /// The calculated parameters of `params`, and whether the wing flutters below the search limit.
 #[must_use]
 pub fn calculated_parameters(params: &Params) -> (Calculated, bool) {
-    let modes = crate::analysis::natural_frequencies(params);
-    let flutter = crate::analysis::flutter(params);
+    let modes = aeroelastic_wing::analysis::natural_frequencies(params);
+    let flutter = aeroelastic_wing::analysis::flutter(params);
     let calculated = Calculated {
         f_alpha: modes.pitch_hz,
         f_y: modes.plunge_hz,
@@ -482,60 +270,15 @@ pub fn calculated_parameters(params: &Params) -> (Calculated, bool) {
     (calculated, flutter.is_some())
 }
 
-/// The interface as canonical text: one line per variable with every attribute the master
-/// sees, plus the enumeration types. The GUID is its hash.
-#[must_use]
-pub fn canonical_text() -> String {
-    let mut text = String::from("AeroelasticWing\n");
-    for (vr, v) in VARIABLES.iter().enumerate() {
-        text += &format!(
-            "{vr}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}\n",
-            v.name,
-            v.causality,
-            v.variability,
-            v.initial,
-            v.kind,
-            v.unit,
-            v.display_unit,
-            v.start(),
-            v.min,
-            v.max,
-            v.description
-        );
-    }
-    text
-}
-
-/// FNV-1a, 128 bits: small, dependency-free and stable across platforms and releases.
-#[must_use]
-pub fn fnv1a_128(bytes: &[u8]) -> u128 {
-    const OFFSET: u128 = 0x6c62_272e_07bb_0142_62b8_2175_6295_c58d;
-    const PRIME: u128 = 0x0000_0000_0100_0000_0000_0000_0000_013b;
-    bytes
-        .iter()
-        .fold(OFFSET, |h, &b| (h ^ u128::from(b)).wrapping_mul(PRIME))
-}
-
-/// The GUID of the interface, `{8-4-4-4-12}` hex digits: the hash of [`canonical_text`], so it
-/// changes whenever a variable, its attributes or its value reference change.
-#[must_use]
-pub fn guid() -> String {
-    let h = fnv1a_128(canonical_text().as_bytes());
-    let hex = format!("{h:032x}");
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &hex[0..8],
-        &hex[8..12],
-        &hex[12..16],
-        &hex[16..20],
-        &hex[20..32]
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::FLUTTER_SEARCH_LIMIT;
+    use fmi_export::variables::{self, Causality, Kind};
+
+    fn by_name(name: &str) -> Option<&'static Var> {
+        variables::by_name::<WingFmu>(name)
+    }
+    use aeroelastic_wing::analysis::FLUTTER_SEARCH_LIMIT;
     use std::collections::HashSet;
 
     #[test]
@@ -547,10 +290,16 @@ mod tests {
     #[test]
     fn value_reference_is_the_position() {
         for (i, v) in VARIABLES.iter().enumerate() {
-            assert_eq!(v.value_reference() as usize, i);
-            assert_eq!(variable(i as u32).map(|v| v.name), Some(v.name));
+            assert_eq!(
+                variables::value_reference::<WingFmu>(v.name),
+                Some(i as u32)
+            );
+            assert_eq!(
+                variables::variable::<WingFmu>(i as u32).map(|v| v.name),
+                Some(v.name)
+            );
         }
-        assert!(variable(COUNT as u32).is_none());
+        assert!(variables::variable::<WingFmu>(COUNT as u32).is_none());
     }
 
     #[test]
@@ -609,7 +358,7 @@ mod tests {
 
     #[test]
     fn guid_has_the_registry_format() {
-        let g = guid();
+        let g = variables::token::<WingFmu>();
         assert_eq!(g.len(), 38);
         let groups: Vec<usize> = g[1..37].split('-').map(str::len).collect();
         assert_eq!(groups, [8, 4, 4, 4, 12]);

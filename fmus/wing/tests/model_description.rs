@@ -1,13 +1,17 @@
-//! The committed modelDescription/FMI2.xml is the one the variable table produces.
+//! The committed modelDescription/AeroelasticWing/FMI2.xml is the one the variable table produces.
 
-use aeroelastic_wing::description::model_description_fmi2;
+use aeroelastic_wing_fmu::WingFmu;
+use fmi_export::description::fmi2::model_description;
 
 #[test]
 fn committed_model_description_is_not_stale() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/FMI2.xml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../modelDescription/AeroelasticWing/FMI2.xml"
+    );
     let committed = std::fs::read_to_string(path).unwrap_or_default();
     assert!(
-        committed == model_description_fmi2(),
+        committed == model_description::<WingFmu>(),
         "{path} is stale: run `cargo build-fmu` and commit the file"
     );
 }
@@ -17,8 +21,9 @@ fn committed_model_description_is_not_stale() {
 /// not exist.
 #[test]
 fn readme_lists_every_variable_with_its_causality_and_unit() {
-    use aeroelastic_wing::variables::{Kind, VARIABLES};
-    let readme = include_str!("../README.md");
+    use aeroelastic_wing_fmu::variables::VARIABLES;
+    use fmi_export::variables::Kind;
+    let readme = include_str!("../../../README.md");
     let section = readme
         .split("\n## ")
         .find(|s| s.starts_with("Variables"))

@@ -1,8 +1,10 @@
 //! The normal step path (set inputs, fmi2DoStep, read outputs) allocates nothing, so a master
 //! with real-time needs can call it.
 
-use aeroelastic_wing::fmu::fmi2::*;
-use aeroelastic_wing::variables;
+use aeroelastic_wing_fmu::fmi2_exports::*;
+use aeroelastic_wing_fmu::WingFmu;
+use fmi_export::fmi2::*;
+use fmi_export::variables;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::ffi::CString;
@@ -30,7 +32,7 @@ unsafe impl GlobalAlloc for Counting {
 static COUNTING: Counting = Counting;
 
 fn vr(name: &str) -> u32 {
-    variables::by_name(name).unwrap().value_reference()
+    variables::value_reference::<WingFmu>(name).unwrap()
 }
 
 #[test]
@@ -52,7 +54,7 @@ fn stepping_allocates_nothing() {
 
 /// Allocations made by 2000 rounds of SetReal, DoStep and GetReal after initialization.
 fn allocations_while_stepping(solver: i32, aero_model: i32) -> usize {
-    let guid = CString::new(variables::guid()).unwrap();
+    let guid = CString::new(variables::token::<WingFmu>()).unwrap();
     let functions = fmi2CallbackFunctions {
         logger: None,
         allocateMemory: None,

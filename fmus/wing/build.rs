@@ -1,11 +1,11 @@
-//! Compiles the C-variadic test logger (`support/fmi2_logger.c`) into a static library that
+//! Compiles the C-variadic test logger (`../../support/fmi2_logger.c`) into a static library that
 //! only the integration tests link (with `#[link]`): no `rustc-link-lib` is printed, so the
 //! FMU's cdylib neither links nor exports it.
 
 fn main() {
-    println!("cargo:rerun-if-changed=support/fmi2_logger.c");
+    println!("cargo:rerun-if-changed=../../support/fmi2_logger.c");
     cc::Build::new()
-        .file("support/fmi2_logger.c")
+        .file("../../support/fmi2_logger.c")
         .warnings(true)
         .extra_warnings(true)
         .warnings_into_errors(true)

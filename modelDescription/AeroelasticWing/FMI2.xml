@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AeroelasticWing"
-  guid="{97803e17-cf4d-63e5-61d6-f181e3e43ff4}"
+  guid="{03f42bca-9b1c-b3ba-221f-410433b24208}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
   copyright="AeroelasticWing contributors"
   license="MIT OR Apache-2.0"
-  generationTool="aeroelastic-wing 0.1.0 (build-fmu)"
+  generationTool="fmi-export 0.1.0"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -16,8 +16,8 @@
     canHandleVariableCommunicationStepSize="true"
     canInterpolateInputs="false"
     maxOutputDerivativeOrder="0"
-    canGetAndSetFMUstate="false"
-    canSerializeFMUstate="false"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
     providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -96,9 +96,9 @@
     </SimpleType>
   </TypeDefinitions>
   <LogCategories>
-    <Category name="logEvents" description="Life-cycle events: entering and leaving initialization, termination, reset"/>
+    <Category name="logEvents" description="Life-cycle events: entering and leaving initialization, termination, reset, FMU state save and restore"/>
     <Category name="logStatusWarning" description="Warnings: flight past the stall angle, no flutter below the search limit"/>
-    <Category name="logStatusError" description="Errors: illegal calls, bad values, invalid parameters, divergence"/>
+    <Category name="logStatusError" description="Errors: illegal calls, bad values, invalid parameters, failed steps"/>
     <Category name="logAll" description="Every message"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>

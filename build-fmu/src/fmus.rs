@@ -1,0 +1,24 @@
+//! The FMUs of the workspace: which crate builds each, and what its files are called.
+
+/// One FMU crate.
+pub struct Fmu {
+    /// The cargo package.
+    pub package: &'static str,
+    /// Its library name (the shared library is `lib<lib>.so`).
+    pub lib: &'static str,
+    /// Its describe tool (a binary target of the package).
+    pub describe: &'static str,
+    /// The model identifier: the archive's and the binary's name.
+    pub identifier: &'static str,
+    /// Whether `cargo build-fmu` runs the demonstration on it.
+    pub demonstrate: bool,
+}
+
+/// Every FMU `cargo build-fmu` builds.
+pub const FMUS: &[Fmu] = &[Fmu {
+    package: "aeroelastic-wing-fmu",
+    lib: "aeroelastic_wing_fmu",
+    describe: "describe-aeroelastic-wing",
+    identifier: "AeroelasticWing",
+    demonstrate: true,
+}];

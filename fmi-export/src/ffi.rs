@@ -1,0 +1,172 @@
+//! What both C adapters need: reading C strings and arrays, and running a call on an instance
+//! with panics caught. With the adapters, the only `unsafe` code of the project.
+
+use crate::instance::Instance;
+use crate::logging::{CallResult, Status};
+use crate::model::FmuModel;
+use std::borrow::Cow;
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// A C string for the master: `text` with any NUL replaced, so that it is never cut short.
+#[must_use]
+pub fn c_string(text: &str) -> CString {
+    CString::new(text.replace('\0', " ")).unwrap_or_default()
+}
+
+/// The text of a C string, `None` for NULL.
+///
+/// # Safety
+/// `s` is NULL or a NUL-terminated string.
+#[must_use]
+pub unsafe fn text<'a>(s: *const c_char) -> Option<Cow<'a, str>> {
+    (!s.is_null()).then(|| CStr::from_ptr(s).to_string_lossy())
+}
+
+/// `n` elements at `ptr`: empty for n = 0 (any pointer), `None` for NULL otherwise.
+///
+/// # Safety
+/// A non-NULL `ptr` points to `n` valid elements.
+#[must_use]
+pub unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if ptr.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts(ptr, n))
+    }
+}
+
+/// As [`slice()`], writable.
+///
+/// # Safety
+/// A non-NULL `ptr` points to `n` valid, writable elements not aliased elsewhere.
+#[must_use]
+pub unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if ptr.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts_mut(ptr, n))
+    }
+}
+
+/// The message of a caught panic.
+#[must_use]
+pub fn panic_text(payload: &(dyn std::any::Any + Send)) -> &str {
+    payload
+        .downcast_ref::<&str>()
+        .copied()
+        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
+        .unwrap_or("unknown panic")
+}
+
+/// Runs `call` on the instance behind `c`, turning a NULL instance into an error and a panic
+/// into an error with a logged message (the instance is then in the Error state).
+///
+/// # Safety
+/// `c` is NULL or a pointer made by [`into_handle`] for the same `M`, not yet freed.
+pub unsafe fn with_instance<M: FmuModel>(
+    c: *mut c_void,
+    function: &str,
+    call: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> Status {
+    if c.is_null() {
+        return Status::Error;
+    }
+    let instance = &mut *c.cast::<Instance<M>>();
+    match catch_unwind(AssertUnwindSafe(|| call(&mut *instance))) {
+        Ok(Ok(status) | Err(status)) => status,
+        Err(payload) => {
+            instance.poison();
+            instance.fail(&format!(
+                "{function}: internal error: {}",
+                panic_text(&*payload)
+            ));
+            Status::Error
+        }
+    }
+}
+
+/// The handle a master holds for `instance`.
+#[must_use]
+pub fn into_handle<M: FmuModel>(instance: Instance<M>) -> *mut c_void {
+    Box::into_raw(Box::new(instance)).cast()
+}
+
+/// Frees the instance behind a handle (NULL is ignored).
+///
+/// # Safety
+/// `c` is NULL or a live handle of [`into_handle`] for the same `M`; it is invalid afterwards.
+pub unsafe fn free_handle<M: FmuModel>(c: *mut c_void) {
+    if !c.is_null() {
+        let instance = Box::from_raw(c.cast::<Instance<M>>());
+        let _ = catch_unwind(AssertUnwindSafe(|| drop(instance)));
+    }
+}
+
+/// Logs that `argument` of `function` is NULL and returns the error status.
+pub fn null_argument<M: FmuModel>(
+    instance: &Instance<M>,
+    function: &str,
+    argument: &str,
+) -> Status {
+    instance.fail(&format!("{function}: argument {argument} is NULL"))
+}
+
+/// A call that always refuses with "`function`: not supported: `why`".
+pub fn unsupported<M: FmuModel>(
+    function: &'static str,
+    why: &'static str,
+) -> impl FnOnce(&mut Instance<M>) -> CallResult {
+    move |instance| Err(instance.fail(&format!("{function}: not supported: {why}")))
+}
+
+/// A saved FMU state handed to the master: a tag, so that a pointer that is not one of ours
+/// (or was freed) is refused rather than read, and the snapshot.
+pub struct StateBox<M: FmuModel> {
+    tag: u64,
+    /// The saved state.
+    pub snapshot: crate::instance::Snapshot<M>,
+}
+
+/// The tag of a live [`StateBox`].
+const STATE_TAG: u64 = 0x4649_5853_5441_5445;
+
+/// Boxes `snapshot` for the master.
+#[must_use]
+pub fn state_handle<M: FmuModel>(snapshot: crate::instance::Snapshot<M>) -> *mut c_void {
+    Box::into_raw(Box::new(StateBox {
+        tag: STATE_TAG,
+        snapshot,
+    }))
+    .cast()
+}
+
+/// The state behind a handle, if it is one of ours.
+///
+/// # Safety
+/// `s` is NULL or a pointer the master got from [`state_handle`] (a freed or foreign pointer
+/// is caught by the tag only as far as its memory is still readable).
+#[must_use]
+pub unsafe fn state_of<'a, M: FmuModel>(s: *mut c_void) -> Option<&'a mut StateBox<M>> {
+    let state = s.cast::<StateBox<M>>();
+    (!state.is_null() && (*state).tag == STATE_TAG).then(|| &mut *state)
+}
+
+/// Frees a state handle (clearing its tag first, so that a second free is refused).
+///
+/// # Safety
+/// As [`state_of`].
+pub unsafe fn free_state<M: FmuModel>(s: *mut c_void) -> bool {
+    match state_of::<M>(s) {
+        Some(state) => {
+            state.tag = 0;
+            drop(Box::from_raw(std::ptr::from_mut(state)));
+            true
+        }
+        None => false,
+    }
+}

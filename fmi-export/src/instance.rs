@@ -1,0 +1,600 @@
+//! One FMU instance of a model, independent of the FMI version: the life cycle, the variables'
+//! values, stepping, FMU state and logging. The adapters (`fmi2`, `fmi3`) only translate calls
+//! into these methods.
+
+use crate::fmu_state;
+use crate::logging::{CallResult, Category, LogFilter, LogSink, Status};
+use crate::model::FmuModel;
+use crate::variables::{self, Binding, Causality, Kind, Variable};
+use serde::{Deserialize, Serialize};
+
+/// The life-cycle states of a co-simulation instance (FMI 2.0 section 4.2.4, FMI 3.0 section
+/// 4.2), the ones this layer implements.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum LifeState {
+    /// After instantiation (and reset): parameters and inputs may be set.
+    Instantiated,
+    /// Between enter- and exitInitializationMode.
+    InitializationMode,
+    /// Stepping (FMI 2.0 stepComplete, FMI 3.0 Step Mode).
+    StepMode,
+    /// After terminate: only reading, reset and free.
+    Terminated,
+    /// After an error: only reading, reset and free.
+    Error,
+}
+
+impl LifeState {
+    const fn bit(self) -> u8 {
+        match self {
+            LifeState::Instantiated => 1,
+            LifeState::InitializationMode => 2,
+            LifeState::StepMode => 4,
+            LifeState::Terminated => 8,
+            LifeState::Error => 16,
+        }
+    }
+}
+
+/// A set of life-cycle states, in which one API function is allowed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Allowed(u8);
+
+impl Allowed {
+    /// Every state.
+    pub const ANY: Allowed = Allowed(31);
+    /// Only after instantiation.
+    pub const INSTANTIATED: Allowed = Allowed(1);
+    /// Only in initialization mode.
+    pub const INITIALIZATION: Allowed = Allowed(2);
+    /// Only while stepping.
+    pub const STEPPING: Allowed = Allowed(4);
+    /// Where values may be set.
+    pub const SETTABLE: Allowed = Allowed(1 | 2 | 4);
+    /// Where values may be read.
+    pub const READABLE: Allowed = Allowed(2 | 4 | 8 | 16);
+    /// Where the status of the last step may be asked for (fmi2GetXXXStatus).
+    pub const AFTER_STEP: Allowed = Allowed(4 | 8 | 16);
+
+    /// Whether `state` is in the set.
+    #[must_use]
+    pub fn contains(self, state: LifeState) -> bool {
+        self.0 & state.bit() != 0
+    }
+}
+
+/// Relative tolerance of the check that the master's communication point is the instance's
+/// time: masters that count time in integer nanoseconds or accumulate t += h land within it.
+const TIME_TOLERANCE: f64 = 1e-9;
+
+/// Everything an FMU state holds: the instance less its name and its logging.
+#[derive(Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct Snapshot<M: FmuModel> {
+    state: LifeState,
+    params: M::Parameters,
+    inputs: M::Inputs,
+    /// The model, from the first preview or initialization on.
+    model: Option<M>,
+    /// Whether `model` follows from the current `params`.
+    fresh: bool,
+    start_time: f64,
+    stop_time: Option<f64>,
+    time: f64,
+}
+
+impl<M: FmuModel> Clone for Snapshot<M> {
+    fn clone(&self) -> Self {
+        Snapshot {
+            state: self.state,
+            params: self.params.clone(),
+            inputs: self.inputs,
+            model: self.model.clone(),
+            fresh: self.fresh,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            time: self.time,
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.state = source.state;
+        self.params.clone_from(&source.params);
+        self.inputs = source.inputs;
+        self.model.clone_from(&source.model);
+        self.fresh = source.fresh;
+        self.start_time = source.start_time;
+        self.stop_time = source.stop_time;
+        self.time = source.time;
+    }
+}
+
+impl<M: FmuModel> Snapshot<M> {
+    fn at_start() -> Self {
+        Snapshot {
+            state: LifeState::Instantiated,
+            params: M::Parameters::default(),
+            inputs: M::Inputs::default(),
+            model: None,
+            fresh: false,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+        }
+    }
+
+    /// The life-cycle state this snapshot was taken in.
+    #[must_use]
+    pub fn life_state(&self) -> LifeState {
+        self.state
+    }
+
+    /// The communication point this snapshot was taken at (s).
+    #[must_use]
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Whether the restored fields are consistent with each other and with the table.
+    pub(crate) fn check(&self) -> Result<(), String> {
+        if !(self.time.is_finite() && self.start_time.is_finite()) {
+            return Err("the time is not finite".to_owned());
+        }
+        if self.stop_time.is_some_and(|t| !t.is_finite()) {
+            return Err("the stop time is not finite".to_owned());
+        }
+        for v in M::variables() {
+            let value = match v.binding {
+                Binding::Parameter { get, .. } => get(&self.params),
+                Binding::Input { get, .. } => get(&self.inputs),
+                Binding::Output(_) | Binding::Calculated(_) => continue,
+            };
+            if let Some(problem) = v.check_range(value) {
+                return Err(problem);
+            }
+        }
+        let needs_model = matches!(self.state, LifeState::StepMode | LifeState::Terminated);
+        match &self.model {
+            Some(model) => model.check_restored(),
+            None if needs_model => Err(format!("no model in state {:?}", self.state)),
+            None => Ok(()),
+        }
+    }
+}
+
+/// One instance of a model `M`.
+pub struct Instance<M: FmuModel> {
+    name: String,
+    sink: LogSink,
+    filter: LogFilter,
+    now: Snapshot<M>,
+}
+
+impl<M: FmuModel> Instance<M> {
+    /// A new instance called `name` in the Instantiated state, with every variable at its
+    /// start value.
+    #[must_use]
+    pub fn new(name: &str, logging_on: bool, sink: LogSink) -> Self {
+        Instance {
+            name: name.to_owned(),
+            sink,
+            filter: LogFilter::at_instantiation(logging_on),
+            now: Snapshot::at_start(),
+        }
+    }
+
+    /// The instance name given at instantiation.
+    #[must_use]
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The current life-cycle state.
+    #[must_use]
+    pub fn life_state(&self) -> LifeState {
+        self.now.state
+    }
+
+    /// The current communication point (s).
+    #[must_use]
+    pub fn time(&self) -> f64 {
+        self.now.time
+    }
+
+    /// The parameters as they are set now.
+    #[must_use]
+    pub fn params(&self) -> &M::Parameters {
+        &self.now.params
+    }
+
+    /// The model, once it was initialized (or previewed in initialization mode).
+    #[must_use]
+    pub fn model(&self) -> Option<&M> {
+        self.now.model.as_ref()
+    }
+
+    // ---- logging -------------------------------------------------------------------------
+
+    /// Sends `message` to the master if its category is switched on.
+    pub fn log(&self, status: Status, category: Category, message: &str) {
+        if self.filter.reports(category) {
+            (self.sink)(status, category, message);
+        }
+    }
+
+    /// Logs an error and returns the error status, for `return Err(self.fail(..))`.
+    pub fn fail(&self, message: &str) -> Status {
+        self.log(Status::Error, Category::Error, message);
+        Status::Error
+    }
+
+    /// SetDebugLogging, see [`LogFilter::switch`].
+    ///
+    /// # Errors
+    /// A category that is not in the modelDescription; the filter is then left unchanged.
+    pub fn set_debug_logging<'a>(
+        &mut self,
+        function: &str,
+        logging_on: bool,
+        categories: impl IntoIterator<Item = &'a str>,
+    ) -> CallResult {
+        match self.filter.switch(logging_on, categories) {
+            Ok(()) => Ok(Status::Ok),
+            Err(message) => Err(self.fail(&format!("{function}: {message}"))),
+        }
+    }
+
+    // ---- life cycle ----------------------------------------------------------------------
+
+    /// Checks that `function` may be called now; logs "Illegal call sequence" if not.
+    ///
+    /// # Errors
+    /// The call is not allowed in the current state.
+    pub fn allow(&self, function: &str, allowed: Allowed) -> Result<(), Status> {
+        if allowed.contains(self.now.state) {
+            Ok(())
+        } else {
+            Err(self.fail(&format!(
+                "{function}: Illegal call sequence ({function} is not allowed in state {:?})",
+                self.now.state
+            )))
+        }
+    }
+
+    /// The experiment (fmi2SetupExperiment, the arguments of fmi3EnterInitializationMode):
+    /// the start time becomes the current communication point; a stop time, when given, is
+    /// the last communication point a step may reach.
+    ///
+    /// # Errors
+    /// Called outside the Instantiated state, a non-finite start or stop time, or a stop time
+    /// before the start time.
+    pub fn setup_experiment(
+        &mut self,
+        function: &str,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> CallResult {
+        self.allow(function, Allowed::INSTANTIATED)?;
+        if !start_time.is_finite() {
+            return Err(self.fail(&format!(
+                "{function}: startTime = {start_time} is not finite"
+            )));
+        }
+        if let Some(stop) = stop_time.filter(|&stop| !(stop.is_finite() && stop >= start_time)) {
+            return Err(self.fail(&format!(
+                "{function}: stopTime = {stop} must be finite and >= startTime = {start_time}"
+            )));
+        }
+        self.now.start_time = start_time;
+        self.now.stop_time = stop_time;
+        self.now.time = start_time;
+        Ok(Status::Ok)
+    }
+
+    /// Enter initialization mode.
+    ///
+    /// # Errors
+    /// Called outside the Instantiated state.
+    pub fn enter_initialization_mode(&mut self, function: &str) -> CallResult {
+        self.allow(function, Allowed::INSTANTIATED)?;
+        self.now.state = LifeState::InitializationMode;
+        self.log(Status::Ok, Category::Events, "Entered initialization mode");
+        Ok(Status::Ok)
+    }
+
+    /// Exit initialization mode: validates the parameters, puts the model at its initial
+    /// conditions and computes the calculated parameters.
+    ///
+    /// # Errors
+    /// Called outside initialization mode, or parameters that do not describe a valid model
+    /// (the instance is then in the Error state).
+    pub fn exit_initialization_mode(&mut self, function: &str) -> CallResult {
+        self.allow(function, Allowed::INITIALIZATION)?;
+        let notice = match self.rebuild() {
+            Ok(notice) => notice,
+            Err(message) => {
+                self.now.state = LifeState::Error;
+                return Err(self.fail(&format!("{function}: {message}")));
+            }
+        };
+        self.now.state = LifeState::StepMode;
+        self.log(Status::Ok, Category::Events, "Exited initialization mode");
+        Ok(self.notify(notice))
+    }
+
+    /// Logs a notice as a warning: the call succeeded and the user should know something.
+    fn notify(&self, notice: Option<String>) -> Status {
+        match notice {
+            Some(message) => {
+                self.log(Status::Warning, Category::Warning, &message);
+                Status::Warning
+            }
+            None => Status::Ok,
+        }
+    }
+
+    /// The model from the current parameters at the start time.
+    fn rebuild(&mut self) -> Result<Option<String>, String> {
+        let (model, notice) = M::initialize(&self.now.params)?;
+        self.now.model = Some(model);
+        self.now.time = self.now.start_time;
+        self.now.fresh = true;
+        Ok(notice)
+    }
+
+    /// Terminate.
+    ///
+    /// # Errors
+    /// Called outside step mode.
+    pub fn terminate(&mut self, function: &str) -> CallResult {
+        self.allow(function, Allowed::STEPPING)?;
+        self.now.state = LifeState::Terminated;
+        self.log(Status::Ok, Category::Events, "Terminated");
+        Ok(Status::Ok)
+    }
+
+    /// Reset: back to the state right after instantiation, every variable at its start
+    /// value (the logging settings stay).
+    pub fn reset(&mut self) -> CallResult {
+        self.now = Snapshot::at_start();
+        self.log(Status::Ok, Category::Events, "Reset");
+        Ok(Status::Ok)
+    }
+
+    // ---- stepping ------------------------------------------------------------------------
+
+    /// DoStep: integrates from `current` to `current + step` with the inputs as set now.
+    ///
+    /// Allocates nothing unless it has to log.
+    ///
+    /// # Errors
+    /// Called outside step mode, a communication point that is not the instance's time, a
+    /// step that is not finite and positive, a step past the stop time, or a failed step
+    /// (then the instance is in the Error state).
+    pub fn do_step(&mut self, function: &str, current: f64, step: f64) -> CallResult {
+        self.allow(function, Allowed::STEPPING)?;
+        let time = self.now.time;
+        let scale = current.abs().max(time.abs()).max(step.abs());
+        // Written so that a NaN communication point counts as a mismatch.
+        let on_time = (current - time).abs() <= TIME_TOLERANCE * scale;
+        if !on_time {
+            return Err(self.fail(&format!(
+                "{function}: Expected currentCommunicationPoint = {time} but was {current}"
+            )));
+        }
+        if !(step.is_finite() && step > 0.0) {
+            return Err(self.fail(&format!(
+                "{function}: communicationStepSize = {step} must be a finite number > 0"
+            )));
+        }
+        if let Some(stop) = self.now.stop_time {
+            if current + step > stop + TIME_TOLERANCE * scale.max(stop.abs()) {
+                return Err(self.fail(&format!(
+                    "{function}: a step from {current} by {step} would pass stopTime = {stop}"
+                )));
+            }
+        }
+        let inputs = self.now.inputs;
+        let Some(model) = self.now.model.as_mut() else {
+            return Err(self.fail(&format!("{function}: the model was never initialized")));
+        };
+        match model.step(step, &inputs) {
+            Ok(report) => {
+                self.now.time = current + step;
+                Ok(self.notify(report.notice))
+            }
+            Err(message) => {
+                self.now.state = LifeState::Error;
+                Err(self.fail(&format!("{function} at t = {current}: {message}")))
+            }
+        }
+    }
+
+    // ---- variables -----------------------------------------------------------------------
+
+    /// The variable with value reference `vr` if it has type `kind` (enumerations match any
+    /// enumeration).
+    fn variable(
+        &self,
+        function: &str,
+        vr: u32,
+        kind: Kind,
+    ) -> Result<&'static Variable<M>, Status> {
+        let Some(v) = variables::variable::<M>(vr) else {
+            return Err(self.fail(&format!(
+                "{function}: unknown value reference {vr} (valid: 0 to {})",
+                M::variables().len() - 1
+            )));
+        };
+        if v.kind.same_accessor(kind) {
+            Ok(v)
+        } else {
+            Err(self.fail(&format!(
+                "{function}: variable {} (value reference {vr}) is of type {}, not {}",
+                v.name,
+                kind_name(v.kind),
+                kind_name(kind)
+            )))
+        }
+    }
+
+    /// Reads the values of `vrs` of type `kind` (as f64) into `store(i, value)`.
+    ///
+    /// # Errors
+    /// Called before initialization mode, an unknown value reference or one of another type, or
+    /// (in initialization mode) parameters that do not describe a valid model.
+    pub fn get(
+        &mut self,
+        function: &str,
+        kind: Kind,
+        vrs: &[u32],
+        mut store: impl FnMut(usize, f64),
+    ) -> CallResult {
+        self.allow(function, Allowed::READABLE)?;
+        if self.now.state == LifeState::InitializationMode && !self.now.fresh {
+            // In initialization mode the outputs and calculated parameters follow the
+            // parameters as they are set so far.
+            self.rebuild()
+                .map_err(|message| self.fail(&format!("{function}: {message}")))?;
+        }
+        let outputs = self.now.model.as_ref().map(|m| m.outputs(&self.now.inputs));
+        for (i, &vr) in vrs.iter().enumerate() {
+            let v = self.variable(function, vr, kind)?;
+            let value = match (v.binding, &self.now.model, &outputs) {
+                (Binding::Parameter { get, .. }, _, _) => get(&self.now.params),
+                (Binding::Input { get, .. }, _, _) => get(&self.now.inputs),
+                (Binding::Output(get), _, Some(outputs)) => get(outputs),
+                (Binding::Calculated(get), Some(model), _) => get(model),
+                _ => {
+                    return Err(self.fail(&format!(
+                        "{function}: {} has no value: the model was never initialized",
+                        v.name
+                    )))
+                }
+            };
+            store(i, value);
+        }
+        Ok(Status::Ok)
+    }
+
+    /// Sets the variables `vrs` of type `kind` to `value(i)` (as f64).
+    ///
+    /// # Errors
+    /// Called after terminate, an unknown value reference or one of another type, a value
+    /// outside the variable's min/max (or NaN), a parameter after initialization, or a
+    /// variable the FMU computes. The values before the refused one are set.
+    pub fn set(
+        &mut self,
+        function: &str,
+        kind: Kind,
+        vrs: &[u32],
+        value: impl Fn(usize) -> f64,
+    ) -> CallResult {
+        self.allow(function, Allowed::SETTABLE)?;
+        for (i, &vr) in vrs.iter().enumerate() {
+            let v = self.variable(function, vr, kind)?;
+            self.set_one(function, v, value(i))?;
+        }
+        Ok(Status::Ok)
+    }
+
+    fn set_one(&mut self, function: &str, v: &Variable<M>, value: f64) -> Result<(), Status> {
+        if let Some(problem) = v.check_range(value) {
+            return Err(self.fail(&format!("{function}: {problem}")));
+        }
+        match v.binding {
+            Binding::Input { set, .. } => set(&mut self.now.inputs, value),
+            Binding::Parameter { set, .. } if self.now.state != LifeState::StepMode => {
+                set(&mut self.now.params, value);
+                self.now.fresh = false;
+            }
+            _ => return Err(self.fail(&not_settable(function, v))),
+        }
+        Ok(())
+    }
+
+    /// Puts the instance into the Error state after an internal failure (a caught panic), so
+    /// that only reading, reset and free remain allowed.
+    pub fn poison(&mut self) {
+        self.now.state = LifeState::Error;
+    }
+
+    /// The last communication point reached (fmi2LastSuccessfulTime, fmi3's lastSuccessfulTime).
+    #[must_use]
+    pub fn last_successful_time(&self) -> f64 {
+        self.now.time
+    }
+
+    // ---- FMU state ---------------------------------------------------------------------------
+
+    /// A copy of the complete state (fmi2GetFMUstate, fmi3GetFMUState).
+    #[must_use]
+    pub fn snapshot(&self) -> Snapshot<M> {
+        self.log(Status::Ok, Category::Events, "FMU state saved");
+        self.now.clone()
+    }
+
+    /// Overwrites `into` with the complete state, reusing its memory where it can (the
+    /// standard's GetFMUstate on an existing state).
+    pub fn snapshot_into(&self, into: &mut Snapshot<M>) {
+        into.clone_from(&self.now);
+        self.log(Status::Ok, Category::Events, "FMU state saved");
+    }
+
+    /// Makes `saved` the instance's state (fmi2SetFMUstate, fmi3SetFMUState).
+    pub fn restore(&mut self, saved: &Snapshot<M>) -> CallResult {
+        self.now.clone_from(saved);
+        self.log(
+            Status::Ok,
+            Category::Events,
+            &format!(
+                "FMU state restored: t = {}, state {:?}",
+                saved.time, saved.state
+            ),
+        );
+        Ok(Status::Ok)
+    }
+
+    /// The bytes of `saved` in the serialized FMU-state format ([`fmu_state`]).
+    #[must_use]
+    pub fn serialize(&self, saved: &Snapshot<M>) -> Vec<u8> {
+        fmu_state::encode(saved)
+    }
+
+    /// A snapshot from serialized bytes.
+    ///
+    /// # Errors
+    /// Bytes that are truncated, corrupted, of another model, another interface or another
+    /// format version; the reason is logged.
+    pub fn deserialize(&self, function: &str, bytes: &[u8]) -> Result<Snapshot<M>, Status> {
+        fmu_state::decode(bytes).map_err(|message| {
+            self.fail(&format!(
+                "{function}: the {} bytes are not a state of this FMU: {message}",
+                bytes.len()
+            ))
+        })
+    }
+}
+
+fn not_settable<M: FmuModel>(function: &str, v: &Variable<M>) -> String {
+    match v.causality {
+        Causality::Parameter => format!(
+            "{function}: parameter {} has variability fixed and cannot be set after \
+             initialization",
+            v.name
+        ),
+        _ => format!(
+            "{function}: {} is computed by the FMU ({}) and cannot be set",
+            v.name,
+            v.causality.as_str()
+        ),
+    }
+}
+
+fn kind_name(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Real => "Real",
+        Kind::Enumeration(_) => "Integer (Enumeration)",
+        Kind::Boolean => "Boolean",
+    }
+}

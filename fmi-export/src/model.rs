@@ -1,0 +1,82 @@
+//! What a model implements to become an FMU: its variable table, how it initializes, one
+//! communication step, its outputs, and (through serde) its complete state.
+
+use crate::variables::Variable;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+
+/// The facts about a model that the modelDescription and the documentation state.
+#[derive(Debug, Clone, Copy)]
+pub struct ModelInfo {
+    /// `modelIdentifier`: the name of the binary inside the archive and of the model.
+    pub model_identifier: &'static str,
+    /// One sentence on what the model is.
+    pub description: &'static str,
+    /// The model's version (`version` attribute).
+    pub version: &'static str,
+    /// What the FMU's warnings are about (the description of the `logStatusWarning` category).
+    pub warnings: &'static str,
+    /// HTML paragraphs for `documentation/index.html`, before the table of variables.
+    pub documentation: &'static str,
+    /// `DefaultExperiment`: start time, stop time and step size (s).
+    pub default_experiment: (f64, f64, f64),
+}
+
+/// What one successful communication step has to report.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct StepReport {
+    /// A notice for the user (results valid, but something they should know): logged as a
+    /// warning. `None` on the normal path, which therefore allocates nothing.
+    pub notice: Option<String>,
+}
+
+/// A model that the layer can run as an FMU instance.
+///
+/// The instance owns one value of the model from initialization on and drives it: the layer
+/// checks every call, every value reference and every value against the table, so the model
+/// sees only validated parameters and finite inputs within their bounds.
+///
+/// The model value, its parameters and its inputs are the complete dynamic state of an
+/// instance, so they must serialize losslessly (every `f64` bit for bit): the FMU state of both
+/// FMI versions is their serde encoding.
+pub trait FmuModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'static {
+    /// The parameters the user sets before initialization (`Default`: the start values).
+    type Parameters: Clone + Default + Send + Serialize + DeserializeOwned + 'static;
+    /// The inputs the master sets at every communication point (`Default`: the start values).
+    type Inputs: Copy + Default + Send + Serialize + DeserializeOwned + 'static;
+    /// The outputs at a communication point.
+    type Outputs: Copy + Default + 'static;
+
+    /// The model's identity for the modelDescription.
+    const INFO: ModelInfo;
+
+    /// The variable table; a variable's value reference is its index.
+    fn variables() -> &'static [Variable<Self>];
+
+    /// The model at its initial conditions for `params` (called at exitInitializationMode and
+    /// whenever outputs are read in initialization mode). `Ok((model, Some(notice)))` when the
+    /// parameters are valid but the user should be told something.
+    ///
+    /// # Errors
+    /// A message naming the first parameter that does not describe a valid model.
+    fn initialize(params: &Self::Parameters) -> Result<(Self, Option<String>), String>;
+
+    /// Advances the model by `interval` seconds with `inputs` held constant.
+    ///
+    /// # Errors
+    /// A message saying why the step failed; the model must then be left as it was before
+    /// the step.
+    fn step(&mut self, interval: f64, inputs: &Self::Inputs) -> Result<StepReport, String>;
+
+    /// The outputs now, under `inputs`.
+    fn outputs(&self, inputs: &Self::Inputs) -> Self::Outputs;
+
+    /// Whether a model restored from FMU-state bytes is consistent (the bytes passed the
+    /// checksum, but they may come from a corrupted or hand-made file).
+    ///
+    /// # Errors
+    /// What is wrong with it.
+    fn check_restored(&self) -> Result<(), String> {
+        Ok(())
+    }
+}

@@ -1,0 +1,440 @@
+//! The variable table of a model: one row per scalar variable, from which the getters and
+//! setters of both FMI adapters, the modelDescription files, the documentation and the
+//! instantiation token are all produced.
+//!
+//! The value reference of a variable is its position in the model's table, so a lookup is an
+//! index. Every value travels as `f64` inside the layer: enumerations as their item value,
+//! Booleans as 0 or 1 (exact for every value the tables use).
+
+use crate::model::FmuModel;
+
+/// Who computes a variable and who may set it (FMI `causality`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// Set by the user before initialization, fixed afterwards.
+    Parameter,
+    /// Computed by the FMU from the parameters during initialization.
+    CalculatedParameter,
+    /// Set by the master at every communication point.
+    Input,
+    /// Computed by the FMU at every communication point.
+    Output,
+}
+
+impl Causality {
+    /// The attribute value the FMI standard spells for it.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
+/// When a variable may change (FMI `variability`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Constant after initialization.
+    Fixed,
+    /// May change at any time.
+    Continuous,
+    /// Changes only at discrete instants (the only time-varying variability of non-Real types).
+    Discrete,
+}
+
+impl Variability {
+    /// The attribute value the FMI standard spells for it.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Continuous => "continuous",
+            Variability::Discrete => "discrete",
+        }
+    }
+}
+
+/// How a variable's initial value is determined (FMI `initial`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    /// The start value is the value.
+    Exact,
+    /// Computed during initialization.
+    Calculated,
+}
+
+/// An enumeration type, declared once in TypeDefinitions.
+#[derive(Debug, PartialEq, Eq)]
+pub struct Enumeration {
+    /// Type name (`SimpleType@name` in FMI 2.0, `EnumerationType@name` in FMI 3.0).
+    pub name: &'static str,
+    /// What the choice is about.
+    pub description: &'static str,
+    /// (item name, value, description).
+    pub items: &'static [(&'static str, i32, &'static str)],
+}
+
+impl Enumeration {
+    /// Whether `value` is the value of one of the items.
+    #[must_use]
+    pub fn has_value(&self, value: f64) -> bool {
+        self.items.iter().any(|&(_, v, _)| f64::from(v) == value)
+    }
+}
+
+/// The FMI type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// fmi2Real / fmi3Float64.
+    Real,
+    /// An enumeration: fmi2Integer / fmi3Int64.
+    Enumeration(&'static Enumeration),
+    /// fmi2Boolean / fmi3Boolean.
+    Boolean,
+}
+
+impl Kind {
+    /// Whether a value of this kind may be read or written by an accessor of `other`'s kind
+    /// (every enumeration goes through the same integer accessor).
+    #[must_use]
+    pub fn same_accessor(self, other: Kind) -> bool {
+        matches!(
+            (self, other),
+            (Kind::Real, Kind::Real)
+                | (Kind::Boolean, Kind::Boolean)
+                | (Kind::Enumeration(_), Kind::Enumeration(_))
+        )
+    }
+}
+
+/// What a variable depends on, for the ModelStructure of the modelDescription.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dependencies {
+    /// Not stated: FMI then assumes a dependence on everything it may depend on.
+    All,
+    /// On nothing (an integrated state at a communication point).
+    Nothing,
+    /// On every input.
+    Inputs,
+    /// On the named variables.
+    Named(&'static [&'static str]),
+}
+
+/// Where a variable's value lives.
+pub enum Binding<M: FmuModel> {
+    /// A field of the model's parameters.
+    Parameter {
+        /// Reads the field.
+        get: fn(&M::Parameters) -> f64,
+        /// Writes the field (the value is already checked against min/max and type).
+        set: fn(&mut M::Parameters, f64),
+    },
+    /// A field of the model's inputs.
+    Input {
+        /// Reads the field.
+        get: fn(&M::Inputs) -> f64,
+        /// Writes the field.
+        set: fn(&mut M::Inputs, f64),
+    },
+    /// A field of the model's outputs.
+    Output(fn(&M::Outputs) -> f64),
+    /// A value the model computed at initialization.
+    Calculated(fn(&M) -> f64),
+}
+
+impl<M: FmuModel> Clone for Binding<M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<M: FmuModel> Copy for Binding<M> {}
+
+impl<M: FmuModel> std::fmt::Debug for Binding<M> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Binding::Parameter { .. } => "Parameter",
+            Binding::Input { .. } => "Input",
+            Binding::Output(_) => "Output",
+            Binding::Calculated(_) => "Calculated",
+        })
+    }
+}
+
+/// One row of the table: everything FMI says about a scalar variable.
+pub struct Variable<M: FmuModel> {
+    /// Variable name, as the user sees it.
+    pub name: &'static str,
+    /// FMI causality.
+    pub causality: Causality,
+    /// FMI variability.
+    pub variability: Variability,
+    /// FMI initial; `None` for inputs, where FMI 2.0 forbids the attribute.
+    pub initial: Option<Initial>,
+    /// FMI type.
+    pub kind: Kind,
+    /// Unit (declared in UnitDefinitions), `None` for dimensionless.
+    pub unit: Option<&'static str>,
+    /// Display unit (a DisplayUnit of `unit`).
+    pub display_unit: Option<&'static str>,
+    /// Smallest allowed value, enforced on set.
+    pub min: Option<f64>,
+    /// Largest allowed value, enforced on set.
+    pub max: Option<f64>,
+    /// One sentence for the user.
+    pub description: &'static str,
+    /// Where the value lives.
+    pub binding: Binding<M>,
+    /// What an output depends on at a communication point (ModelStructure/Outputs).
+    pub dependencies: Dependencies,
+    /// What an initial unknown depends on during initialization (ModelStructure/InitialUnknowns).
+    pub initial_dependencies: Dependencies,
+}
+
+impl<M: FmuModel> Clone for Variable<M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<M: FmuModel> Copy for Variable<M> {}
+
+impl<M: FmuModel> std::fmt::Debug for Variable<M> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Variable")
+            .field("name", &self.name)
+            .field("causality", &self.causality)
+            .field("kind", &self.kind)
+            .field("binding", &self.binding)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<M: FmuModel> Variable<M> {
+    /// A Real variable with the (variability, initial) pair FMI prescribes for its causality
+    /// and the dependencies FMI assumes when none are stated.
+    #[must_use]
+    pub const fn new(
+        name: &'static str,
+        unit: Option<&'static str>,
+        description: &'static str,
+        binding: Binding<M>,
+    ) -> Self {
+        let (causality, variability, initial) = match binding {
+            Binding::Parameter { .. } => (
+                Causality::Parameter,
+                Variability::Fixed,
+                Some(Initial::Exact),
+            ),
+            Binding::Calculated(_) => (
+                Causality::CalculatedParameter,
+                Variability::Fixed,
+                Some(Initial::Calculated),
+            ),
+            Binding::Input { .. } => (Causality::Input, Variability::Continuous, None),
+            Binding::Output(_) => (
+                Causality::Output,
+                Variability::Continuous,
+                Some(Initial::Calculated),
+            ),
+        };
+        Variable {
+            name,
+            causality,
+            variability,
+            initial,
+            kind: Kind::Real,
+            unit,
+            display_unit: None,
+            min: None,
+            max: None,
+            description,
+            binding,
+            dependencies: Dependencies::All,
+            initial_dependencies: Dependencies::All,
+        }
+    }
+
+    /// The same variable shown in `display_unit` (a DisplayUnit of its unit).
+    #[must_use]
+    pub const fn displayed(mut self, display_unit: &'static str) -> Self {
+        self.display_unit = Some(display_unit);
+        self
+    }
+
+    /// The same variable with allowed values in [min, max].
+    #[must_use]
+    pub const fn bounded(mut self, min: Option<f64>, max: Option<f64>) -> Self {
+        self.min = min;
+        self.max = max;
+        self
+    }
+
+    /// The same variable, allowed values >= 0.
+    #[must_use]
+    pub const fn non_negative(self) -> Self {
+        self.bounded(Some(0.0), None)
+    }
+
+    /// The same variable as an enumeration of type `e` (discrete when it is not fixed).
+    #[must_use]
+    pub const fn enumeration(mut self, e: &'static Enumeration) -> Self {
+        self.kind = Kind::Enumeration(e);
+        self.variability = discrete_unless_fixed(self.variability);
+        self
+    }
+
+    /// The same variable as a Boolean (discrete when it is not fixed).
+    #[must_use]
+    pub const fn boolean(mut self) -> Self {
+        self.kind = Kind::Boolean;
+        self.variability = discrete_unless_fixed(self.variability);
+        self
+    }
+
+    /// The same variable with its output dependencies stated.
+    #[must_use]
+    pub const fn depends_on(mut self, dependencies: Dependencies) -> Self {
+        self.dependencies = dependencies;
+        self
+    }
+
+    /// The same variable with its initialization dependencies stated.
+    #[must_use]
+    pub const fn initially_depends_on(mut self, dependencies: Dependencies) -> Self {
+        self.initial_dependencies = dependencies;
+        self
+    }
+
+    /// The start value written to the modelDescription: the default parameter or input;
+    /// `None` for computed variables (FMI forbids a start for initial = calculated).
+    #[must_use]
+    pub fn start(&self) -> Option<f64> {
+        match self.binding {
+            Binding::Parameter { get, .. } => Some(get(&M::Parameters::default())),
+            Binding::Input { get, .. } => Some(get(&M::Inputs::default())),
+            Binding::Output(_) | Binding::Calculated(_) => None,
+        }
+    }
+
+    /// Why `value` may not be given to this variable, if it may not.
+    #[must_use]
+    pub fn check_range(&self, value: f64) -> Option<String> {
+        if value.is_nan() {
+            return Some(format!("{} = NaN is not a number", self.name));
+        }
+        if let Kind::Enumeration(e) = self.kind {
+            if !e.has_value(value) {
+                return Some(format!(
+                    "{} = {value} is not an item of the enumeration {}",
+                    self.name, e.name
+                ));
+            }
+        }
+        if let Some(min) = self.min.filter(|&min| value < min) {
+            return Some(format!("{} = {value} is below its min = {min}", self.name));
+        }
+        if let Some(max) = self.max.filter(|&max| value > max) {
+            return Some(format!("{} = {value} is above its max = {max}", self.name));
+        }
+        None
+    }
+}
+
+const fn discrete_unless_fixed(v: Variability) -> Variability {
+    match v {
+        Variability::Fixed => Variability::Fixed,
+        Variability::Continuous | Variability::Discrete => Variability::Discrete,
+    }
+}
+
+/// The variable of model `M` with value reference `vr`.
+#[must_use]
+pub fn variable<M: FmuModel>(vr: u32) -> Option<&'static Variable<M>> {
+    M::variables().get(vr as usize)
+}
+
+/// The variable of model `M` called `name`.
+#[must_use]
+pub fn by_name<M: FmuModel>(name: &str) -> Option<&'static Variable<M>> {
+    M::variables().iter().find(|v| v.name == name)
+}
+
+/// The value reference of the variable of `M` called `name`.
+#[must_use]
+pub fn value_reference<M: FmuModel>(name: &str) -> Option<u32> {
+    M::variables()
+        .iter()
+        .position(|v| v.name == name)
+        .map(|i| i as u32)
+}
+
+/// Every enumeration type the table of `M` uses, each once, in order of first use.
+#[must_use]
+pub fn enumerations<M: FmuModel>() -> Vec<&'static Enumeration> {
+    let mut types: Vec<&'static Enumeration> = Vec::new();
+    for v in M::variables() {
+        if let Kind::Enumeration(e) = v.kind {
+            if !types.iter().any(|t| std::ptr::eq(*t, e)) {
+                types.push(e);
+            }
+        }
+    }
+    types
+}
+
+/// The interface of `M` as canonical text: one line per variable with every attribute the
+/// master sees, plus the enumeration types. The instantiation token is its hash.
+#[must_use]
+pub fn canonical_text<M: FmuModel>() -> String {
+    let mut text = format!("{}\n", M::INFO.model_identifier);
+    for (vr, v) in M::variables().iter().enumerate() {
+        text += &format!(
+            "{vr}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{}|{:?}|{:?}\n",
+            v.name,
+            v.causality,
+            v.variability,
+            v.initial,
+            v.kind,
+            v.unit,
+            v.display_unit,
+            v.start(),
+            v.min,
+            v.max,
+            v.description,
+            v.dependencies,
+            v.initial_dependencies,
+        );
+    }
+    text
+}
+
+/// FNV-1a, 128 bits: small, dependency-free and stable across platforms and releases.
+#[must_use]
+pub fn fnv1a_128(bytes: &[u8]) -> u128 {
+    const OFFSET: u128 = 0x6c62_272e_07bb_0142_62b8_2175_6295_c58d;
+    const PRIME: u128 = 0x0000_0000_0100_0000_0000_0000_0000_013b;
+    bytes
+        .iter()
+        .fold(OFFSET, |h, &b| (h ^ u128::from(b)).wrapping_mul(PRIME))
+}
+
+/// The GUID (FMI 2.0) and instantiation token (FMI 3.0) of `M`, `{8-4-4-4-12}` hex digits: the
+/// hash of [`canonical_text`], so it changes whenever a variable, its attributes or its value
+/// reference change.
+#[must_use]
+pub fn token<M: FmuModel>() -> String {
+    let h = fnv1a_128(canonical_text::<M>().as_bytes());
+    let hex = format!("{h:032x}");
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
+}
