@@ -15,10 +15,26 @@ pub struct Fmu {
 }
 
 /// Every FMU `cargo build-fmu` builds.
-pub const FMUS: &[Fmu] = &[Fmu {
-    package: "aeroelastic-wing-fmu",
-    lib: "aeroelastic_wing_fmu",
-    describe: "describe-aeroelastic-wing",
-    identifier: "AeroelasticWing",
-    demonstrate: true,
-}];
+pub const FMUS: &[Fmu] = &[
+    Fmu {
+        package: "aeroelastic-wing-fmu",
+        lib: "aeroelastic_wing_fmu",
+        describe: "describe-aeroelastic-wing",
+        identifier: "AeroelasticWing",
+        demonstrate: true,
+    },
+    Fmu {
+        package: "pitch-controller-fmu",
+        lib: "pitch_controller_fmu",
+        describe: "describe-pitch-controller",
+        identifier: "PitchController",
+        demonstrate: false,
+    },
+    Fmu {
+        package: "wind-tunnel-fmu",
+        lib: "wind_tunnel_fmu",
+        describe: "describe-wind-tunnel",
+        identifier: "WindTunnel",
+        demonstrate: false,
+    },
+];

@@ -1,0 +1,487 @@
+//! The pitch controller's physics: the two control laws, the actuator saturation and the
+//! actuator's first-order lag, integrated exactly over each internal step.
+//!
+//! Signs follow the wing (SPEC section 2): alpha positive nose-up, y positive down, and the
+//! command is the moment `M_ext` about the elastic axis, positive nose-up, which enters the pitch
+//! equation on the right-hand side. A positive pitch gain therefore adds pitch stiffness, a
+//! positive pitch-rate gain adds pitch damping.
+
+use serde::{Deserialize, Serialize};
+
+/// Which control law computes the command.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum Law {
+    /// u = -(K_a alpha + K_ad alpha' + K_y y + K_yd y').
+    #[default]
+    LinearStateFeedback,
+    /// u = K_alpha zeta alpha^3 - (K_a alpha + K_ad alpha' + K_y y + K_yd y'): the first term
+    /// cancels the cubic hardening K_alpha zeta alpha^3 of the pitch spring (SPEC section 2), so
+    /// that the linear law acts on a linear wing.
+    FeedbackLinearisation,
+}
+
+/// The wing's measured states: what the controller reads at a communication point.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Measurements {
+    /// Pitch alpha (rad, positive nose-up).
+    pub pitch: f64,
+    /// Pitch rate alpha' (rad/s).
+    pub pitch_rate: f64,
+    /// Plunge y (m, positive down).
+    pub plunge: f64,
+    /// Plunge rate y' (m/s).
+    pub plunge_rate: f64,
+}
+
+impl Measurements {
+    /// Whether every measurement is a finite number.
+    #[must_use]
+    pub fn is_finite(&self) -> bool {
+        [self.pitch, self.pitch_rate, self.plunge, self.plunge_rate]
+            .iter()
+            .all(|v| v.is_finite())
+    }
+}
+
+/// The gains of the linear state feedback (also the stabilising part of the feedback
+/// linearisation).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Gains {
+    /// K_a (N m/rad): moment per radian of pitch; > 0 stiffens the pitch spring.
+    pub pitch: f64,
+    /// K_ad (N m s/rad): moment per rad/s of pitch rate; > 0 damps the pitch motion.
+    pub pitch_rate: f64,
+    /// K_y (N m/m): moment per metre of plunge.
+    pub plunge: f64,
+    /// K_yd (N m s/m): moment per m/s of plunge rate.
+    pub plunge_rate: f64,
+}
+
+/// Default gains, tuned on the Fig. 8 wing (xi = 0.09, zeta = 50) at V = 15 m/s (README,
+/// "Coupling the wing with your own controller"): with them the linearised closed loop,
+/// actuator lag included, is stable from 0 to 24 m/s, and both laws suppress the limit cycle
+/// within the default saturation (`tests/suppression.rs`). Pitch-rate damping alone does not
+/// raise this wing's flutter speed; the plunge terms feed the plunge motion into the pitch
+/// moment, which is what breaks the coupling of the flutter mode.
+pub const DEFAULT_GAINS: Gains = Gains {
+    pitch: 1.0,
+    pitch_rate: 0.1,
+    plunge: 20.0,
+    plunge_rate: 1.0,
+};
+
+/// Everything that defines the controller.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ControllerParams {
+    /// The control law.
+    pub law: Law,
+    /// The gains of the linear part.
+    pub gains: Gains,
+    /// The wing's linear pitch stiffness K_alpha (N m/rad), for the cancellation.
+    pub wing_pitch_stiffness: f64,
+    /// The wing's cubic pitch hardening zeta (1/rad^2), for the cancellation.
+    pub wing_pitch_hardening: f64,
+    /// Whether the controller acts at all (false: the command is always 0).
+    pub enabled: bool,
+    /// Time from the start of the run at which the controller switches on (s).
+    pub switch_on_time: f64,
+    /// Actuator saturation M_max (N m): the commanded moment is clipped to [-M_max, M_max].
+    pub saturation: f64,
+    /// Time constant of the actuator's first-order lag tau (s); 0 = no lag.
+    pub actuator_time_constant: f64,
+    /// The controller's largest internal step (s).
+    pub controller_step: f64,
+}
+
+/// The saturation the controller is delivered with (N m): about three quarters of the linear
+/// pitch-spring moment K_alpha alpha at the Fig. 8 LCO amplitude (2.57 N m/rad x 14.5 deg =
+/// 0.65 N m), a fifth of the whole spring moment K_alpha (alpha + zeta alpha^3) = 2.73 N m
+/// there, and 1.4 times the smallest value with which both laws still suppress the LCO
+/// (0.35 N m; see the README).
+pub const DEFAULT_SATURATION: f64 = 0.5;
+
+impl Default for ControllerParams {
+    /// The tuned linear state feedback for the Fig. 8 wing, enabled from t = 0, with a 10 ms
+    /// actuator lag and a 1 ms internal step.
+    fn default() -> Self {
+        ControllerParams {
+            law: Law::LinearStateFeedback,
+            gains: DEFAULT_GAINS,
+            wing_pitch_stiffness: 2.57,
+            wing_pitch_hardening: 50.0,
+            enabled: true,
+            switch_on_time: 0.0,
+            saturation: DEFAULT_SATURATION,
+            actuator_time_constant: 0.01,
+            controller_step: 0.001,
+        }
+    }
+}
+
+impl ControllerParams {
+    /// Checks that the parameters describe a controller that can run.
+    ///
+    /// # Errors
+    /// A message naming the first parameter (by its FMU name) that cannot be used.
+    pub fn validate(&self) -> Result<(), String> {
+        let finite = [
+            ("K_a", self.gains.pitch),
+            ("K_ad", self.gains.pitch_rate),
+            ("K_y", self.gains.plunge),
+            ("K_yd", self.gains.plunge_rate),
+            ("K_alpha_wing", self.wing_pitch_stiffness),
+            ("zeta_wing", self.wing_pitch_hardening),
+            ("t_on", self.switch_on_time),
+            ("M_max", self.saturation),
+            ("tau_actuator", self.actuator_time_constant),
+            ("h_controller", self.controller_step),
+        ];
+        if let Some((name, value)) = finite.iter().find(|(_, v)| !v.is_finite()) {
+            return Err(format!("parameter {name} = {value} is not a finite number"));
+        }
+        for (name, value) in [
+            ("K_alpha_wing", self.wing_pitch_stiffness),
+            ("zeta_wing", self.wing_pitch_hardening),
+            ("tau_actuator", self.actuator_time_constant),
+        ] {
+            if value < 0.0 {
+                return Err(format!("parameter {name} = {value} must be >= 0"));
+            }
+        }
+        for (name, value) in [
+            ("M_max", self.saturation),
+            ("h_controller", self.controller_step),
+        ] {
+            if value <= 0.0 {
+                return Err(format!("parameter {name} = {value} must be > 0"));
+            }
+        }
+        Ok(())
+    }
+
+    /// The law's command for `m` before saturation (N m).
+    #[must_use]
+    pub fn command(&self, m: &Measurements) -> f64 {
+        let g = &self.gains;
+        let linear = -(g.pitch * m.pitch
+            + g.pitch_rate * m.pitch_rate
+            + g.plunge * m.plunge
+            + g.plunge_rate * m.plunge_rate);
+        match self.law {
+            Law::LinearStateFeedback => linear,
+            Law::FeedbackLinearisation => {
+                self.wing_pitch_stiffness * self.wing_pitch_hardening * m.pitch.powi(3) + linear
+            }
+        }
+    }
+
+    /// `command` clipped to the actuator's range [-M_max, M_max].
+    #[must_use]
+    pub fn saturate(&self, command: f64) -> f64 {
+        command.clamp(-self.saturation, self.saturation)
+    }
+
+    /// Whether the controller acts at time `t` (s from the start of the run).
+    ///
+    /// Times within a nanosecond per second of `t_on` count as reached, so that a switch-on
+    /// time on a communication point is met however the master accumulates its time.
+    #[must_use]
+    pub fn is_on(&self, t: f64) -> bool {
+        let tolerance = 1e-9 * self.switch_on_time.abs().max(1.0);
+        self.enabled && t >= self.switch_on_time - tolerance
+    }
+}
+
+/// The actuator's moment after `interval` s of first-order lag tau m' = u - m towards a
+/// constant target `u`, from `moment`: the exact solution u + (m - u) exp(-interval / tau).
+/// With tau = 0 the actuator follows at once (exp(-inf) = 0).
+#[must_use]
+pub fn lag(moment: f64, target: f64, interval: f64, time_constant: f64) -> f64 {
+    target + (moment - target) * (-interval / time_constant).exp()
+}
+
+/// The number of equal substeps, n = ceil(H / h), and their length for a step `interval`
+/// taken with a largest substep `max_step` (a hair under an integer ratio counts as that
+/// integer, so that H = h gives one substep despite rounding).
+#[must_use]
+pub fn substeps(interval: f64, max_step: f64) -> (u32, f64) {
+    let ratio = interval / max_step;
+    let n = (ratio * (1.0 - 1e-12)).ceil().max(1.0);
+    // Saturates for absurd ratios rather than wrapping; those are refused before.
+    let n = n.min(f64::from(u32::MAX)) as u32;
+    (n, interval / f64::from(n))
+}
+
+/// The controller: its parameters, its clock and the actuator's moment.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Controller {
+    params: ControllerParams,
+    /// Time since the start of the run (s).
+    time: f64,
+    /// The moment the actuator applies now (N m).
+    actuator_moment: f64,
+}
+
+/// More internal steps than this in one communication step are refused: such a step is a
+/// mistake of the master (or of h_controller), not a simulation.
+pub const MAX_SUBSTEPS: u32 = 10_000_000;
+
+impl Controller {
+    /// The controller at the start of a run: actuator at rest (moment 0).
+    ///
+    /// # Errors
+    /// As [`ControllerParams::validate`].
+    pub fn new(params: ControllerParams) -> Result<Self, String> {
+        params.validate()?;
+        Ok(Controller {
+            params,
+            time: 0.0,
+            actuator_moment: 0.0,
+        })
+    }
+
+    /// The parameters.
+    #[must_use]
+    pub fn params(&self) -> &ControllerParams {
+        &self.params
+    }
+
+    /// Time since the start of the run (s).
+    #[must_use]
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The moment the actuator applies now (N m): the output to wire to the wing's `M_ext`.
+    #[must_use]
+    pub fn actuator_moment(&self) -> f64 {
+        self.actuator_moment
+    }
+
+    /// The law's unsaturated command for `m` now; 0 while the controller is off.
+    #[must_use]
+    pub fn demand(&self, m: &Measurements) -> f64 {
+        if self.params.is_on(self.time) {
+            self.params.command(m)
+        } else {
+            0.0
+        }
+    }
+
+    /// Advances by `interval` with the measurements `m` held (sampled at the start of the
+    /// communication step), in n = ceil(interval / h_controller) equal internal steps: at the
+    /// start of each the controller decides whether it is on, the actuator's target is the
+    /// saturated command (or 0 while off), and the lag is integrated exactly to its end.
+    ///
+    /// Allocates nothing.
+    ///
+    /// # Errors
+    /// A non-finite measurement, a step that is not finite and > 0, or one that needs more
+    /// than [`MAX_SUBSTEPS`] internal steps; the controller is then left as it was.
+    pub fn advance(&mut self, interval: f64, m: &Measurements) -> Result<(), String> {
+        if !m.is_finite() {
+            return Err(format!("a measurement is not a finite number: {m:?}"));
+        }
+        if !(interval.is_finite() && interval > 0.0) {
+            return Err(format!(
+                "communication step {interval} s must be a finite number > 0"
+            ));
+        }
+        let p = &self.params;
+        if interval / p.controller_step > f64::from(MAX_SUBSTEPS) {
+            return Err(format!(
+                "a step of {interval} s needs more than {MAX_SUBSTEPS} internal steps of \
+                 h_controller = {} s",
+                p.controller_step
+            ));
+        }
+        let (n, h) = substeps(interval, p.controller_step);
+        let on_target = p.saturate(p.command(m));
+        let mut moment = self.actuator_moment;
+        for k in 0..n {
+            let t = self.time + f64::from(k) * h;
+            let target = if p.is_on(t) { on_target } else { 0.0 };
+            moment = lag(moment, target, h, p.actuator_time_constant);
+        }
+        self.actuator_moment = moment;
+        self.time += interval;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn measured(pitch: f64, pitch_rate: f64, plunge: f64, plunge_rate: f64) -> Measurements {
+        Measurements {
+            pitch,
+            pitch_rate,
+            plunge,
+            plunge_rate,
+        }
+    }
+
+    fn params_with(law: Law) -> ControllerParams {
+        ControllerParams {
+            law,
+            gains: Gains {
+                pitch: 2.0,
+                pitch_rate: 0.5,
+                plunge: 3.0,
+                plunge_rate: 7.0,
+            },
+            wing_pitch_stiffness: 2.0,
+            wing_pitch_hardening: 10.0,
+            saturation: 100.0,
+            ..ControllerParams::default()
+        }
+    }
+
+    #[test]
+    fn linear_law_is_minus_the_gains_times_the_states() {
+        let p = params_with(Law::LinearStateFeedback);
+        let m = measured(0.1, -0.2, 0.01, 0.03);
+        // -(2 * 0.1 + 0.5 * (-0.2) + 3 * 0.01 + 7 * 0.03) = -(0.2 - 0.1 + 0.03 + 0.21)
+        assert!((p.command(&m) - (-0.34)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn feedback_linearisation_cancels_the_cubic_pitch_spring() {
+        let linear = params_with(Law::LinearStateFeedback);
+        let cancelling = params_with(Law::FeedbackLinearisation);
+        let m = measured(0.3, 0.4, -0.02, 0.1);
+        // The wing's hardening moment K_alpha zeta alpha^3 = 2 * 10 * 0.027 = 0.54 N m.
+        let hardening = 0.54;
+        let difference = cancelling.command(&m) - linear.command(&m);
+        assert!((difference - hardening).abs() < 1e-14, "{difference}");
+    }
+
+    #[test]
+    fn saturation_clips_symmetrically() {
+        let p = ControllerParams {
+            saturation: 0.3,
+            ..ControllerParams::default()
+        };
+        assert_eq!(p.saturate(1.0), 0.3);
+        assert_eq!(p.saturate(-1.0), -0.3);
+        assert_eq!(p.saturate(0.1), 0.1);
+    }
+
+    /// The actuator after constant measurements from rest, against tau m' = u - m solved by
+    /// separation of variables: m(t) = u (1 - exp(-(t - t_on) / tau)) after the switch-on.
+    #[test]
+    fn actuator_follows_the_first_order_response() {
+        let params = ControllerParams {
+            switch_on_time: 0.25,
+            actuator_time_constant: 0.04,
+            controller_step: 0.003,
+            ..ControllerParams::default()
+        };
+        let m = measured(0.05, 0.0, 0.0, 0.0);
+        let u = params.saturate(params.command(&m));
+        assert!(u != 0.0);
+        let mut c = Controller::new(params).unwrap();
+        let step = 0.0125; // 1/80 s: t_on = 0.25 is the 20th communication point
+        let mut worst: f64 = 0.0;
+        for k in 1..=80 {
+            c.advance(step, &m).unwrap();
+            let t = f64::from(k) * step;
+            let exact = if t <= 0.25 {
+                0.0
+            } else {
+                u * (1.0 - (-(t - 0.25) / 0.04).exp())
+            };
+            worst = worst.max((c.actuator_moment() - exact).abs());
+        }
+        assert!(
+            worst < 1e-12,
+            "actuator off the analytic response by {worst}"
+        );
+    }
+
+    /// A switch-on time inside a communication step takes effect at the first internal step
+    /// that reaches it: the response is the analytic one from that internal step on.
+    #[test]
+    fn switch_on_inside_a_step_acts_from_the_next_internal_step() {
+        let params = ControllerParams {
+            switch_on_time: 0.0105,
+            actuator_time_constant: 0.02,
+            controller_step: 0.001,
+            ..ControllerParams::default()
+        };
+        let m = measured(-0.1, 0.0, 0.0, 0.0);
+        let u = params.saturate(params.command(&m));
+        let mut c = Controller::new(params).unwrap();
+        c.advance(0.02, &m).unwrap(); // 20 internal steps of 1 ms; on from t = 0.011
+        let exact = u * (1.0 - (-(0.02_f64 - 0.011) / 0.02).exp());
+        assert!((c.actuator_moment() - exact).abs() < 1e-12);
+    }
+
+    #[test]
+    fn disabled_controller_commands_nothing() {
+        let params = ControllerParams {
+            enabled: false,
+            ..ControllerParams::default()
+        };
+        let mut c = Controller::new(params).unwrap();
+        let m = measured(0.2, 1.0, 0.01, 0.1);
+        assert_eq!(c.demand(&m), 0.0);
+        c.advance(0.5, &m).unwrap();
+        assert_eq!(c.actuator_moment(), 0.0);
+    }
+
+    #[test]
+    fn zero_lag_follows_the_command_at_once() {
+        let params = ControllerParams {
+            actuator_time_constant: 0.0,
+            ..ControllerParams::default()
+        };
+        let m = measured(0.01, 0.0, 0.0, 0.0);
+        let mut c = Controller::new(params).unwrap();
+        c.advance(0.001, &m).unwrap();
+        assert_eq!(c.actuator_moment(), params.saturate(params.command(&m)));
+    }
+
+    #[test]
+    fn actuator_never_exceeds_the_saturation() {
+        let mut c = Controller::new(ControllerParams::default()).unwrap();
+        let limit = c.params().saturation;
+        for k in 0..2000 {
+            let phase = f64::from(k) * 0.01;
+            let m = measured(0.5 * phase.sin(), 20.0 * phase.cos(), 0.0, 0.0);
+            c.advance(0.001, &m).unwrap();
+            assert!(c.actuator_moment().abs() <= limit);
+        }
+    }
+
+    #[test]
+    fn bad_parameters_and_inputs_are_refused_by_name() {
+        let bad = ControllerParams {
+            saturation: 0.0,
+            ..ControllerParams::default()
+        };
+        assert!(Controller::new(bad).unwrap_err().contains("M_max"));
+        let bad = ControllerParams {
+            controller_step: f64::INFINITY,
+            ..ControllerParams::default()
+        };
+        assert!(Controller::new(bad).unwrap_err().contains("h_controller"));
+        let mut c = Controller::new(ControllerParams::default()).unwrap();
+        let before = c.clone();
+        assert!(c
+            .advance(0.001, &measured(f64::INFINITY, 0.0, 0.0, 0.0))
+            .is_err());
+        assert!(c.advance(-1.0, &Measurements::default()).is_err());
+        assert!(c.advance(1e6, &Measurements::default()).is_err());
+        assert_eq!(c, before);
+    }
+
+    #[test]
+    fn substeps_cover_the_step() {
+        assert_eq!(substeps(0.001, 0.001), (1, 0.001));
+        assert_eq!(substeps(0.0025, 0.001).0, 3);
+        let (n, h) = substeps(1.0 / 1024.0, 0.001);
+        assert_eq!((n, h), (1, 1.0 / 1024.0));
+    }
+}

@@ -1,0 +1,182 @@
+//! The PitchController FMU's variables: one table from which `fmi-export` produces the
+//! getters and setters, the modelDescription, the documentation and the instantiation token.
+//!
+//! The value reference of a variable is its position in [`VARIABLES`].
+
+use crate::control::{ControllerParams, Law, Measurements};
+use crate::{ControllerOutputs, PitchControllerFmu};
+use fmi_export::{Binding, Dependencies, Enumeration, Variable};
+
+/// The control law: values of the `law` parameter.
+pub static LAW_TYPE: Enumeration = Enumeration {
+    name: "ControlLaw",
+    description: "Control law of the pitch moment",
+    items: &[
+        (
+            "linear",
+            1,
+            "linear state feedback u = -(K_a alpha + K_ad alpha_dot + K_y y + K_yd y_dot)",
+        ),
+        (
+            "feedback_linearisation",
+            2,
+            "u = K_alpha_wing zeta_wing alpha^3 (cancels the cubic pitch spring) plus the linear law",
+        ),
+    ],
+};
+
+type Var = Variable<PitchControllerFmu>;
+
+const fn input(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&Measurements) -> f64,
+    set: fn(&mut Measurements, f64),
+) -> Var {
+    Variable::new(name, Some(unit), description, Binding::Input { get, set })
+}
+
+const fn parameter(
+    name: &'static str,
+    unit: Option<&'static str>,
+    description: &'static str,
+    get: fn(&ControllerParams) -> f64,
+    set: fn(&mut ControllerParams, f64),
+) -> Var {
+    Variable::new(name, unit, description, Binding::Parameter { get, set })
+}
+
+fn law_value(p: &ControllerParams) -> f64 {
+    match p.law {
+        Law::LinearStateFeedback => 1.0,
+        Law::FeedbackLinearisation => 2.0,
+    }
+}
+
+fn set_law(p: &mut ControllerParams, v: f64) {
+    p.law = if v == 2.0 {
+        Law::FeedbackLinearisation
+    } else {
+        Law::LinearStateFeedback
+    };
+}
+
+/// Number of variables in the table.
+pub const COUNT: usize = 18;
+
+/// The table: inputs, outputs, then parameters. The value reference of each is its index.
+#[rustfmt::skip]
+pub static VARIABLES: [Var; COUNT] = [
+    input("alpha", "rad", "Measured pitch angle, positive nose-up (the wing's alpha)",
+        |m| m.pitch, |m, v| m.pitch = v).displayed("deg"),
+    input("alpha_dot", "rad/s", "Measured pitch rate (the wing's alpha_dot)",
+        |m| m.pitch_rate, |m, v| m.pitch_rate = v).displayed("deg/s"),
+    input("y", "m", "Measured plunge, positive down (the wing's y)",
+        |m| m.plunge, |m, v| m.plunge = v),
+    input("y_dot", "m/s", "Measured plunge rate (the wing's y_dot)",
+        |m| m.plunge_rate, |m, v| m.plunge_rate = v),
+    // The actuator's moment is its lag state: it depends on no input at a communication
+    // point, so a wing that reads it as M_ext and a controller that reads the wing's states
+    // form no algebraic loop.
+    Variable::new("M_cmd", Some("N.m"),
+        "Actuator moment about the elastic axis, nose-up: connect to the wing's M_ext",
+        Binding::Output(|o: &ControllerOutputs| o.actuator_moment))
+        .depends_on(Dependencies::Nothing)
+        .initially_depends_on(Dependencies::Nothing),
+    Variable::new("M_demand", Some("N.m"),
+        "The law's command from the current inputs before saturation and lag; 0 while off",
+        Binding::Output(|o: &ControllerOutputs| o.demand))
+        .depends_on(Dependencies::Inputs),
+    parameter("law", None, "Control law: linear = 1, feedback_linearisation = 2",
+        law_value, set_law).enumeration(&LAW_TYPE),
+    parameter("K_a", Some("N.m/rad"), "Pitch gain: moment per rad of alpha (> 0 stiffens)",
+        |p| p.gains.pitch, |p, v| p.gains.pitch = v),
+    parameter("K_ad", Some("N.m.s/rad"), "Pitch-rate gain: moment per rad/s of alpha_dot (> 0 damps)",
+        |p| p.gains.pitch_rate, |p, v| p.gains.pitch_rate = v),
+    parameter("K_y", Some("N"), "Plunge gain: moment per m of y (N.m/m)",
+        |p| p.gains.plunge, |p, v| p.gains.plunge = v),
+    // N.s (= N.m.s/m) is not in the layer's unit catalogue, so the unit is in the description.
+    parameter("K_yd", None, "Plunge-rate gain: moment per m/s of y_dot, in N.s (= N.m.s/m)",
+        |p| p.gains.plunge_rate, |p, v| p.gains.plunge_rate = v),
+    parameter("K_alpha_wing", Some("N.m/rad"),
+        "The wing's linear pitch stiffness K_alpha, for the cancellation of its cubic term, >= 0",
+        |p| p.wing_pitch_stiffness, |p, v| p.wing_pitch_stiffness = v).non_negative(),
+    parameter("zeta_wing", Some("1/rad2"),
+        "The wing's cubic pitch hardening zeta, for the cancellation of K_alpha zeta alpha^3, >= 0",
+        |p| p.wing_pitch_hardening, |p, v| p.wing_pitch_hardening = v).non_negative(),
+    parameter("enabled", None, "Whether the controller acts at all; false: M_cmd stays 0",
+        |p| f64::from(u8::from(p.enabled)), |p, v| p.enabled = v != 0.0).boolean(),
+    parameter("t_on", Some("s"), "Time from the start of the run at which the controller switches on",
+        |p| p.switch_on_time, |p, v| p.switch_on_time = v),
+    parameter("M_max", Some("N.m"), "Actuator saturation: the command is clipped to [-M_max, M_max], > 0",
+        |p| p.saturation, |p, v| p.saturation = v).non_negative(),
+    parameter("tau_actuator", Some("s"), "Time constant of the actuator's first-order lag, >= 0 (0: no lag)",
+        |p| p.actuator_time_constant, |p, v| p.actuator_time_constant = v).non_negative(),
+    parameter("h_controller", Some("s"),
+        "The controller's internal step: a communication step H is cut into ceil(H / h_controller) equal steps, > 0",
+        |p| p.controller_step, |p, v| p.controller_step = v).non_negative(),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi_export::variables::{self, Kind};
+    use std::collections::HashSet;
+
+    #[test]
+    fn names_are_unique_and_value_references_are_positions() {
+        let names: HashSet<_> = VARIABLES.iter().map(|v| v.name).collect();
+        assert_eq!(names.len(), COUNT);
+        for (i, v) in VARIABLES.iter().enumerate() {
+            assert_eq!(
+                variables::value_reference::<PitchControllerFmu>(v.name),
+                Some(i as u32)
+            );
+        }
+    }
+
+    #[test]
+    fn parameter_setters_write_the_field_their_getters_read() {
+        for v in &VARIABLES {
+            if let Binding::Parameter { get, set } = v.binding {
+                let mut p = ControllerParams::default();
+                let value = match v.kind {
+                    Kind::Real => get(&p) + 0.5,
+                    Kind::Enumeration(_) => 3.0 - get(&p),
+                    Kind::Boolean => 1.0 - get(&p),
+                };
+                set(&mut p, value);
+                assert_eq!(get(&p), value, "{}", v.name);
+                assert_ne!(p, ControllerParams::default(), "{}", v.name);
+            }
+        }
+    }
+
+    #[test]
+    fn input_setters_write_the_field_their_getters_read() {
+        for v in &VARIABLES {
+            if let Binding::Input { get, set } = v.binding {
+                let mut m = Measurements::default();
+                set(&mut m, 0.25);
+                assert_eq!(get(&m), 0.25, "{}", v.name);
+                assert_ne!(m, Measurements::default(), "{}", v.name);
+            }
+        }
+    }
+
+    #[test]
+    fn defaults_respect_declared_bounds_and_validate() {
+        for v in &VARIABLES {
+            if let Some(start) = v.start() {
+                assert_eq!(v.check_range(start), None);
+            }
+        }
+        assert_eq!(ControllerParams::default().validate(), Ok(()));
+    }
+
+    #[test]
+    fn every_unit_is_in_the_catalogue() {
+        assert!(!fmi_export::description::units::used::<PitchControllerFmu>().is_empty());
+    }
+}

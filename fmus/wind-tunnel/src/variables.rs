@@ -1,0 +1,157 @@
+//! The WindTunnel FMU's variables: one table from which `fmi-export` produces the getters and
+//! setters, the modelDescription, the documentation and the instantiation token.
+//!
+//! The value reference of a variable is its position in [`VARIABLES`].
+
+use crate::schedule::{Shape, TunnelParams};
+use crate::{TunnelOutputs, WindTunnelFmu};
+use fmi_export::{Binding, Dependencies, Enumeration, Variable};
+
+/// The setpoint schedule: values of the `schedule` parameter.
+pub static SCHEDULE_TYPE: Enumeration = Enumeration {
+    name: "Schedule",
+    description: "Shape of the test-section speed setpoint",
+    items: &[
+        ("constant", 1, "V0 throughout"),
+        (
+            "ramp",
+            2,
+            "V0 until t_start, linear to V1 at t_end, then V1",
+        ),
+        (
+            "steps",
+            3,
+            "V0 until t_start, then steps of step_height towards V1 every step_period, the last clipped to V1",
+        ),
+        (
+            "up_and_down",
+            4,
+            "V0 until t_start, linear up to V1 at t_end, V1 for t_hold, back down to V0 at the same rate, then V0",
+        ),
+    ],
+};
+
+type Var = Variable<WindTunnelFmu>;
+
+const fn output(
+    name: &'static str,
+    description: &'static str,
+    get: fn(&TunnelOutputs) -> f64,
+) -> Var {
+    // Both outputs are functions of time alone: the tunnel has no inputs.
+    Variable::new(name, Some("m/s"), description, Binding::Output(get))
+        .depends_on(Dependencies::Nothing)
+}
+
+const fn parameter(
+    name: &'static str,
+    unit: Option<&'static str>,
+    description: &'static str,
+    get: fn(&TunnelParams) -> f64,
+    set: fn(&mut TunnelParams, f64),
+) -> Var {
+    Variable::new(name, unit, description, Binding::Parameter { get, set })
+}
+
+fn shape_value(p: &TunnelParams) -> f64 {
+    match p.shape {
+        Shape::Constant => 1.0,
+        Shape::Ramp => 2.0,
+        Shape::Steps => 3.0,
+        Shape::UpAndDown => 4.0,
+    }
+}
+
+fn set_shape(p: &mut TunnelParams, v: f64) {
+    p.shape = match v {
+        2.0 => Shape::Ramp,
+        3.0 => Shape::Steps,
+        4.0 => Shape::UpAndDown,
+        _ => Shape::Constant,
+    };
+}
+
+/// Number of variables in the table.
+pub const COUNT: usize = 11;
+
+/// The table: outputs, then parameters. The value reference of each is its index.
+#[rustfmt::skip]
+pub static VARIABLES: [Var; COUNT] = [
+    output("V_inf", "Test-section speed, the setpoint through the fan lag: connect to the wing's V_inf",
+        |o| o.speed),
+    output("V_setpoint", "The schedule's setpoint now (at a step, the new level)", |o| o.setpoint),
+    parameter("schedule", None, "Setpoint schedule: constant = 1, ramp = 2, steps = 3, up_and_down = 4",
+        shape_value, set_shape).enumeration(&SCHEDULE_TYPE),
+    parameter("V0", Some("m/s"), "Setpoint at the start, >= 0", |p| p.initial_speed, |p, v| p.initial_speed = v)
+        .non_negative(),
+    parameter("V1", Some("m/s"), "Setpoint the ramps and steps go to, >= 0", |p| p.final_speed, |p, v| p.final_speed = v)
+        .non_negative(),
+    parameter("t_start", Some("s"), "Start of the ramp or time of the first step (from the start of the run)",
+        |p| p.ramp_start, |p, v| p.ramp_start = v),
+    parameter("t_end", Some("s"), "End of the (upward) ramp, when the setpoint reaches V1; > t_start",
+        |p| p.ramp_end, |p, v| p.ramp_end = v),
+    parameter("t_hold", Some("s"), "Time the up-and-down ramp stays at V1, >= 0",
+        |p| p.hold, |p, v| p.hold = v).non_negative(),
+    parameter("step_height", Some("m/s"), "Height of one step, > 0", |p| p.step_height, |p, v| p.step_height = v)
+        .non_negative(),
+    parameter("step_period", Some("s"), "Time between steps, > 0", |p| p.step_period, |p, v| p.step_period = v)
+        .non_negative(),
+    parameter("tau_fan", Some("s"), "Time constant of the fan's first-order lag, >= 0 (0: V_inf is the setpoint)",
+        |p| p.fan_time_constant, |p, v| p.fan_time_constant = v).non_negative(),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi_export::variables::{self, Kind};
+    use std::collections::HashSet;
+
+    #[test]
+    fn names_are_unique_and_value_references_are_positions() {
+        let names: HashSet<_> = VARIABLES.iter().map(|v| v.name).collect();
+        assert_eq!(names.len(), COUNT);
+        for (i, v) in VARIABLES.iter().enumerate() {
+            assert_eq!(
+                variables::value_reference::<WindTunnelFmu>(v.name),
+                Some(i as u32)
+            );
+        }
+    }
+
+    #[test]
+    fn parameter_setters_write_the_field_their_getters_read() {
+        for v in &VARIABLES {
+            if let Binding::Parameter { get, set } = v.binding {
+                let mut p = TunnelParams::default();
+                let value = match v.kind {
+                    Kind::Real => get(&p) + 0.5,
+                    Kind::Enumeration(_) => get(&p) + 1.0,
+                    Kind::Boolean => 1.0 - get(&p),
+                };
+                set(&mut p, value);
+                assert_eq!(get(&p), value, "{}", v.name);
+                assert_ne!(p, TunnelParams::default(), "{}", v.name);
+            }
+        }
+    }
+
+    #[test]
+    fn every_schedule_item_round_trips() {
+        for &(name, value, _) in SCHEDULE_TYPE.items {
+            let mut p = TunnelParams::default();
+            set_shape(&mut p, f64::from(value));
+            assert_eq!(shape_value(&p), f64::from(value), "{name}");
+        }
+    }
+
+    #[test]
+    fn defaults_respect_declared_bounds_and_validate() {
+        for v in &VARIABLES {
+            if let Some(start) = v.start() {
+                assert_eq!(v.check_range(start), None);
+            }
+        }
+        assert_eq!(TunnelParams::default().validate(), Ok(()));
+        assert!(!fmi_export::description::units::used::<WindTunnelFmu>().is_empty());
+    }
+}

@@ -1,0 +1,103 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="WindTunnel"
+  guid="{50b807e0-dbd0-7dec-728b-e677c8bc2714}"
+  description="Wind-tunnel test section: a speed setpoint schedule (constant, ramp, steps, up-and-down ramp) through a first-order fan lag"
+  author="AeroelasticWing contributors"
+  version="0.1.0"
+  copyright="AeroelasticWing contributors"
+  license="MIT OR Apache-2.0"
+  generationTool="fmi-export 0.1.0"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="WindTunnel"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Schedule" description="Shape of the test-section speed setpoint">
+      <Enumeration>
+        <Item name="constant" value="1" description="V0 throughout"/>
+        <Item name="ramp" value="2" description="V0 until t_start, linear to V1 at t_end, then V1"/>
+        <Item name="steps" value="3" description="V0 until t_start, then steps of step_height towards V1 every step_period, the last clipped to V1"/>
+        <Item name="up_and_down" value="4" description="V0 until t_start, linear up to V1 at t_end, V1 for t_hold, back down to V0 at the same rate, then V0"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Life-cycle events: entering and leaving initialization, termination, reset, FMU state save and restore"/>
+    <Category name="logStatusWarning" description="Warnings: nothing (the tunnel has no warnings)"/>
+    <Category name="logStatusError" description="Errors: illegal calls, bad values, invalid parameters, failed steps"/>
+    <Category name="logAll" description="Every message"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="V_inf" valueReference="0" description="Test-section speed, the setpoint through the fan lag: connect to the wing's V_inf" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="V_setpoint" valueReference="1" description="The schedule's setpoint now (at a step, the new level)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="schedule" valueReference="2" description="Setpoint schedule: constant = 1, ramp = 2, steps = 3, up_and_down = 4" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Schedule" start="1"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="V0" valueReference="3" description="Setpoint at the start, &gt;= 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="15" min="0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="V1" valueReference="4" description="Setpoint the ramps and steps go to, &gt;= 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="18" min="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="t_start" valueReference="5" description="Start of the ramp or time of the first step (from the start of the run)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="10"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="t_end" valueReference="6" description="End of the (upward) ramp, when the setpoint reaches V1; &gt; t_start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="110"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="t_hold" valueReference="7" description="Time the up-and-down ramp stays at V1, &gt;= 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="step_height" valueReference="8" description="Height of one step, &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="step_period" valueReference="9" description="Time between steps, &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="10" min="0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="tau_fan" valueReference="10" description="Time constant of the fan's first-order lag, &gt;= 0 (0: V_inf is the setpoint)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="2" min="0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="1"/>
+      <Unknown index="2"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
