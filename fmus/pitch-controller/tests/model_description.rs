@@ -4,7 +4,10 @@ use fmi_export::description::files;
 
 #[test]
 fn committed_model_description_is_not_stale() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/PitchController");
+    let dir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../modelDescription/PitchController"
+    );
     for (name, text) in files::<pitch_controller_fmu::PitchControllerFmu>() {
         let path = format!("{dir}/{name}");
         let committed = std::fs::read_to_string(&path).unwrap_or_default();

@@ -1,0 +1,316 @@
+"""The closed loop tunnel -> wing -> controller -> wing, run by three masters.
+
+The system is ``examples/closed_loop.ssd`` (SSP 1.0): the WindTunnel FMU's ``V_inf`` drives the
+wing's ``V_inf``, the wing's states ``alpha, alpha_dot, y, y_dot`` go to the PitchController,
+whose actuator moment ``M_cmd`` is the wing's ``M_ext``. The parameters are the SSD's system
+parameter binding (the Fig. 8 wing at 15 m/s, controller on at 15 s), the fixed communication
+step H = 2^-10 s is in its DefaultExperiment annotation.
+
+Coupling, the same in all three masters: Jacobi. Before the first step every connector is 0
+(so during the first step the wing sees V_inf = 0 and M_ext = 0); then every FMU steps from t
+to t + H with its inputs set to the values its sources had at t, and the outputs are read after
+all have stepped. This is what fmpy's ``simulate_ssp`` does, so the other two masters copy it.
+
+1. ``run_ssp``: fmpy's ``simulate_ssp`` on ``examples/closed_loop.ssp`` (FMI 2.0 only: fmpy's
+   SSP module instantiates FMU1Slave or FMU2Slave). fmpy 0.3.32 reads the SSD's parameter
+   bindings but does not apply them, so they are passed to it as its ``parameter_set``.
+2. ``run_master``: this module's own loop over fmpy's ``FMU2Slave`` / ``FMU3Slave``.
+3. ``run_rust``: ``examples/closed_loop.rs`` (the ``fmi`` crate), through cargo.
+
+Every run returns a dict of numpy arrays: ``time`` (the end of each step, t_1 .. t_N) and each
+output connector ``"component.variable"`` after that step.
+
+Usage, from the repository root after ``cargo build-fmu``:
+
+    .venv/bin/python examples/closed_loop.py ssp            # writes examples/closed_loop.ssp
+    .venv/bin/python examples/closed_loop.py compare        # the three masters, both laws
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import shutil
+import subprocess
+import sys
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+from xml.etree import ElementTree
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+SSD = ROOT / "examples" / "closed_loop.ssd"
+SSP = ROOT / "examples" / "closed_loop.ssp"
+FMU_DIR = ROOT / "target" / "fmu"
+
+NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+    "m": "urn:aeroelastic-wing:master",
+}
+
+#: The controller's ``law`` enumeration.
+LAW = {"linear": 1, "feedback_linearisation": 2}
+#: The tunnel's ``schedule`` enumeration.
+SCHEDULE = {"constant": 1, "ramp": 2, "steps": 3, "up_and_down": 4}
+
+
+@dataclass
+class System:
+    """What the SSD says: components, connections, parameters, experiment."""
+
+    #: component name -> FMU file name (``resources/<file>`` in the SSP).
+    components: dict[str, str]
+    #: (source "component.output", destination "component.input").
+    connections: list[tuple[str, str]]
+    #: output connectors "component.variable", in document order.
+    outputs: list[str]
+    #: "component.variable" -> value, from the system's parameter binding.
+    parameters: dict[str, float]
+    stop_time: float
+    step: float
+
+
+def read_system(ssd: Path = SSD) -> System:
+    """Parses the SSD (plain XML: the master does not need fmpy's SSP reader for it)."""
+    root = ElementTree.parse(ssd).getroot()
+    system = root.find("ssd:System", NS)
+    components, outputs = {}, []
+    for c in system.findall("ssd:Elements/ssd:Component", NS):
+        components[c.get("name")] = Path(c.get("source")).name
+        for k in c.findall("ssd:Connectors/ssd:Connector", NS):
+            if k.get("kind") == "output":
+                outputs.append(f"{c.get('name')}.{k.get('name')}")
+    connections = [
+        (f"{c.get('startElement')}.{c.get('startConnector')}", f"{c.get('endElement')}.{c.get('endConnector')}")
+        for c in system.findall("ssd:Connections/ssd:Connection", NS)
+    ]
+    parameters = {}
+    path = "ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet/ssv:Parameters/ssv:Parameter"
+    for p in system.findall(path, NS):
+        value = p.find("ssv:Real", NS)
+        if value is None:
+            value = p.find("ssv:Integer", NS)
+        parameters[p.get("name")] = float(value.get("value"))
+    experiment = root.find("ssd:DefaultExperiment", NS)
+    master = experiment.find("ssd:Annotations/ssc:Annotation/m:Master", NS)
+    assert master.get("coupling") == "jacobi", "the masters implement Jacobi coupling only"
+    return System(components, connections, outputs, parameters,
+                  float(experiment.get("stopTime")), float(master.get("stepSize")))
+
+
+def fmu_file(name: str, fmi_version: int = 2) -> Path:
+    """The packaged FMU ``name`` (e.g. ``AeroelasticWing.fmu``) of FMI ``fmi_version``."""
+    return FMU_DIR / f"{fmi_version}.0" / name
+
+
+def make_ssp(ssp: Path = SSP, ssd: Path = SSD) -> Path:
+    """Packs the SSD and the three FMI 2.0 FMUs into ``ssp`` (SSP 1.0: a zip with
+    SystemStructure.ssd at its root and the FMUs under resources/)."""
+    system = read_system(ssd)
+    with zipfile.ZipFile(ssp, "w", zipfile.ZIP_DEFLATED) as z:
+        z.write(ssd, "SystemStructure.ssd")
+        for fmu in sorted(set(system.components.values())):
+            path = fmu_file(fmu)
+            if not path.is_file():
+                raise FileNotFoundError(f"{path}: run `cargo build-fmu` first")
+            z.write(path, f"resources/{fmu}")
+    return ssp
+
+
+def scenario(system: System, law: str = "linear", **overrides: float) -> dict[str, float]:
+    """The SSD's parameters with the control law and any ``component__variable=value``."""
+    parameters = dict(system.parameters)
+    parameters["controller.law"] = LAW[law]
+    for key, value in overrides.items():
+        parameters[key.replace("__", ".", 1)] = value
+    return parameters
+
+
+def run_ssp(ssp: Path = SSP, law: str = "linear", stop_time: float | None = None, **overrides: float):
+    """fmpy's ``simulate_ssp`` on the SSP, with the SSD's parameters (and ``overrides``)."""
+    from fmpy.ssp.simulation import simulate_ssp
+    from fmpy.ssp.ssd import Parameter, ParameterSet
+
+    system = read_system()
+    parameter_set = ParameterSet(name="closed_loop")
+    for name, value in scenario(system, law, **overrides).items():
+        # Numbers, not the SSV's text: fmpy converts by the FMU variable's type (float(), int(),
+        # value != 0.0 for a Boolean, which is true for any text, even "false").
+        parameter_set.parameters.append(Parameter(name=name, value=value))
+    stop = system.stop_time if stop_time is None else stop_time
+    result = simulate_ssp(str(ssp), stop_time=stop, step_size=system.step, parameter_set=parameter_set)
+    # fmpy labels each row with the start of its step; its values are those after the step.
+    run = {"time": result["time"] + system.step}
+    for name in system.outputs:
+        run[name] = np.asarray(result[name], dtype=float)
+    return run
+
+
+class Slave:
+    """One FMU of the loop under fmpy's low-level API, FMI 2.0 or 3.0."""
+
+    def __init__(self, name: str, fmu: Path, fmi_version: int):
+        from fmpy import extract, read_model_description
+
+        self.description = read_model_description(str(fmu))
+        self.variables = {v.name: v for v in self.description.modelVariables}
+        self.unzipped = extract(str(fmu))
+        kwargs = dict(guid=self.description.guid, unzipDirectory=self.unzipped,
+                      modelIdentifier=self.description.coSimulation.modelIdentifier, instanceName=name)
+        if fmi_version == 2:
+            from fmpy.fmi2 import FMU2Slave
+
+            self.fmu = FMU2Slave(**kwargs)
+        else:
+            from fmpy.fmi3 import FMU3Slave
+
+            self.fmu = FMU3Slave(**kwargs)
+        self.fmi_version = fmi_version
+        self.fmu.instantiate()
+
+    def vr(self, name: str) -> int:
+        return self.variables[name].valueReference
+
+    def set(self, name: str, value: float) -> None:
+        v = self.variables[name]
+        vr = [v.valueReference]
+        if v.type in ("Real", "Float64"):
+            (self.fmu.setReal if self.fmi_version == 2 else self.fmu.setFloat64)(vr, [float(value)])
+        elif v.type in ("Integer", "Enumeration", "Int64"):
+            (self.fmu.setInteger if self.fmi_version == 2 else self.fmu.setInt64)(vr, [int(value)])
+        elif v.type == "Boolean":
+            self.fmu.setBoolean(vr, [bool(value)])
+        else:
+            raise TypeError(f"{name}: unsupported type {v.type}")
+
+    def start(self, parameters: dict[str, float]) -> None:
+        """Parameters, then initialization at t = 0 (no stop time, as fmpy's SSP master)."""
+        if self.fmi_version == 2:
+            self.fmu.setupExperiment(startTime=0.0)
+            for name, value in parameters.items():
+                self.set(name, value)
+            self.fmu.enterInitializationMode()
+        else:
+            for name, value in parameters.items():
+                self.set(name, value)
+            self.fmu.enterInitializationMode(startTime=0.0)
+        self.fmu.exitInitializationMode()
+
+    def get_reals(self, vrs: list[int]) -> list[float]:
+        return (self.fmu.getReal if self.fmi_version == 2 else self.fmu.getFloat64)(vrs)
+
+    def set_reals(self, vrs: list[int], values: list[float]) -> None:
+        (self.fmu.setReal if self.fmi_version == 2 else self.fmu.setFloat64)(vrs, values)
+
+    def do_step(self, t: float, h: float) -> None:
+        self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+
+    def close(self) -> None:
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+        shutil.rmtree(self.unzipped, ignore_errors=True)
+
+
+def run_master(fmi_version: int = 2, law: str = "linear", stop_time: float | None = None, **overrides: float):
+    """The Python master: fmpy's FMU2Slave / FMU3Slave stepped by this loop (Jacobi)."""
+    system = read_system()
+    parameters = scenario(system, law, **overrides)
+    slaves = {name: Slave(name, fmu_file(fmu, fmi_version), fmi_version) for name, fmu in system.components.items()}
+    try:
+        for name, slave in slaves.items():
+            own = {k.split(".", 1)[1]: v for k, v in parameters.items() if k.split(".", 1)[0] == name}
+            slave.start(own)
+        # Per component: the value references of its inputs (with their sources) and outputs.
+        inputs = {name: [] for name in slaves}
+        for source, destination in system.connections:
+            component, variable = destination.split(".", 1)
+            inputs[component].append((slaves[component].vr(variable), source))
+        outputs = {name: [] for name in slaves}
+        for connector in system.outputs:
+            component, variable = connector.split(".", 1)
+            outputs[component].append((slaves[component].vr(variable), connector))
+        values = {connector: 0.0 for connector in system.outputs}  # every connector 0 at first
+        stop = system.stop_time if stop_time is None else stop_time
+        h = system.step
+        times, rows = [], []
+        t = 0.0
+        while t < stop:  # fmpy's loop condition, with the same accumulated t
+            for name, slave in slaves.items():
+                if inputs[name]:
+                    slave.set_reals([vr for vr, _ in inputs[name]], [values[s] for _, s in inputs[name]])
+                slave.do_step(t, h)
+            for name, slave in slaves.items():
+                read = slave.get_reals([vr for vr, _ in outputs[name]])
+                for (_, connector), value in zip(outputs[name], read):
+                    values[connector] = value
+            times.append(t + h)
+            rows.append([values[c] for c in system.outputs])
+            t += h
+    finally:
+        for slave in slaves.values():
+            slave.close()
+    table = np.array(rows)
+    run = {"time": np.array(times)}
+    for i, connector in enumerate(system.outputs):
+        run[connector] = table[:, i]
+    return run
+
+
+def run_rust(fmi_version: int = 2, law: str = "linear", stop_time: float | None = None, **overrides: float):
+    """``cargo run --release --example closed_loop`` with the SSD's parameters, read back."""
+    system = read_system()
+    args = ["--fmi", str(fmi_version), "--step", repr(system.step),
+            "--stop", repr(system.stop_time if stop_time is None else stop_time)]
+    for name, value in scenario(system, law, **overrides).items():
+        args += ["--set", f"{name}={value!r}"]
+    csv = subprocess.run(["cargo", "run", "--release", "-q", "--example", "closed_loop", "--", *args],
+                         cwd=ROOT, check=True, capture_output=True, text=True).stdout
+    data = np.genfromtxt(io.StringIO(csv), delimiter=",", names=True, deletechars="")
+    return {name: np.asarray(data[name], dtype=float) for name in data.dtype.names}
+
+
+def max_difference(a: dict, b: dict) -> float:
+    """The largest |a - b| over every column and step (the runs must have the same columns
+    and be as long)."""
+    assert sorted(a) == sorted(b), (sorted(a), sorted(b))
+    assert len(a["time"]) == len(b["time"]), (len(a["time"]), len(b["time"]))
+    return max(float(np.max(np.abs(a[k] - b[k]))) for k in a)
+
+
+def pitch_amplitude(run: dict, start: float, end: float) -> float:
+    """max |alpha| (deg) over start < t <= end."""
+    window = (run["time"] > start) & (run["time"] <= end)
+    return float(np.degrees(np.max(np.abs(run["wing.alpha"][window]))))
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("command", choices=["ssp", "compare"])
+    args = parser.parse_args(argv)
+    if args.command == "ssp":
+        print(make_ssp())
+        return 0
+    make_ssp()
+    system = read_system()
+    t_on = system.parameters["controller.t_on"]
+    off = run_master(2, controller__enabled=0)
+    lco = pitch_amplitude(off, system.stop_time - 5, system.stop_time)
+    print(f"controller off: pitch amplitude over the last 5 s {lco:.3f} deg")
+    for law in LAW:
+        runs = {"ssp": run_ssp(law=law), "python": run_master(2, law=law), "rust": run_rust(2, law=law)}
+        on = runs["python"]
+        last = pitch_amplitude(on, system.stop_time - 5, system.stop_time)
+        peak = float(np.max(np.abs(on["controller.M_cmd"])))
+        print(f"{law}: before t_on {pitch_amplitude(on, t_on - 5, t_on):.3f} deg, last 5 s {last:.4f} deg "
+              f"({100 * (1 - last / lco):.2f} % less), peak M_cmd {peak:.4f} N.m")
+        print(f"  max |ssp - python| = {max_difference(runs['ssp'], on):.3e}, "
+              f"max |rust - python| = {max_difference(runs['rust'], on):.3e}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
