@@ -1,0 +1,315 @@
+//! The layer on a model of its own, a first-order lag x' = (u - x) / tau, so that the instance,
+//! the FMU-state format and the modelDescription are tested without the wing.
+
+use fmi_export::variables::{self, Kind};
+use fmi_export::{
+    Binding, Dependencies, FmuModel, Instance, LifeState, ModelInfo, Status, StepReport, Variable,
+};
+use serde::{Deserialize, Serialize};
+use std::cell::RefCell;
+use std::rc::Rc;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct LagParams {
+    time_constant: f64,
+    initial: f64,
+}
+
+impl Default for LagParams {
+    fn default() -> Self {
+        LagParams {
+            time_constant: 0.5,
+            initial: 1.0,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+struct LagInput {
+    target: f64,
+}
+
+#[derive(Debug, Clone, Copy, Default)]
+struct LagOutput {
+    value: f64,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct Lag {
+    time_constant: f64,
+    value: f64,
+}
+
+static VARIABLES: [Variable<Lag>; 4] = [
+    Variable::new(
+        "u",
+        Some("m"),
+        "target",
+        Binding::Input {
+            get: |i: &LagInput| i.target,
+            set: |i: &mut LagInput, v| i.target = v,
+        },
+    ),
+    Variable::new(
+        "x",
+        Some("m"),
+        "lagged value",
+        Binding::Output(|o: &LagOutput| o.value),
+    )
+    .depends_on(Dependencies::Nothing)
+    .initially_depends_on(Dependencies::Named(&["x0"])),
+    Variable::new(
+        "tau",
+        Some("s"),
+        "time constant",
+        Binding::Parameter {
+            get: |p: &LagParams| p.time_constant,
+            set: |p: &mut LagParams, v| p.time_constant = v,
+        },
+    )
+    .non_negative(),
+    Variable::new(
+        "x0",
+        Some("m"),
+        "initial value",
+        Binding::Parameter {
+            get: |p: &LagParams| p.initial,
+            set: |p: &mut LagParams, v| p.initial = v,
+        },
+    ),
+];
+
+impl FmuModel for Lag {
+    type Parameters = LagParams;
+    type Inputs = LagInput;
+    type Outputs = LagOutput;
+
+    const INFO: ModelInfo = ModelInfo {
+        model_identifier: "Lag",
+        description: "A first-order lag",
+        version: "1",
+        warnings: "none",
+        documentation: "<p>A lag.</p>",
+        default_experiment: (0.0, 1.0, 0.01),
+    };
+
+    fn variables() -> &'static [Variable<Self>] {
+        &VARIABLES
+    }
+
+    fn initialize(params: &LagParams) -> Result<(Self, Option<String>), String> {
+        if params.time_constant <= 0.0 {
+            return Err(format!("tau = {} must be > 0", params.time_constant));
+        }
+        let lag = Lag {
+            time_constant: params.time_constant,
+            value: params.initial,
+        };
+        Ok((lag, None))
+    }
+
+    fn step(&mut self, interval: f64, inputs: &LagInput) -> Result<StepReport, String> {
+        // Exact for a constant target.
+        let decay = (-interval / self.time_constant).exp();
+        self.value = inputs.target + (self.value - inputs.target) * decay;
+        Ok(StepReport::default())
+    }
+
+    fn outputs(&self, _: &LagInput) -> LagOutput {
+        LagOutput { value: self.value }
+    }
+}
+
+type Log = Rc<RefCell<Vec<String>>>;
+
+fn instance() -> (Instance<Lag>, Log) {
+    let log = Log::default();
+    let sink = Rc::clone(&log);
+    let instance = Instance::new(
+        "unit",
+        true,
+        Box::new(move |_, _, m| sink.borrow_mut().push(m.to_owned())),
+    );
+    (instance, log)
+}
+
+fn started() -> Instance<Lag> {
+    let (mut i, _) = instance();
+    i.setup_experiment("setup", 0.0, None).unwrap();
+    i.enter_initialization_mode("enter").unwrap();
+    i.exit_initialization_mode("exit").unwrap();
+    i
+}
+
+fn value(i: &mut Instance<Lag>, name: &str) -> f64 {
+    let vr = variables::value_reference::<Lag>(name).unwrap();
+    let mut x = f64::NAN;
+    i.get("get", Kind::Real, &[vr], |_, v| x = v).unwrap();
+    x
+}
+
+#[test]
+fn each_transition_is_allowed_only_in_its_state() {
+    let (mut i, log) = instance();
+    assert!(i.exit_initialization_mode("exit").is_err());
+    assert!(i.terminate("terminate").is_err());
+    assert!(i.enter_initialization_mode("enter").is_ok());
+    assert!(i.setup_experiment("setup", 0.0, None).is_err());
+    assert!(i.enter_initialization_mode("enter").is_err());
+    assert!(i.exit_initialization_mode("exit").is_ok());
+    assert!(i.do_step("step", 0.0, 0.01).is_ok());
+    assert!(i.terminate("terminate").is_ok());
+    assert!(i.do_step("step", 0.01, 0.01).is_err());
+    assert_eq!(i.life_state(), LifeState::Terminated);
+    assert!(log
+        .borrow()
+        .iter()
+        .any(|m| { m == "step: Illegal call sequence (step is not allowed in state Terminated)" }));
+    assert!(i.reset().is_ok());
+    assert_eq!(i.life_state(), LifeState::Instantiated);
+}
+
+#[test]
+fn the_start_time_is_the_first_communication_point() {
+    let (mut i, log) = instance();
+    i.setup_experiment("setup", 2.5, None).unwrap();
+    i.enter_initialization_mode("enter").unwrap();
+    i.exit_initialization_mode("exit").unwrap();
+    assert!(i.do_step("step", 0.0, 0.01).is_err());
+    assert!(log
+        .borrow()
+        .iter()
+        .any(|m| m == "step: Expected currentCommunicationPoint = 2.5 but was 0"));
+    assert!(i.do_step("step", 2.5, 0.01).is_ok());
+    assert_eq!(i.time(), 2.51);
+}
+
+#[test]
+fn a_step_past_the_stop_time_is_an_error() {
+    let (mut i, log) = instance();
+    i.setup_experiment("setup", 0.0, Some(0.1)).unwrap();
+    i.enter_initialization_mode("enter").unwrap();
+    i.exit_initialization_mode("exit").unwrap();
+    for k in 0..10 {
+        // Time accumulated as t += h lands within the tolerance of the stop time.
+        assert_eq!(
+            i.do_step("step", i.time(), 0.01),
+            Ok(Status::Ok),
+            "step {k}"
+        );
+    }
+    assert!(i.do_step("step", i.time(), 0.01).is_err());
+    assert!(log
+        .borrow()
+        .iter()
+        .any(|m| m.contains("would pass stopTime = 0.1")));
+}
+
+#[test]
+fn values_cannot_be_read_before_initialization_mode() {
+    let (mut i, _) = instance();
+    assert!(i.get("get", Kind::Real, &[0], |_, _| ()).is_err());
+    i.enter_initialization_mode("enter").unwrap();
+    assert!(i.get("get", Kind::Real, &[0], |_, _| ()).is_ok());
+}
+
+#[test]
+fn the_model_follows_its_exact_solution() {
+    let mut i = started();
+    let vr = variables::value_reference::<Lag>("u").unwrap();
+    i.set("set", Kind::Real, &[vr], |_| 3.0).unwrap();
+    for k in 0..100 {
+        i.do_step("step", f64::from(k) * 0.01, 0.01).unwrap();
+    }
+    // x(t) = u + (x0 - u) exp(-t / tau), at t = 1 (the steps compose exactly up to rounding).
+    let expected = 3.0 + (1.0 - 3.0) * (-1.0f64 / 0.5).exp();
+    assert!((value(&mut i, "x") - expected).abs() < 1e-14);
+}
+
+#[test]
+fn parameters_are_fixed_after_initialization_and_checked_against_min() {
+    let (mut i, log) = instance();
+    let tau = variables::value_reference::<Lag>("tau").unwrap();
+    assert!(i.set("set", Kind::Real, &[tau], |_| -1.0).is_err());
+    assert!(log
+        .borrow()
+        .iter()
+        .any(|m| m.contains("tau = -1 is below its min = 0")));
+    i.enter_initialization_mode("enter").unwrap();
+    i.exit_initialization_mode("exit").unwrap();
+    assert!(i.set("set", Kind::Real, &[tau], |_| 1.0).is_err());
+    assert!(log
+        .borrow()
+        .iter()
+        .any(|m| m.contains("cannot be set after initialization")));
+}
+
+#[test]
+fn invalid_parameters_fail_initialization_with_the_models_reason() {
+    let (mut i, log) = instance();
+    let tau = variables::value_reference::<Lag>("tau").unwrap();
+    i.set("set", Kind::Real, &[tau], |_| 0.0).unwrap();
+    i.enter_initialization_mode("enter").unwrap();
+    assert!(i.exit_initialization_mode("exit").is_err());
+    assert_eq!(i.life_state(), LifeState::Error);
+    assert!(log
+        .borrow()
+        .iter()
+        .any(|m| m == "exit: tau = 0 must be > 0"));
+}
+
+#[test]
+fn a_serialized_snapshot_restores_in_another_instance() {
+    let mut a = started();
+    a.do_step("step", 0.0, 0.3).unwrap();
+    let bytes = a.serialize(&a.snapshot());
+    let (mut b, _) = instance();
+    let snapshot = b.deserialize("deserialize", &bytes).unwrap();
+    b.restore(&snapshot).unwrap();
+    assert_eq!(b.life_state(), LifeState::StepMode);
+    assert_eq!(b.time(), 0.3);
+    a.do_step("step", 0.3, 0.2).unwrap();
+    b.do_step("step", 0.3, 0.2).unwrap();
+    assert_eq!(value(&mut a, "x").to_bits(), value(&mut b, "x").to_bits());
+}
+
+#[test]
+fn a_snapshot_with_values_outside_the_table_is_refused() {
+    // tau = -1 cannot be set through the table; forged into a record, it is refused.
+    let i = started();
+    let mut bytes = i.serialize(&i.snapshot());
+    let tau = 0.5f64.to_le_bytes();
+    let at = bytes.windows(8).position(|w| w == tau).unwrap();
+    bytes[at..at + 8].copy_from_slice(&(-1.0f64).to_le_bytes());
+    let n = bytes.len();
+    let checksum = fmi_export::fmu_state::fnv1a_64(&bytes[..n - 8]);
+    bytes[n - 8..].copy_from_slice(&checksum.to_le_bytes());
+    let (other, log) = instance();
+    assert!(other.deserialize("deserialize", &bytes).is_err());
+    assert!(
+        log.borrow()
+            .iter()
+            .any(|m| m.contains("inconsistent") && m.contains("tau = -1")),
+        "{:?}",
+        log.borrow()
+    );
+}
+
+#[test]
+fn the_model_description_declares_what_the_table_says() {
+    let xml = fmi_export::description::fmi2::model_description::<Lag>();
+    assert!(xml.contains(&format!("guid=\"{}\"", variables::token::<Lag>())));
+    assert!(xml.contains("<Unit name=\"m\">"));
+    assert!(xml.contains("<Unit name=\"s\">"));
+    assert!(
+        !xml.contains("<Unit name=\"kg\">"),
+        "only the units the table uses"
+    );
+    assert!(
+        !xml.contains("<TypeDefinitions>"),
+        "no enumerations, no type definitions"
+    );
+    assert!(xml.contains("<Unknown index=\"2\" dependencies=\"\"/>"));
+    assert!(xml.contains("<Unknown index=\"2\" dependencies=\"4\"/>"));
+    assert!(xml.contains("<Real unit=\"s\" start=\"0.5\" min=\"0\"/>"));
+}
