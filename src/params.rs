@@ -144,7 +144,7 @@ pub enum ParamError {
         value: f64,
     },
     /// The value lies outside the physically meaningful range.
-    #[error("parameter {name} = {value} is out of range: it must be {rule}")]
+    #[error("parameter {name} = {} is out of range: it must be {rule}", Number(*.value))]
     OutOfRange {
         /// FMU variable name of the parameter.
         name: &'static str,
@@ -152,6 +152,18 @@ pub enum ParamError {
         value: f64,
         /// The rule it breaks, e.g. "> 0".
         rule: &'static str,
+    },
+    /// The value lies outside the parameter's [`Limits`].
+    #[error("parameter {name} = {} is out of range: it must lie in [{min}, {max}]", Number(*.value))]
+    OutsideLimits {
+        /// FMU variable name of the parameter.
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// The smallest allowed value.
+        min: f64,
+        /// The largest allowed value.
+        max: f64,
     },
     /// The structural mass matrix is not positive definite: the c.g. offset is too large for
     /// the masses and inertia, since m_T I_e - (m_w r)^2 must stay > 0 for every alpha.
@@ -169,6 +181,96 @@ pub enum ParamError {
         /// I_e (kg m^2).
         pitch_inertia: f64,
     },
+}
+
+/// A number as a person reads it in a message: plain when moderate, in exponent notation when
+/// huge or tiny (Rust's `Display` writes 1e300 with three hundred digits).
+#[derive(Debug, Clone, Copy)]
+pub struct Number(pub f64);
+
+impl std::fmt::Display for Number {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = self.0;
+        if x == 0.0 || !x.is_finite() || (1e-4..1e9).contains(&x.abs()) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
+        }
+    }
+}
+
+/// The range a parameter must lie in: [min, max], both inclusive, in the parameter's SI unit.
+///
+/// The ranges are generous around any wind-tunnel or flight wing section, and narrow enough that
+/// every derived quantity (frequencies, the flutter search, the automatic step) stays well inside
+/// the floating-point range: a value beyond them is a typing error, not a wing. The FMUs declare
+/// the same numbers as min and max of their parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limits {
+    /// Smallest allowed value.
+    pub min: f64,
+    /// Largest allowed value.
+    pub max: f64,
+}
+
+/// The [`Limits`] of every parameter, by FMU variable name.
+pub mod limits {
+    use super::Limits;
+
+    const fn within(min: f64, max: f64) -> Limits {
+        Limits { min, max }
+    }
+
+    /// m_T, m_w (kg).
+    pub const MASS: Limits = within(1e-3, 1e4);
+    /// I_e (kg m^2).
+    pub const INERTIA: Limits = within(1e-8, 1e4);
+    /// r (m), either side of the elastic axis.
+    pub const CG_OFFSET: Limits = within(-10.0, 10.0);
+    /// b (m).
+    pub const SEMICHORD: Limits = within(1e-3, 10.0);
+    /// span (m).
+    pub const SPAN: Limits = within(1e-3, 100.0);
+    /// a (1): on the chord; the ends themselves are refused by [`super::Params::validate`].
+    pub const ELASTIC_AXIS: Limits = within(-1.0, 1.0);
+    /// K_y (N/m).
+    pub const PLUNGE_STIFFNESS: Limits = within(1e-3, 1e8);
+    /// K_alpha (N m/rad).
+    pub const PITCH_STIFFNESS: Limits = within(1e-6, 1e6);
+    /// xi (1/m^2).
+    pub const PLUNGE_HARDENING: Limits = within(0.0, 1e8);
+    /// zeta (1/rad^2).
+    pub const PITCH_HARDENING: Limits = within(0.0, 1e6);
+    /// C_y (kg/s).
+    pub const PLUNGE_DAMPING: Limits = within(0.0, 1e6);
+    /// C_alpha (kg m^2/s).
+    pub const PITCH_DAMPING: Limits = within(0.0, 1e4);
+    /// mu_y, mu_alpha (1).
+    pub const FRICTION: Limits = within(0.0, 10.0);
+    /// r_b (m).
+    pub const BEARING_RADIUS: Limits = within(0.0, 1.0);
+    /// rho (kg/m^3): from vacuum to water.
+    pub const AIR_DENSITY: Limits = within(0.0, 2000.0);
+    /// g (m/s^2).
+    pub const GRAVITY: Limits = within(0.0, 100.0);
+    /// theta (rad).
+    pub const STATIC_ANGLE: Limits =
+        within(-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2);
+    /// alpha_stall (rad).
+    pub const STALL_ANGLE: Limits = within(1e-6, std::f64::consts::PI);
+    /// y0 (m).
+    pub const INITIAL_PLUNGE: Limits = within(-10.0, 10.0);
+    /// alpha0 (rad).
+    pub const INITIAL_PITCH: Limits = within(-std::f64::consts::PI, std::f64::consts::PI);
+    /// y_dot0 (m/s).
+    pub const INITIAL_PLUNGE_RATE: Limits = within(-100.0, 100.0);
+    /// alpha_dot0 (rad/s).
+    pub const INITIAL_PITCH_RATE: Limits = within(-1000.0, 1000.0);
+    /// h_internal (s): 0 (automatic) or at least [`MIN_INTERNAL_STEP`].
+    pub const INTERNAL_STEP: Limits = within(0.0, 1.0);
+    /// The smallest internal step other than 0 (s): below it a communication step costs more
+    /// than any master waits for, and rounding swamps the step.
+    pub const MIN_INTERNAL_STEP: f64 = 1e-6;
 }
 
 impl Params {
@@ -207,11 +309,45 @@ impl Params {
         ]
     }
 
+    /// The [`Limits`] of each parameter, by FMU variable name, in the order of
+    /// [`Params::named_values`].
+    #[must_use]
+    pub fn limits() -> [(&'static str, Limits); 25] {
+        use limits::*;
+        [
+            ("m_T", MASS),
+            ("m_w", MASS),
+            ("I_e", INERTIA),
+            ("r", CG_OFFSET),
+            ("b", SEMICHORD),
+            ("span", SPAN),
+            ("a", ELASTIC_AXIS),
+            ("K_y", PLUNGE_STIFFNESS),
+            ("K_alpha", PITCH_STIFFNESS),
+            ("xi", PLUNGE_HARDENING),
+            ("zeta", PITCH_HARDENING),
+            ("C_y", PLUNGE_DAMPING),
+            ("C_alpha", PITCH_DAMPING),
+            ("mu_y", FRICTION),
+            ("mu_alpha", FRICTION),
+            ("r_b", BEARING_RADIUS),
+            ("rho", AIR_DENSITY),
+            ("g", GRAVITY),
+            ("theta", STATIC_ANGLE),
+            ("alpha_stall", STALL_ANGLE),
+            ("y0", INITIAL_PLUNGE),
+            ("alpha0", INITIAL_PITCH),
+            ("y_dot0", INITIAL_PLUNGE_RATE),
+            ("alpha_dot0", INITIAL_PITCH_RATE),
+            ("h_internal", INTERNAL_STEP),
+        ]
+    }
+
     /// Checks that the parameters describe a physical wing.
     ///
-    /// Masses, inertia, semichord, span and stiffnesses must be > 0; damping, friction, cubic
-    /// hardening, density, gravity, bearing radius and the internal step >= 0; -1 < a < 1; the
-    /// stall angle > 0; everything finite; and the mass matrix positive definite for every alpha.
+    /// Every value finite and within its [`Limits`] (so masses, inertia, lengths and
+    /// stiffnesses are > 0); -1 < a < 1; h_internal 0 (automatic) or at least
+    /// [`limits::MIN_INTERNAL_STEP`]; and the mass matrix positive definite for every alpha.
     ///
     /// # Errors
     /// The first rule broken, naming the FMU variable and its value.
@@ -221,34 +357,22 @@ impl Params {
                 return Err(ParamError::NotFinite { name, value });
             }
         }
-        let positive = [
-            ("m_T", self.plunge_mass),
-            ("m_w", self.pitch_mass),
-            ("I_e", self.pitch_inertia),
-            ("b", self.semichord),
-            ("span", self.span),
-            ("K_y", self.plunge_stiffness),
-            ("K_alpha", self.pitch_stiffness),
-            ("alpha_stall", self.stall_angle),
-        ];
-        for (name, value) in positive {
-            require(value > 0.0, name, value, "> 0")?;
+        for ((name, value), (_, range)) in self.named_values().into_iter().zip(Self::limits()) {
+            if !(range.min..=range.max).contains(&value) {
+                return Err(ParamError::OutsideLimits {
+                    name,
+                    value,
+                    min: range.min,
+                    max: range.max,
+                });
+            }
         }
-        let non_negative = [
-            ("xi", self.plunge_hardening),
-            ("zeta", self.pitch_hardening),
-            ("C_y", self.plunge_damping),
-            ("C_alpha", self.pitch_damping),
-            ("mu_y", self.plunge_friction),
-            ("mu_alpha", self.pitch_friction),
-            ("r_b", self.bearing_radius),
-            ("rho", self.air_density),
-            ("g", self.gravity),
-            ("h_internal", self.internal_step),
-        ];
-        for (name, value) in non_negative {
-            require(value >= 0.0, name, value, ">= 0")?;
-        }
+        require(
+            self.internal_step == 0.0 || self.internal_step >= limits::MIN_INTERNAL_STEP,
+            "h_internal",
+            self.internal_step,
+            "0 (automatic) or at least 1e-6 s",
+        )?;
         require(
             self.elastic_axis > -1.0 && self.elastic_axis < 1.0,
             "a",
@@ -356,6 +480,62 @@ mod tests {
         });
         assert!(matches!(err, ParamError::MassMatrixNotPositive { .. }));
         assert!(err.to_string().contains("r = 0.5"), "{err}");
+    }
+
+    #[test]
+    fn absurd_magnitudes_are_rejected_by_name_and_limits() {
+        let cases = [
+            (
+                "K_y = 1e300",
+                Params {
+                    plunge_stiffness: 1e300,
+                    ..Params::default()
+                },
+            ),
+            (
+                "K_alpha = 1e-300",
+                Params {
+                    pitch_stiffness: 1e-300,
+                    ..Params::default()
+                },
+            ),
+            (
+                "m_T = 1e300",
+                Params {
+                    plunge_mass: 1e300,
+                    ..Params::default()
+                },
+            ),
+            (
+                "h_internal = 1e-9",
+                Params {
+                    internal_step: 1e-9,
+                    ..Params::default()
+                },
+            ),
+        ];
+        for (text, params) in cases {
+            let err = rejection(params);
+            assert!(err.to_string().contains(text), "{err}");
+        }
+        let err = rejection(Params {
+            plunge_mass: 1e300,
+            ..Params::default()
+        });
+        assert!(err.to_string().contains("[0.001, 10000]"), "{err}");
+    }
+
+    #[test]
+    fn the_defaults_lie_inside_every_limit_and_every_parameter_has_one() {
+        let defaults = Params::default();
+        let names: Vec<_> = defaults.named_values().iter().map(|(n, _)| *n).collect();
+        let limited: Vec<_> = Params::limits().iter().map(|(n, _)| *n).collect();
+        assert_eq!(names, limited);
+        for ((name, value), (_, range)) in defaults.named_values().into_iter().zip(Params::limits())
+        {
+            assert!(range.min < range.max, "{name}");
+            assert!((range.min..=range.max).contains(&value), "{name} = {value}");
+        }
     }
 
     #[test]

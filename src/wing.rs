@@ -46,6 +46,20 @@ pub enum StepError {
     /// The interval is zero, negative or not finite.
     #[error("communication step {0} s must be a finite number > 0")]
     BadInterval(f64),
+    /// The interval needs more internal steps than [`MAX_SUBSTEPS`]: a master asked for a
+    /// communication step far longer than a co-simulation step, or h_internal is tiny.
+    #[error(
+        "communication step {interval} s needs {substeps} internal steps of {step} s, more than \
+         the {MAX_SUBSTEPS} allowed per step: use shorter communication steps or a larger h_internal"
+    )]
+    TooManySubsteps {
+        /// The communication step (s).
+        interval: f64,
+        /// The internal steps it would take.
+        substeps: f64,
+        /// The internal step (s).
+        step: f64,
+    },
     /// The solution left the floating-point range; the state is kept at the last good instant.
     #[error("the solution diverged (non-finite state) between t = {from} s and t = {to} s")]
     Diverged {
@@ -55,6 +69,10 @@ pub enum StepError {
         to: f64,
     },
 }
+
+/// The most internal steps one [`Wing::advance`] takes (about 0.15 s of computing): beyond it a
+/// call would hang its master.
+pub const MAX_SUBSTEPS: usize = 1_000_000;
 
 /// One wing: its equations, its state at the current time and its integrator.
 ///
@@ -212,6 +230,14 @@ impl Wing {
         if !(interval.is_finite() && interval > 0.0) {
             return Err(StepError::BadInterval(interval));
         }
+        let substeps = interval / self.max_step;
+        if substeps > MAX_SUBSTEPS as f64 {
+            return Err(StepError::TooManySubsteps {
+                interval,
+                substeps: substeps.ceil(),
+                step: self.max_step,
+            });
+        }
         let before = self.clone();
         let (n, h) = solver::substeps(interval, self.max_step);
         for _ in 0..n {
@@ -337,6 +363,22 @@ mod tests {
             ));
         }
         assert_eq!(wing.time(), 0.0);
+    }
+
+    #[test]
+    fn a_step_needing_more_than_the_substep_limit_is_refused_before_any_work() {
+        let mut wing = Wing::new(Params {
+            internal_step: 1e-6,
+            ..Params::default()
+        })
+        .unwrap();
+        let before = wing.clone();
+        assert!(wing.advance(0.01, Inputs::default()).is_ok());
+        let err = wing.advance(1.5, Inputs::default()).unwrap_err();
+        assert!(matches!(err, StepError::TooManySubsteps { .. }), "{err}");
+        assert!(err.to_string().contains("1500000 internal steps"), "{err}");
+        assert_ne!(wing, before);
+        assert_eq!(wing.time(), 0.01);
     }
 
     #[test]

@@ -326,6 +326,9 @@ impl<M: FmuModel> Variable<M> {
         if value.is_nan() {
             return Some(format!("{} = NaN is not a number", self.name));
         }
+        if value.is_infinite() {
+            return Some(format!("{} = {value} is not a finite number", self.name));
+        }
         if let Kind::Enumeration(e) = self.kind {
             if !e.has_value(value) {
                 return Some(format!(

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AeroelasticWing"
-  guid="{03f42bca-9b1c-b3ba-221f-410433b24208}"
+  guid="{2c882ffa-43d7-91db-6904-aa6c29ac0749}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -165,27 +165,27 @@
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="m_T" valueReference="15" description="Total mass that plunges (carriage + wing), &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.3" min="0"/>
+      <Real unit="kg" start="10.3" min="0.001" max="10000"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="m_w" valueReference="16" description="Mass that pitches (the wing), &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1.662" min="0"/>
+      <Real unit="kg" start="1.662" min="0.001" max="10000"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="I_e" valueReference="17" description="Moment of inertia of the wing about the elastic axis, &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="0.0174" min="0"/>
+      <Real unit="kg.m2" start="0.0174" min="0.00000001" max="10000"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="r" valueReference="18" description="Distance from the elastic axis to the c.g., positive aft" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0287"/>
+      <Real unit="m" start="0.0287" min="-10" max="10"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="b" valueReference="19" description="Semichord, &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.1064" min="0"/>
+      <Real unit="m" start="0.1064" min="0.001" max="10"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="span" valueReference="20" description="Span s (the loads per unit span are multiplied by it), &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.6" min="0"/>
+      <Real unit="m" start="0.6" min="0.001" max="100"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="a" valueReference="21" description="Elastic-axis position aft of midchord in semichords, -1 &lt; a &lt; 1" causality="parameter" variability="fixed" initial="exact">
@@ -193,75 +193,75 @@
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="K_y" valueReference="22" description="Linear plunge stiffness, &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="2860" min="0"/>
+      <Real unit="N/m" start="2860" min="0.001" max="100000000"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="K_alpha" valueReference="23" description="Linear pitch stiffness, &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="2.57" min="0"/>
+      <Real unit="N.m/rad" start="2.57" min="0.000001" max="1000000"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="xi" valueReference="24" description="Cubic hardening of the plunge spring: K_y (y + xi y^3) (Fig. 8: 0.09)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" start="0" min="0"/>
+      <Real unit="1/m2" start="0" min="0" max="100000000"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="zeta" valueReference="25" description="Cubic hardening of the pitch spring: K_alpha (alpha + zeta alpha^3) (Fig. 8: 50)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/rad2" start="0" min="0"/>
+      <Real unit="1/rad2" start="0" min="0" max="1000000"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="C_y" valueReference="26" description="Viscous plunge damping" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/s" start="7.3" min="0"/>
+      <Real unit="kg/s" start="7.3" min="0" max="1000000"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="C_alpha" valueReference="27" description="Viscous pitch damping" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2/s" start="0.008" min="0"/>
+      <Real unit="kg.m2/s" start="0.008" min="0" max="10000"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="mu_y" valueReference="28" description="Coulomb coefficient of the plunge carriage (force mu_y m_T g)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0125" min="0"/>
+      <Real start="0.0125" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="mu_alpha" valueReference="29" description="Coulomb coefficient of the pitch bearing (moment mu_alpha m_w g r_b)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.0252" min="0"/>
+      <Real start="0.0252" min="0" max="10"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="r_b" valueReference="30" description="Reference length of the pitch friction, the bearing radius (not in the seed)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0127" min="0"/>
+      <Real unit="m" start="0.0127" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="rho" valueReference="31" description="Air density (not in the seed; ISA sea level)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" start="1.225" min="0"/>
+      <Real unit="kg/m3" start="1.225" min="0" max="2000"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="g" valueReference="32" description="Gravitational acceleration (sets the Coulomb friction loads)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.81" min="0"/>
+      <Real unit="m/s2" start="9.81" min="0" max="100"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="theta" valueReference="33" description="Static angle of attack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0"/>
+      <Real unit="rad" displayUnit="deg" start="0" min="-1.5707963267948966" max="1.5707963267948966"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="alpha_stall" valueReference="34" description="Edge of linear aerodynamics, &gt; 0: past it the FMU warns once, it does not stop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.2618" min="0"/>
+      <Real unit="rad" displayUnit="deg" start="0.2618" min="0.000001" max="3.141592653589793"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="y0" valueReference="35" description="Initial plunge displacement" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0254"/>
+      <Real unit="m" start="0.0254" min="-10" max="10"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="alpha0" valueReference="36" description="Initial pitch angle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.175"/>
+      <Real unit="rad" displayUnit="deg" start="0.175" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="y_dot0" valueReference="37" description="Initial plunge rate" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" start="0" min="-100" max="100"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="alpha_dot0" valueReference="38" description="Initial pitch rate" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0" min="-1000" max="1000"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="h_internal" valueReference="39" description="Largest internal step; 0 = automatic (1/256 of the shorter free-vibration period at V = 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0" min="0"/>
+    <ScalarVariable name="h_internal" valueReference="39" description="Largest internal step, 0 or at least 1e-6 s; 0 = automatic (1/256 of the shorter free-vibration period at V = 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0" max="1"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="solver" valueReference="40" description="Fixed-step integrator: rk4 = 1, houbolt = 2" causality="parameter" variability="fixed" initial="exact">

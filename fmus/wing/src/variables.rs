@@ -5,6 +5,7 @@
 //! The value reference of a variable is its position in [`VARIABLES`], so a lookup is an index.
 
 use crate::WingFmu;
+use aeroelastic_wing::params::{limits, Limits};
 use aeroelastic_wing::{AeroModel, Inputs, Outputs, Params, Solver};
 use fmi_export::{Binding, Dependencies, Enumeration, Variable};
 use serde::{Deserialize, Serialize};
@@ -54,10 +55,6 @@ type Var = Variable<WingFmu>;
 
 const fn with_display(v: Var, display_unit: &'static str) -> Var {
     v.displayed(display_unit)
-}
-
-const fn bounded(v: Var, min: Option<f64>, max: Option<f64>) -> Var {
-    v.bounded(min, max)
 }
 
 const fn input(
@@ -116,7 +113,13 @@ const fn parameter(
     Variable::new(name, unit, description, Binding::Parameter { get, set })
 }
 
-/// A parameter that must be >= 0 (the physics also rejects 0 where it must be > 0).
+/// A parameter within the library's limits for it (the FMU's min and max are the numbers
+/// [`Params::validate`] enforces).
+const fn limited(v: Var, limits: Limits) -> Var {
+    v.bounded(Some(limits.min), Some(limits.max))
+}
+
+/// An input that must be >= 0.
 const fn non_negative(v: Var) -> Var {
     v.non_negative()
 }
@@ -189,58 +192,58 @@ pub static VARIABLES: [Var; COUNT] = [
     calculated("V_flutter", "m/s", FLUTTER_SPEED_DESCRIPTION, |m| m.calculated().v_flutter),
     calculated("f_flutter", "Hz", "Frequency of the mode that goes unstable at V_flutter; 0 for static divergence or no instability",
         |m| m.calculated().f_flutter),
-    non_negative(parameter("m_T", Some("kg"), "Total mass that plunges (carriage + wing), > 0",
-        |p| p.plunge_mass, |p, v| p.plunge_mass = v)),
-    non_negative(parameter("m_w", Some("kg"), "Mass that pitches (the wing), > 0",
-        |p| p.pitch_mass, |p, v| p.pitch_mass = v)),
-    non_negative(parameter("I_e", Some("kg.m2"), "Moment of inertia of the wing about the elastic axis, > 0",
-        |p| p.pitch_inertia, |p, v| p.pitch_inertia = v)),
-    parameter("r", Some("m"), "Distance from the elastic axis to the c.g., positive aft",
-        |p| p.cg_offset, |p, v| p.cg_offset = v),
-    non_negative(parameter("b", Some("m"), "Semichord, > 0", |p| p.semichord, |p, v| p.semichord = v)),
-    non_negative(parameter("span", Some("m"), "Span s (the loads per unit span are multiplied by it), > 0",
-        |p| p.span, |p, v| p.span = v)),
-    bounded(parameter("a", None, "Elastic-axis position aft of midchord in semichords, -1 < a < 1",
-        |p| p.elastic_axis, |p, v| p.elastic_axis = v), Some(-1.0), Some(1.0)),
-    non_negative(parameter("K_y", Some("N/m"), "Linear plunge stiffness, > 0",
-        |p| p.plunge_stiffness, |p, v| p.plunge_stiffness = v)),
-    non_negative(parameter("K_alpha", Some("N.m/rad"), "Linear pitch stiffness, > 0",
-        |p| p.pitch_stiffness, |p, v| p.pitch_stiffness = v)),
-    non_negative(parameter("xi", Some("1/m2"), "Cubic hardening of the plunge spring: K_y (y + xi y^3) (Fig. 8: 0.09)",
-        |p| p.plunge_hardening, |p, v| p.plunge_hardening = v)),
-    non_negative(parameter("zeta", Some("1/rad2"),
+    limited(parameter("m_T", Some("kg"), "Total mass that plunges (carriage + wing), > 0",
+        |p| p.plunge_mass, |p, v| p.plunge_mass = v), limits::MASS),
+    limited(parameter("m_w", Some("kg"), "Mass that pitches (the wing), > 0",
+        |p| p.pitch_mass, |p, v| p.pitch_mass = v), limits::MASS),
+    limited(parameter("I_e", Some("kg.m2"), "Moment of inertia of the wing about the elastic axis, > 0",
+        |p| p.pitch_inertia, |p, v| p.pitch_inertia = v), limits::INERTIA),
+    limited(parameter("r", Some("m"), "Distance from the elastic axis to the c.g., positive aft",
+        |p| p.cg_offset, |p, v| p.cg_offset = v), limits::CG_OFFSET),
+    limited(parameter("b", Some("m"), "Semichord, > 0", |p| p.semichord, |p, v| p.semichord = v), limits::SEMICHORD),
+    limited(parameter("span", Some("m"), "Span s (the loads per unit span are multiplied by it), > 0",
+        |p| p.span, |p, v| p.span = v), limits::SPAN),
+    limited(parameter("a", None, "Elastic-axis position aft of midchord in semichords, -1 < a < 1",
+        |p| p.elastic_axis, |p, v| p.elastic_axis = v), limits::ELASTIC_AXIS),
+    limited(parameter("K_y", Some("N/m"), "Linear plunge stiffness, > 0",
+        |p| p.plunge_stiffness, |p, v| p.plunge_stiffness = v), limits::PLUNGE_STIFFNESS),
+    limited(parameter("K_alpha", Some("N.m/rad"), "Linear pitch stiffness, > 0",
+        |p| p.pitch_stiffness, |p, v| p.pitch_stiffness = v), limits::PITCH_STIFFNESS),
+    limited(parameter("xi", Some("1/m2"), "Cubic hardening of the plunge spring: K_y (y + xi y^3) (Fig. 8: 0.09)",
+        |p| p.plunge_hardening, |p, v| p.plunge_hardening = v), limits::PLUNGE_HARDENING),
+    limited(parameter("zeta", Some("1/rad2"),
         "Cubic hardening of the pitch spring: K_alpha (alpha + zeta alpha^3) (Fig. 8: 50)",
-        |p| p.pitch_hardening, |p, v| p.pitch_hardening = v)),
-    non_negative(parameter("C_y", Some("kg/s"), "Viscous plunge damping",
-        |p| p.plunge_damping, |p, v| p.plunge_damping = v)),
-    non_negative(parameter("C_alpha", Some("kg.m2/s"), "Viscous pitch damping",
-        |p| p.pitch_damping, |p, v| p.pitch_damping = v)),
-    non_negative(parameter("mu_y", None, "Coulomb coefficient of the plunge carriage (force mu_y m_T g)",
-        |p| p.plunge_friction, |p, v| p.plunge_friction = v)),
-    non_negative(parameter("mu_alpha", None, "Coulomb coefficient of the pitch bearing (moment mu_alpha m_w g r_b)",
-        |p| p.pitch_friction, |p, v| p.pitch_friction = v)),
-    non_negative(parameter("r_b", Some("m"), "Reference length of the pitch friction, the bearing radius (not in the seed)",
-        |p| p.bearing_radius, |p, v| p.bearing_radius = v)),
-    non_negative(parameter("rho", Some("kg/m3"), "Air density (not in the seed; ISA sea level)",
-        |p| p.air_density, |p, v| p.air_density = v)),
-    non_negative(parameter("g", Some("m/s2"), "Gravitational acceleration (sets the Coulomb friction loads)",
-        |p| p.gravity, |p, v| p.gravity = v)),
-    with_display(parameter("theta", Some("rad"), "Static angle of attack",
-        |p| p.static_angle, |p, v| p.static_angle = v), "deg"),
-    with_display(non_negative(parameter("alpha_stall", Some("rad"),
+        |p| p.pitch_hardening, |p, v| p.pitch_hardening = v), limits::PITCH_HARDENING),
+    limited(parameter("C_y", Some("kg/s"), "Viscous plunge damping",
+        |p| p.plunge_damping, |p, v| p.plunge_damping = v), limits::PLUNGE_DAMPING),
+    limited(parameter("C_alpha", Some("kg.m2/s"), "Viscous pitch damping",
+        |p| p.pitch_damping, |p, v| p.pitch_damping = v), limits::PITCH_DAMPING),
+    limited(parameter("mu_y", None, "Coulomb coefficient of the plunge carriage (force mu_y m_T g)",
+        |p| p.plunge_friction, |p, v| p.plunge_friction = v), limits::FRICTION),
+    limited(parameter("mu_alpha", None, "Coulomb coefficient of the pitch bearing (moment mu_alpha m_w g r_b)",
+        |p| p.pitch_friction, |p, v| p.pitch_friction = v), limits::FRICTION),
+    limited(parameter("r_b", Some("m"), "Reference length of the pitch friction, the bearing radius (not in the seed)",
+        |p| p.bearing_radius, |p, v| p.bearing_radius = v), limits::BEARING_RADIUS),
+    limited(parameter("rho", Some("kg/m3"), "Air density (not in the seed; ISA sea level)",
+        |p| p.air_density, |p, v| p.air_density = v), limits::AIR_DENSITY),
+    limited(parameter("g", Some("m/s2"), "Gravitational acceleration (sets the Coulomb friction loads)",
+        |p| p.gravity, |p, v| p.gravity = v), limits::GRAVITY),
+    limited(with_display(parameter("theta", Some("rad"), "Static angle of attack",
+        |p| p.static_angle, |p, v| p.static_angle = v), "deg"), limits::STATIC_ANGLE),
+    limited(with_display(parameter("alpha_stall", Some("rad"),
         "Edge of linear aerodynamics, > 0: past it the FMU warns once, it does not stop",
-        |p| p.stall_angle, |p, v| p.stall_angle = v)), "deg"),
-    parameter("y0", Some("m"), "Initial plunge displacement",
-        |p| p.initial_plunge, |p, v| p.initial_plunge = v),
-    with_display(parameter("alpha0", Some("rad"), "Initial pitch angle",
-        |p| p.initial_pitch, |p, v| p.initial_pitch = v), "deg"),
-    parameter("y_dot0", Some("m/s"), "Initial plunge rate",
-        |p| p.initial_plunge_rate, |p, v| p.initial_plunge_rate = v),
-    with_display(parameter("alpha_dot0", Some("rad/s"), "Initial pitch rate",
-        |p| p.initial_pitch_rate, |p, v| p.initial_pitch_rate = v), "deg/s"),
-    non_negative(parameter("h_internal", Some("s"),
-        "Largest internal step; 0 = automatic (1/256 of the shorter free-vibration period at V = 0)",
-        |p| p.internal_step, |p, v| p.internal_step = v)),
+        |p| p.stall_angle, |p, v| p.stall_angle = v), "deg"), limits::STALL_ANGLE),
+    limited(parameter("y0", Some("m"), "Initial plunge displacement",
+        |p| p.initial_plunge, |p, v| p.initial_plunge = v), limits::INITIAL_PLUNGE),
+    limited(with_display(parameter("alpha0", Some("rad"), "Initial pitch angle",
+        |p| p.initial_pitch, |p, v| p.initial_pitch = v), "deg"), limits::INITIAL_PITCH),
+    limited(parameter("y_dot0", Some("m/s"), "Initial plunge rate",
+        |p| p.initial_plunge_rate, |p, v| p.initial_plunge_rate = v), limits::INITIAL_PLUNGE_RATE),
+    limited(with_display(parameter("alpha_dot0", Some("rad/s"), "Initial pitch rate",
+        |p| p.initial_pitch_rate, |p, v| p.initial_pitch_rate = v), "deg/s"), limits::INITIAL_PITCH_RATE),
+    limited(parameter("h_internal", Some("s"),
+        "Largest internal step, 0 or at least 1e-6 s; 0 = automatic (1/256 of the shorter free-vibration period at V = 0)",
+        |p| p.internal_step, |p, v| p.internal_step = v), limits::INTERNAL_STEP),
     enumeration(parameter("solver", None, "Fixed-step integrator: rk4 = 1, houbolt = 2",
         solver_value, set_solver), &SOLVER_TYPE),
     enumeration(parameter("aero_model", None, "Aerodynamic model: quasi_steady = 1, unsteady = 2",
@@ -325,6 +328,51 @@ mod tests {
                 set(&mut p, value);
                 assert_eq!(get(&p), value, "{}", v.name);
                 assert_ne!(p, Params::default(), "{}", v.name);
+            }
+        }
+    }
+
+    #[test]
+    fn every_parameter_is_bound_to_its_own_field() {
+        // Each parameter set through the table to a value of its own must come out of the
+        // library under that name: a swapped pair of getters and setters (y_dot0 and
+        // alpha_dot0 both start at 0) fails here.
+        let mut params = Params::default();
+        let mut expected = Vec::new();
+        for (k, v) in VARIABLES.iter().enumerate() {
+            if let (Binding::Parameter { set, .. }, Kind::Real) = (v.binding, v.kind) {
+                let (min, max) = (v.min.unwrap(), v.max.unwrap());
+                // A distinct value inside the limits.
+                let value = min + (max - min) * (0.3 + 0.01 * k as f64);
+                set(&mut params, value);
+                expected.push((v.name, value));
+            }
+        }
+        let named = params.named_values();
+        assert_eq!(named.len(), expected.len());
+        for (name, value) in expected {
+            let got = named.iter().find(|(n, _)| *n == name).map(|(_, x)| *x);
+            assert_eq!(got, Some(value), "{name}");
+        }
+    }
+
+    #[test]
+    fn every_parameter_declares_the_librarys_limits() {
+        for (name, limits) in Params::limits() {
+            let v = by_name(name).unwrap();
+            assert_eq!(
+                (v.min, v.max),
+                (Some(limits.min), Some(limits.max)),
+                "{name}"
+            );
+        }
+    }
+
+    #[test]
+    fn infinity_is_refused_for_every_real_variable() {
+        for v in VARIABLES.iter().filter(|v| v.kind == Kind::Real) {
+            for x in [f64::INFINITY, f64::NEG_INFINITY] {
+                assert!(v.check_range(x).is_some(), "{} = {x}", v.name);
             }
         }
     }

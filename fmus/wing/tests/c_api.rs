@@ -117,9 +117,11 @@ fn value_outside_declared_bounds_is_an_error() {
 fn bad_parameter_at_exit_initialization_is_an_error_naming_it() {
     let master = Master::new();
     let c = master.instantiate();
-    assert_eq!(c.set_real("m_T", 0.0), OK);
+    // Within every declared min/max, but together not a wing: the c.g. so far aft that the
+    // mass matrix is not positive definite.
+    assert_eq!(c.set_real("r", 0.5), OK);
     assert_eq!(c.initialize(), ERROR);
-    assert!(master.logged("m_T = 0"), "{:?}", master.messages());
+    assert!(master.logged("r = 0.5"), "{:?}", master.messages());
     // Only reset gets the instance going again.
     assert_eq!(c.step(0.0, 1e-3), ERROR);
     assert_eq!(unsafe { fmi2Reset(c.0) }, OK);
@@ -336,4 +338,40 @@ fn null_pointers_do_not_crash() {
     }
     assert!(master.logged("argument vr is NULL"));
     assert!(master.logged("argument categories is NULL"));
+}
+
+#[test]
+fn an_infinite_input_is_refused_when_set_and_the_instance_steps_on() {
+    let master = Master::new();
+    let c = master.instantiate();
+    c.initialize();
+    for name in ["F_ext", "M_ext", "V_inf"] {
+        assert_eq!(c.set_real(name, f64::INFINITY), ERROR, "{name}");
+        assert!(master.logged(&format!("{name} = inf is not a finite number")));
+    }
+    assert_eq!(c.set_real("F_ext", f64::NEG_INFINITY), ERROR);
+    assert_eq!(c.step(0.0, 1e-3), OK, "{:?}", master.messages());
+}
+
+#[test]
+fn a_tiny_internal_step_is_refused_at_initialization() {
+    let master = Master::new();
+    let c = master.instantiate();
+    assert_eq!(c.set_real("h_internal", 1e-9), OK);
+    assert_eq!(c.initialize(), ERROR);
+    assert!(
+        master.logged("h_internal = 1e-9 is out of range"),
+        "{:?}",
+        master.messages()
+    );
+}
+
+#[test]
+fn a_communication_step_beyond_the_substep_limit_is_refused() {
+    let master = Master::new();
+    let c = master.instantiate();
+    assert_eq!(c.set_real("h_internal", 1e-6), OK);
+    c.initialize();
+    assert_eq!(c.step(0.0, 10.0), ERROR);
+    assert!(master.logged("more than the 1000000 allowed per step"));
 }
