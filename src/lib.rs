@@ -22,6 +22,7 @@
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod continuation;
 pub mod description;
 pub mod fmu;
 pub mod model;
