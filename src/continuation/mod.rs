@@ -8,6 +8,16 @@
 //! bifurcation is located and named: a real multiplier through +1 is a fold (or a branch point
 //! when the parameter does not turn), through -1 a period doubling, a complex pair a torus.
 //!
+//! An orbit is a fixed point of the return map to the Poincare section alpha = alpha_e (the
+//! static equilibrium's pitch) crossed upward, found by Newton's method on the n - 1 other state
+//! components, the period and the parameter. That section lies away from the friction switching
+//! surfaces y' = 0 and alpha' = 0 (a section on one of them would make the return map itself
+//! non-smooth) and passes through the equilibrium, so it cuts every orbit around it down to the
+//! smallest ones near the Hopf point. The flow is the library's event-exact RK4 over N equal
+//! steps of T / N with the period T an unknown: at convergence the last step ends on the section,
+//! with no partial step whose length would jump whenever the number of whole steps changes, so
+//! the discrete flow is a smooth function of the unknowns and Newton converges quadratically.
+//!
 //! Coulomb friction makes the equations non-smooth. The flow is still continuous and
 //! piecewise smooth as long as every velocity reversal on the orbit slips straight through
 //! (the load there exceeds the Coulomb limit): the library's event-exact integrator then crosses
