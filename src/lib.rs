@@ -23,6 +23,7 @@
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod continuation;
 pub mod model;
 pub mod params;
 pub mod solver;
