@@ -215,8 +215,21 @@ class Slave:
         shutil.rmtree(self.unzipped, ignore_errors=True)
 
 
-def run_master(fmi_version: int = 2, law: str = "linear", stop_time: float | None = None, **overrides: float):
-    """The Python master: fmpy's FMU2Slave / FMU3Slave stepped by this loop (Jacobi)."""
+def read_outputs(slave: Slave, outputs: list[tuple[int, str]], values: dict[str, float]) -> None:
+    """Reads the outputs of one FMU into the connector values."""
+    read = slave.get_reals([vr for vr, _ in outputs])
+    for (_, connector), value in zip(outputs, read):
+        values[connector] = value
+
+
+def run_master(fmi_version: int = 2, law: str = "linear", stop_time: float | None = None,
+               coupling: str = "jacobi", **overrides: float):
+    """The Python master: fmpy's FMU2Slave / FMU3Slave stepped by this loop.
+
+    ``coupling="jacobi"`` is the coupling of the examples; ``"gauss_seidel"`` (each FMU's
+    outputs read right after its step, so that the FMUs after it in the SSD's order get them
+    within the same step) exists to show that the comparison of masters sees the difference.
+    """
     system = read_system()
     parameters = scenario(system, law, **overrides)
     slaves = {name: Slave(name, fmu_file(fmu, fmi_version), fmi_version) for name, fmu in system.components.items()}
@@ -239,14 +252,17 @@ def run_master(fmi_version: int = 2, law: str = "linear", stop_time: float | Non
         times, rows = [], []
         t = 0.0
         while t < stop:  # fmpy's loop condition, with the same accumulated t
+            stepped = []
             for name, slave in slaves.items():
                 if inputs[name]:
                     slave.set_reals([vr for vr, _ in inputs[name]], [values[s] for _, s in inputs[name]])
                 slave.do_step(t, h)
-            for name, slave in slaves.items():
-                read = slave.get_reals([vr for vr, _ in outputs[name]])
-                for (_, connector), value in zip(outputs[name], read):
-                    values[connector] = value
+                stepped.append(name)
+                if coupling == "gauss_seidel":
+                    read_outputs(slaves[name], outputs[name], values)
+            if coupling == "jacobi":
+                for name in stepped:
+                    read_outputs(slaves[name], outputs[name], values)
             times.append(t + h)
             rows.append([values[c] for c in system.outputs])
             t += h
@@ -271,6 +287,17 @@ def run_rust(fmi_version: int = 2, law: str = "linear", stop_time: float | None 
                          cwd=ROOT, check=True, capture_output=True, text=True).stdout
     data = np.genfromtxt(io.StringIO(csv), delimiter=",", names=True, deletechars="")
     return {name: np.asarray(data[name], dtype=float) for name in data.dtype.names}
+
+
+def wing_flutter_speed(fmi_version: int = 2) -> float:
+    """The wing's calculated parameter V_flutter (m/s) with the SSD's wing parameters."""
+    system = read_system()
+    wing = Slave("wing", fmu_file(system.components["wing"], fmi_version), fmi_version)
+    try:
+        wing.start({k.split(".", 1)[1]: v for k, v in system.parameters.items() if k.startswith("wing.")})
+        return float(wing.get_reals([wing.vr("V_flutter")])[0])
+    finally:
+        wing.close()
 
 
 def max_difference(a: dict, b: dict) -> float:

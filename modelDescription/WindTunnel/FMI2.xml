@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="WindTunnel"
-  guid="{50b807e0-dbd0-7dec-728b-e677c8bc2714}"
+  guid="{da57014c-4383-31c5-7c3e-b949f0690b48}"
   description="Wind-tunnel test section: a speed setpoint schedule (constant, ramp, steps, up-and-down ramp) through a first-order fan lag"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -33,7 +33,7 @@
         <Item name="constant" value="1" description="V0 throughout"/>
         <Item name="ramp" value="2" description="V0 until t_start, linear to V1 at t_end, then V1"/>
         <Item name="steps" value="3" description="V0 until t_start, then steps of step_height towards V1 every step_period, the last clipped to V1"/>
-        <Item name="up_and_down" value="4" description="V0 until t_start, linear up to V1 at t_end, V1 for t_hold, back down to V0 at the same rate, then V0"/>
+        <Item name="up_and_down" value="4" description="V0 until t_start, linear to V1 at t_end, V1 for t_hold, back to V0 at the same rate, then V0 (V1 &lt; V0: down first)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -70,7 +70,7 @@
       <Real unit="s" start="10"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="t_end" valueReference="6" description="End of the (upward) ramp, when the setpoint reaches V1; &gt; t_start" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="t_end" valueReference="6" description="End of the (first) ramp, when the setpoint reaches V1; &gt; t_start" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="110"/>
     </ScalarVariable>
     <!-- index 8 -->

@@ -22,8 +22,9 @@ pub enum Shape {
     /// V0 until t_start, then steps of step_height towards V1 every step_period (the first at
     /// t_start), the last one clipped to V1.
     Steps,
-    /// V0 until t_start, linear up to V1 at t_end, V1 for t_hold, linear back down to V0 at
-    /// the same rate (reached at t_end + t_hold + (t_end - t_start)), then V0.
+    /// V0 until t_start, linear to V1 at t_end, V1 for t_hold, linear back to V0 at the same
+    /// rate (reached at t_end + t_hold + (t_end - t_start)), then V0. With V1 < V0 the ramp goes
+    /// down first.
     UpAndDown,
 }
 
@@ -393,6 +394,29 @@ mod tests {
         let mut tunnel = Tunnel::new(p).unwrap();
         tunnel.advance(12.0).unwrap();
         assert!((tunnel.speed() - 10.0).abs() < 1e-2);
+    }
+
+    #[test]
+    fn down_and_up_ramp_follows_the_analytic_first_order_response() {
+        // V1 < V0: 18 -> 4 m/s from 0.5 to 2.5 s, held 1 s, back to 18 at 5.5 s.
+        let p = TunnelParams {
+            initial_speed: 18.0,
+            final_speed: 4.0,
+            ramp_start: 0.5,
+            ramp_end: 2.5,
+            hold: 1.0,
+            ..params(Shape::UpAndDown)
+        };
+        let rate = -7.0;
+        let changes = [
+            (0.5, Change::Slope(rate)),
+            (2.5, Change::Slope(-rate)),
+            (3.5, Change::Slope(-rate)),
+            (5.5, Change::Slope(rate)),
+        ];
+        let exact = |t| superposed(18.0, &changes, 0.6, t);
+        let worst = worst_difference(Tunnel::new(p).unwrap(), 0.011, 9.0, exact);
+        assert!(worst < 1e-9, "down-and-up ramp off by {worst}");
     }
 
     #[test]

@@ -26,7 +26,7 @@ pub static SCHEDULE_TYPE: Enumeration = Enumeration {
         (
             "up_and_down",
             4,
-            "V0 until t_start, linear up to V1 at t_end, V1 for t_hold, back down to V0 at the same rate, then V0",
+            "V0 until t_start, linear to V1 at t_end, V1 for t_hold, back to V0 at the same rate, then V0 (V1 < V0: down first)",
         ),
     ],
 };
@@ -88,7 +88,7 @@ pub static VARIABLES: [Var; COUNT] = [
         .non_negative(),
     parameter("t_start", Some("s"), "Start of the ramp or time of the first step (from the start of the run)",
         |p| p.ramp_start, |p, v| p.ramp_start = v),
-    parameter("t_end", Some("s"), "End of the (upward) ramp, when the setpoint reaches V1; > t_start",
+    parameter("t_end", Some("s"), "End of the (first) ramp, when the setpoint reaches V1; > t_start",
         |p| p.ramp_end, |p, v| p.ramp_end = v),
     parameter("t_hold", Some("s"), "Time the up-and-down ramp stays at V1, >= 0",
         |p| p.hold, |p, v| p.hold = v).non_negative(),
