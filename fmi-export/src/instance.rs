@@ -4,7 +4,7 @@
 
 use crate::fmu_state;
 use crate::logging::{CallResult, Category, LogFilter, LogSink, Status};
-use crate::model::FmuModel;
+use crate::model::{FmuModel, Notice, StepFailure};
 use crate::variables::{self, Binding, Causality, Kind, Variable};
 use serde::{Deserialize, Serialize};
 
@@ -18,6 +18,10 @@ pub enum LifeState {
     InitializationMode,
     /// Stepping (FMI 2.0 stepComplete, FMI 3.0 Step Mode).
     StepMode,
+    /// After a step returned Discard, in FMI 2.0 (stepFailed): reading, the status functions,
+    /// restoring a state, terminate and reset remain. (In FMI 3.0 the instance stays in
+    /// StepMode, as the standard has Discard leave it where it was.)
+    StepFailed,
     /// After terminate: only reading, reset and free.
     Terminated,
     /// After an error: only reading, reset and free.
@@ -32,6 +36,7 @@ impl LifeState {
             LifeState::StepMode => 4,
             LifeState::Terminated => 8,
             LifeState::Error => 16,
+            LifeState::StepFailed => 32,
         }
     }
 }
@@ -42,7 +47,7 @@ pub struct Allowed(u8);
 
 impl Allowed {
     /// Every state.
-    pub const ANY: Allowed = Allowed(31);
+    pub const ANY: Allowed = Allowed(63);
     /// Only after instantiation.
     pub const INSTANTIATED: Allowed = Allowed(1);
     /// Only in initialization mode.
@@ -52,9 +57,11 @@ impl Allowed {
     /// Where values may be set.
     pub const SETTABLE: Allowed = Allowed(1 | 2 | 4);
     /// Where values may be read.
-    pub const READABLE: Allowed = Allowed(2 | 4 | 8 | 16);
+    pub const READABLE: Allowed = Allowed(2 | 4 | 8 | 16 | 32);
     /// Where the status of the last step may be asked for (fmi2GetXXXStatus).
-    pub const AFTER_STEP: Allowed = Allowed(4 | 8 | 16);
+    pub const AFTER_STEP: Allowed = Allowed(4 | 8 | 16 | 32);
+    /// Where the simulation may be terminated.
+    pub const TERMINABLE: Allowed = Allowed(4 | 32);
 
     /// Whether `state` is in the set.
     #[must_use]
@@ -66,6 +73,15 @@ impl Allowed {
 /// Relative tolerance of the check that the master's communication point is the instance's
 /// time: masters that count time in integer nanoseconds or accumulate t += h land within it.
 const TIME_TOLERANCE: f64 = 1e-9;
+
+/// The FMI version an instance answers, where the standards' semantics differ.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Version {
+    /// FMI 2.0.
+    Fmi2,
+    /// FMI 3.0.
+    Fmi3,
+}
 
 /// Everything an FMU state holds: the instance less its name and its logging.
 #[derive(Serialize, Deserialize)]
@@ -81,6 +97,9 @@ pub struct Snapshot<M: FmuModel> {
     start_time: f64,
     stop_time: Option<f64>,
     time: f64,
+    /// Whether the model asked the master to end the simulation (fmi2Terminated,
+    /// fmi3DoStep's terminateSimulation).
+    terminate_requested: bool,
 }
 
 impl<M: FmuModel> Clone for Snapshot<M> {
@@ -94,6 +113,7 @@ impl<M: FmuModel> Clone for Snapshot<M> {
             start_time: self.start_time,
             stop_time: self.stop_time,
             time: self.time,
+            terminate_requested: self.terminate_requested,
         }
     }
 
@@ -106,6 +126,7 @@ impl<M: FmuModel> Clone for Snapshot<M> {
         self.start_time = source.start_time;
         self.stop_time = source.stop_time;
         self.time = source.time;
+        self.terminate_requested = source.terminate_requested;
     }
 }
 
@@ -120,6 +141,7 @@ impl<M: FmuModel> Snapshot<M> {
             start_time: 0.0,
             stop_time: None,
             time: 0.0,
+            terminate_requested: false,
         }
     }
 
@@ -153,7 +175,10 @@ impl<M: FmuModel> Snapshot<M> {
                 return Err(problem);
             }
         }
-        let needs_model = matches!(self.state, LifeState::StepMode | LifeState::Terminated);
+        let needs_model = matches!(
+            self.state,
+            LifeState::StepMode | LifeState::StepFailed | LifeState::Terminated
+        );
         match &self.model {
             Some(model) => model.check_restored(),
             None if needs_model => Err(format!("no model in state {:?}", self.state)),
@@ -165,18 +190,20 @@ impl<M: FmuModel> Snapshot<M> {
 /// One instance of a model `M`.
 pub struct Instance<M: FmuModel> {
     name: String,
+    version: Version,
     sink: LogSink,
     filter: LogFilter,
     now: Snapshot<M>,
 }
 
 impl<M: FmuModel> Instance<M> {
-    /// A new instance called `name` in the Instantiated state, with every variable at its
-    /// start value.
+    /// A new instance called `name`, answering FMI `version`, in the Instantiated state, with
+    /// every variable at its start value.
     #[must_use]
-    pub fn new(name: &str, logging_on: bool, sink: LogSink) -> Self {
+    pub fn new(name: &str, version: Version, logging_on: bool, sink: LogSink) -> Self {
         Instance {
             name: name.to_owned(),
+            version,
             sink,
             filter: LogFilter::at_instantiation(logging_on),
             now: Snapshot::at_start(),
@@ -322,10 +349,15 @@ impl<M: FmuModel> Instance<M> {
         Ok(self.notify(notice))
     }
 
-    /// Logs a notice as a warning: the call succeeded and the user should know something.
-    fn notify(&self, notice: Option<String>) -> Status {
+    /// Logs a notice under logStatusWarning: the call succeeded and the user should know
+    /// something; its status is the notice's.
+    fn notify(&self, notice: Option<Notice>) -> Status {
         match notice {
-            Some(message) => {
+            Some(Notice::Log(message)) => {
+                self.log(Status::Warning, Category::Warning, &message);
+                Status::Ok
+            }
+            Some(Notice::Warning(message)) => {
                 self.log(Status::Warning, Category::Warning, &message);
                 Status::Warning
             }
@@ -334,20 +366,21 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// The model from the current parameters at the start time.
-    fn rebuild(&mut self) -> Result<Option<String>, String> {
+    fn rebuild(&mut self) -> Result<Option<Notice>, String> {
         let (model, notice) = M::initialize(&self.now.params)?;
         self.now.model = Some(model);
         self.now.time = self.now.start_time;
         self.now.fresh = true;
+        self.now.terminate_requested = false;
         Ok(notice)
     }
 
     /// Terminate.
     ///
     /// # Errors
-    /// Called outside step mode.
+    /// Called outside step mode (or, in FMI 2.0, the stepFailed state).
     pub fn terminate(&mut self, function: &str) -> CallResult {
-        self.allow(function, Allowed::STEPPING)?;
+        self.allow(function, Allowed::TERMINABLE)?;
         self.now.state = LifeState::Terminated;
         self.log(Status::Ok, Category::Events, "Terminated");
         Ok(Status::Ok)
@@ -369,8 +402,9 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// # Errors
     /// Called outside step mode, a communication point that is not the instance's time, a
-    /// step that is not finite and positive, a step past the stop time, or a failed step
-    /// (then the instance is in the Error state).
+    /// step that is not finite and positive, a step past the stop time, a step the model
+    /// discards (Discard: the instance stays at the last successful time; in FMI 2.0 it is then
+    /// in the stepFailed state), or a step the model cannot take (Error state).
     pub fn do_step(&mut self, function: &str, current: f64, step: f64) -> CallResult {
         self.allow(function, Allowed::STEPPING)?;
         let time = self.now.time;
@@ -403,11 +437,32 @@ impl<M: FmuModel> Instance<M> {
                 self.now.time = current + step;
                 Ok(self.notify(report.notice))
             }
-            Err(message) => {
+            Err(StepFailure::Discard { message, terminate }) => {
+                if self.version == Version::Fmi2 {
+                    self.now.state = LifeState::StepFailed;
+                }
+                self.now.terminate_requested = terminate;
+                self.log(
+                    Status::Discard,
+                    Category::Discard,
+                    &format!(
+                        "{function}: step from t = {current} by {step} discarded, the outputs stay \
+                         at t = {current}: {message}"
+                    ),
+                );
+                Err(Status::Discard)
+            }
+            Err(StepFailure::Error(message)) => {
                 self.now.state = LifeState::Error;
                 Err(self.fail(&format!("{function} at t = {current}: {message}")))
             }
         }
+    }
+
+    /// Whether the model asked the master to end the simulation (at a discarded step).
+    #[must_use]
+    pub fn terminate_requested(&self) -> bool {
+        self.now.terminate_requested
     }
 
     // ---- variables -----------------------------------------------------------------------

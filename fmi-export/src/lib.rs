@@ -28,7 +28,7 @@ pub mod variables;
 
 pub use instance::{Instance, LifeState, Snapshot};
 pub use logging::{CallResult, Category, Status};
-pub use model::{FmuModel, ModelInfo, StepReport};
+pub use model::{FmuModel, ModelInfo, Notice, StepFailure, StepReport};
 pub use variables::{Binding, Dependencies, Enumeration, Kind, Variable};
 
 /// Any enumeration: the kind the integer accessors (fmi2Get/SetInteger, fmi3Get/SetInt64) ask

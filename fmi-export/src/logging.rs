@@ -7,6 +7,9 @@ pub enum Status {
     Ok,
     /// Done, but something the user should know about was logged.
     Warning,
+    /// Not done, and the instance is as it was before the call: the master may try another
+    /// way (a shorter step, a restored state) or stop; the reason was logged.
+    Discard,
     /// Refused: the call was wrong or the model failed; the reason was logged.
     Error,
 }
@@ -21,13 +24,20 @@ pub enum Category {
     Events,
     /// Warnings.
     Warning,
+    /// Steps not taken (Discard).
+    Discard,
     /// Errors.
     Error,
 }
 
 impl Category {
     /// Every category, in the order of the modelDescription.
-    pub const ALL: [Category; 3] = [Category::Events, Category::Warning, Category::Error];
+    pub const ALL: [Category; 4] = [
+        Category::Events,
+        Category::Warning,
+        Category::Discard,
+        Category::Error,
+    ];
 
     /// The category's name in the modelDescription.
     #[must_use]
@@ -35,6 +45,7 @@ impl Category {
         match self {
             Category::Events => "logEvents",
             Category::Warning => "logStatusWarning",
+            Category::Discard => "logStatusDiscard",
             Category::Error => "logStatusError",
         }
     }
@@ -48,6 +59,9 @@ impl Category {
                                  termination, reset, FMU state save and restore"
                 .to_owned(),
             Category::Warning => format!("Warnings: {warnings}"),
+            Category::Discard => "Steps not taken (Discard): the instance stays at the last \
+                                  successful time, and the reason says whether retrying can help"
+                .to_owned(),
             Category::Error => {
                 "Errors: illegal calls, bad values, invalid parameters, failed steps".to_owned()
             }
@@ -64,6 +78,7 @@ impl Category {
         match self {
             Category::Events => 1,
             Category::Warning => 2,
+            Category::Discard => 8,
             Category::Error => 4,
         }
     }
@@ -84,16 +99,16 @@ pub type LogSink = Box<dyn Fn(Status, Category, &str)>;
 pub struct LogFilter(u8);
 
 impl LogFilter {
-    const ALL: LogFilter = LogFilter(7);
+    const ALL: LogFilter = LogFilter(15);
 
-    /// As the Reference FMUs do: errors and warnings are always reported after instantiation;
-    /// debug events only with loggingOn.
+    /// As the Reference FMUs do: errors, discards and warnings are always reported after
+    /// instantiation; debug events only with loggingOn.
     #[must_use]
     pub fn at_instantiation(logging_on: bool) -> Self {
         if logging_on {
             LogFilter::ALL
         } else {
-            LogFilter(Category::Warning.bit() | Category::Error.bit())
+            LogFilter(Category::Warning.bit() | Category::Discard.bit() | Category::Error.bit())
         }
     }
 

@@ -22,12 +22,38 @@ pub struct ModelInfo {
     pub default_experiment: (f64, f64, f64),
 }
 
+/// Something the user should know that leaves the results valid (for example: the motion left
+/// the range where the aerodynamics are accurate). It always reaches the log, under
+/// `logStatusWarning`; whether it also changes the call's status is the model's choice (a
+/// strict master stops at any status but OK, so the default should be [`Notice::Log`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Notice {
+    /// Logged; the call returns OK.
+    Log(String),
+    /// Logged; the call returns Warning.
+    Warning(String),
+}
+
 /// What one successful communication step has to report.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct StepReport {
-    /// A notice for the user (results valid, but something they should know): logged as a
-    /// warning. `None` on the normal path, which therefore allocates nothing.
-    pub notice: Option<String>,
+    /// A notice for the user. `None` on the normal path, which therefore allocates nothing.
+    pub notice: Option<Notice>,
+}
+
+/// Why a communication step was not taken.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum StepFailure {
+    /// The model is exactly where it was before the step and can go on: the master may retry
+    /// (a shorter step, a restored state) or stop. FMI's Discard.
+    Discard {
+        /// Why, for the log.
+        message: String,
+        /// Whether the model asks the master to end the simulation (retrying cannot help).
+        terminate: bool,
+    },
+    /// The model cannot go on. FMI's Error.
+    Error(String),
 }
 
 /// A model that the layer can run as an FMU instance.
@@ -59,14 +85,14 @@ pub trait FmuModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'stati
     ///
     /// # Errors
     /// A message naming the first parameter that does not describe a valid model.
-    fn initialize(params: &Self::Parameters) -> Result<(Self, Option<String>), String>;
+    fn initialize(params: &Self::Parameters) -> Result<(Self, Option<Notice>), String>;
 
     /// Advances the model by `interval` seconds with `inputs` held constant.
     ///
     /// # Errors
-    /// A message saying why the step failed; the model must then be left as it was before
-    /// the step.
-    fn step(&mut self, interval: f64, inputs: &Self::Inputs) -> Result<StepReport, String>;
+    /// Why the step was not taken; with [`StepFailure::Discard`] the model must be left
+    /// exactly as it was before the step.
+    fn step(&mut self, interval: f64, inputs: &Self::Inputs) -> Result<StepReport, StepFailure>;
 
     /// The outputs now, under `inputs`.
     fn outputs(&self, inputs: &Self::Inputs) -> Self::Outputs;

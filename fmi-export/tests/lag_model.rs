@@ -1,9 +1,11 @@
 //! The layer on a model of its own, a first-order lag x' = (u - x) / tau, so that the instance,
 //! the FMU-state format and the modelDescription are tested without the wing.
 
+use fmi_export::instance::Version;
 use fmi_export::variables::{self, Kind};
 use fmi_export::{
-    Binding, Dependencies, FmuModel, Instance, LifeState, ModelInfo, Status, StepReport, Variable,
+    Binding, Dependencies, FmuModel, Instance, LifeState, ModelInfo, Notice, Status, StepFailure,
+    StepReport, Variable,
 };
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
@@ -97,7 +99,7 @@ impl FmuModel for Lag {
         &VARIABLES
     }
 
-    fn initialize(params: &LagParams) -> Result<(Self, Option<String>), String> {
+    fn initialize(params: &LagParams) -> Result<(Self, Option<Notice>), String> {
         if params.time_constant <= 0.0 {
             return Err(format!("tau = {} must be > 0", params.time_constant));
         }
@@ -105,10 +107,17 @@ impl FmuModel for Lag {
             time_constant: params.time_constant,
             value: params.initial,
         };
-        Ok((lag, None))
+        let notice = (params.initial > 10.0).then(|| Notice::Log("starts high".to_owned()));
+        Ok((lag, notice))
     }
 
-    fn step(&mut self, interval: f64, inputs: &LagInput) -> Result<StepReport, String> {
+    fn step(&mut self, interval: f64, inputs: &LagInput) -> Result<StepReport, StepFailure> {
+        if interval > 100.0 * self.time_constant {
+            return Err(StepFailure::Discard {
+                message: "a step of more than 100 time constants".to_owned(),
+                terminate: false,
+            });
+        }
         // Exact for a constant target.
         let decay = (-interval / self.time_constant).exp();
         self.value = inputs.target + (self.value - inputs.target) * decay;
@@ -123,18 +132,27 @@ impl FmuModel for Lag {
 type Log = Rc<RefCell<Vec<String>>>;
 
 fn instance() -> (Instance<Lag>, Log) {
+    instance_of(Version::Fmi2)
+}
+
+fn instance_of(version: Version) -> (Instance<Lag>, Log) {
     let log = Log::default();
     let sink = Rc::clone(&log);
     let instance = Instance::new(
         "unit",
+        version,
         true,
-        Box::new(move |_, _, m| sink.borrow_mut().push(m.to_owned())),
+        Box::new(move |_, _, m: &str| sink.borrow_mut().push(m.to_owned())),
     );
     (instance, log)
 }
 
 fn started() -> Instance<Lag> {
-    let (mut i, _) = instance();
+    started_as(Version::Fmi2)
+}
+
+fn started_as(version: Version) -> Instance<Lag> {
+    let (mut i, _) = instance_of(version);
     i.setup_experiment("setup", 0.0, None).unwrap();
     i.enter_initialization_mode("enter").unwrap();
     i.exit_initialization_mode("exit").unwrap();
@@ -312,4 +330,41 @@ fn the_model_description_declares_what_the_table_says() {
     assert!(xml.contains("<Unknown index=\"2\" dependencies=\"\"/>"));
     assert!(xml.contains("<Unknown index=\"2\" dependencies=\"4\"/>"));
     assert!(xml.contains("<Real unit=\"s\" start=\"0.5\" min=\"0\"/>"));
+}
+
+#[test]
+fn a_discarded_step_leaves_the_instance_at_the_last_successful_time() {
+    for version in [Version::Fmi2, Version::Fmi3] {
+        let mut i = started_as(version);
+        i.do_step("step", 0.0, 0.1).unwrap();
+        let before = value(&mut i, "x");
+        assert_eq!(i.do_step("step", 0.1, 60.0), Err(Status::Discard));
+        assert_eq!(i.time(), 0.1);
+        assert_eq!(i.last_successful_time(), 0.1);
+        assert!(!i.terminate_requested());
+        assert_eq!(value(&mut i, "x").to_bits(), before.to_bits());
+        match version {
+            // FMI 2.0: stepFailed; only reading, status, restore, terminate and reset remain.
+            Version::Fmi2 => {
+                assert_eq!(i.life_state(), LifeState::StepFailed);
+                assert!(i.do_step("step", 0.1, 0.1).is_err());
+                assert!(i.terminate("terminate").is_ok());
+            }
+            // FMI 3.0: the FMU is where it was, and a shorter step goes on.
+            Version::Fmi3 => {
+                assert_eq!(i.life_state(), LifeState::StepMode);
+                assert_eq!(i.do_step("step", 0.1, 0.1), Ok(Status::Ok));
+            }
+        }
+    }
+}
+
+#[test]
+fn a_notice_to_log_reaches_the_log_and_leaves_the_status_ok() {
+    let (mut i, log) = instance();
+    let x0 = variables::value_reference::<Lag>("x0").unwrap();
+    i.set("set", Kind::Real, &[x0], |_| 20.0).unwrap();
+    i.enter_initialization_mode("enter").unwrap();
+    assert_eq!(i.exit_initialization_mode("exit"), Ok(Status::Ok));
+    assert!(log.borrow().iter().any(|m| m == "starts high"));
 }

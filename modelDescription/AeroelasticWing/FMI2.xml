@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AeroelasticWing"
-  guid="{2c882ffa-43d7-91db-6904-aa6c29ac0749}"
+  guid="{0bff773a-7350-f64c-a5c7-4f234819bedb}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -94,10 +94,18 @@
         <Item name="unsteady" value="2" description="Wagner's function with R. T. Jones' approximation (two lag states)"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="NoticePolicy" description="What a notice that leaves the results valid does to the call's status">
+      <Enumeration>
+        <Item name="log_only" value="1" description="logged under logStatusWarning; the call returns OK"/>
+        <Item name="warning_status" value="2" description="logged; the call returns Warning"/>
+        <Item name="refuse_past_stall" value="3" description="a step that would end past alpha_stall is refused with Discard"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Life-cycle events: entering and leaving initialization, termination, reset, FMU state save and restore"/>
     <Category name="logStatusWarning" description="Warnings: flight past the stall angle, no flutter below the search limit"/>
+    <Category name="logStatusDiscard" description="Steps not taken (Discard): the instance stays at the last successful time, and the reason says whether retrying can help"/>
     <Category name="logStatusError" description="Errors: illegal calls, bad values, invalid parameters, failed steps"/>
     <Category name="logAll" description="Every message"/>
   </LogCategories>
@@ -240,7 +248,7 @@
       <Real unit="rad" displayUnit="deg" start="0" min="-1.5707963267948966" max="1.5707963267948966"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="alpha_stall" valueReference="34" description="Edge of linear aerodynamics, &gt; 0: past it the FMU warns once, it does not stop" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha_stall" valueReference="34" description="Edge of linear aerodynamics, &gt; 0: past it the FMU logs a notice once (see notices)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.2618" min="0.000001" max="3.141592653589793"/>
     </ScalarVariable>
     <!-- index 36 -->
@@ -274,6 +282,10 @@
     <!-- index 43 -->
     <ScalarVariable name="kinematic_nonlinearity" valueReference="42" description="Keep the paper's cos/sin kinematic terms; false gives the classical linear kinematics" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="notices" valueReference="43" description="What a notice does that leaves the results valid (stall, no flutter): log_only = 1 logs it and the call returns OK; warning_status = 2 also returns Warning; refuse_past_stall = 3 returns Warning for the flutter notice and refuses (Discard) a step that would end past the stall angle" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="NoticePolicy" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -40,6 +40,8 @@ def test_every_variable_of_the_spec_is_declared(fmu):
         "C_alpha", "mu_y", "mu_alpha", "r_b", "rho", "g", "theta", "alpha_stall", "y0",
         "alpha0", "y_dot0", "alpha_dot0", "h_internal", "solver", "aero_model",
         "kinematic_nonlinearity",
+        # Not in the SPEC: the FMU's own choice of what a notice does to a call's status.
+        "notices",
     }
     assert names == expected
 

@@ -5,7 +5,7 @@
 
 use super::types::*;
 use crate::ffi::{self, null_argument, slice, slice_mut, text, unsupported};
-use crate::instance::{Allowed, Instance};
+use crate::instance::{Allowed, Instance, Version};
 use crate::logging::{CallResult, LogSink, Status};
 use crate::model::FmuModel;
 use crate::variables::{self, Kind};
@@ -114,7 +114,12 @@ fn instantiate<M: FmuModel>(
     let id = M::INFO.model_identifier;
     let shown = name.clone().filter(|n| !n.is_empty());
     let shown = shown.as_deref().unwrap_or(id);
-    let instance = Instance::<M>::new(shown, logging_on, master_sink(callbacks, shown));
+    let instance = Instance::<M>::new(
+        shown,
+        Version::Fmi2,
+        logging_on,
+        master_sink(callbacks, shown),
+    );
     let expected = variables::token::<M>();
     let refusal = if name.as_deref().is_none_or(str::is_empty) {
         Some("fmi2Instantiate: missing instance name".to_owned())
@@ -507,7 +512,9 @@ pub unsafe fn fmi2CancelStep<M: FmuModel>(c: fmi2Component) -> fmi2Status {
     call::<M>(c, F, unsupported(F, "fmi2DoStep never returns fmi2Pending"))
 }
 
-/// Writes a status value after checking the call and the pointer.
+/// Writes a status value after checking the call and the pointer. A status kind the FMU does
+/// not provide is answered with fmi2Discard, as FMI 2.0 section 4.2.3 says ("the slave is not
+/// able to return the required status information").
 unsafe fn status_value<M: FmuModel, T>(
     c: fmi2Component,
     function: &str,
@@ -524,13 +531,20 @@ unsafe fn status_value<M: FmuModel, T>(
                 *value = v;
                 Ok(Status::Ok)
             }
-            Err(message) => Err(instance.fail(&format!("{function}: {message}"))),
+            Err(message) => {
+                instance.log(
+                    Status::Discard,
+                    crate::logging::Category::Discard,
+                    &format!("{function}: {message}"),
+                );
+                Err(Status::Discard)
+            }
         }
     })
 }
 
 fn no_such_status(kind: fmi2StatusKind) -> String {
-    format!("status kind {kind} is not provided (steps are synchronous)")
+    format!("status kind {kind} is not provided (steps are synchronous, never pending)")
 }
 
 /// `fmi2GetStatus`: not provided (steps never pend).
@@ -566,15 +580,16 @@ pub unsafe fn fmi2GetIntegerStatus<M: FmuModel>(
     status_value::<M, _>(c, "fmi2GetIntegerStatus", value, |_| Err(no_such_status(s)))
 }
 
-/// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false (the model never asks to stop).
+/// `fmi2GetBooleanStatus`: `fmi2Terminated` says whether the model asked to end the simulation
+/// when it discarded a step.
 pub unsafe fn fmi2GetBooleanStatus<M: FmuModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    status_value::<M, _>(c, "fmi2GetBooleanStatus", value, |_| {
+    status_value::<M, _>(c, "fmi2GetBooleanStatus", value, |i| {
         if s == FMI2_TERMINATED {
-            Ok(0)
+            Ok(fmi2Boolean::from(i.terminate_requested()))
         } else {
             Err(no_such_status(s))
         }

@@ -60,6 +60,7 @@ impl From<Status> for fmi2Status {
         match s {
             Status::Ok => fmi2Status::fmi2OK,
             Status::Warning => fmi2Status::fmi2Warning,
+            Status::Discard => fmi2Status::fmi2Discard,
             Status::Error => fmi2Status::fmi2Error,
         }
     }

@@ -9,17 +9,40 @@
 pub mod variables;
 
 use aeroelastic_wing::analysis::FLUTTER_SEARCH_LIMIT;
-use aeroelastic_wing::{Inputs, Outputs, Params, Wing};
-use fmi_export::{FmuModel, ModelInfo, StepReport, Variable};
+use aeroelastic_wing::{Inputs, Outputs, Params, StepError, Wing};
+use fmi_export::{FmuModel, ModelInfo, Notice, StepFailure, StepReport, Variable};
 use serde::{Deserialize, Serialize};
 use variables::Calculated;
 
-/// One wing inside an FMU instance: the library's [`Wing`], its calculated parameters, and
-/// whether the stall notice was given.
+/// What a notice that leaves the results valid does (the `notices` parameter).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum NoticePolicy {
+    /// Logged under logStatusWarning; the call returns OK, so strict masters run on.
+    #[default]
+    LogOnly,
+    /// Logged; the call returns Warning.
+    WarningStatus,
+    /// As `WarningStatus`, and a step that would end with |alpha| past the stall angle is not
+    /// taken (Discard): for users who want the run to stop where the aerodynamics stop holding.
+    RefusePastStall,
+}
+
+/// The FMU's parameters: the wing's, and what the FMU does with its notices.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct WingParams {
+    /// The wing (the library's parameters).
+    pub wing: Params,
+    /// What a notice does.
+    pub notices: NoticePolicy,
+}
+
+/// One wing inside an FMU instance: the library's [`Wing`], its calculated parameters, the
+/// notice policy, and whether the stall notice was given.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct WingFmu {
     wing: Wing,
     calculated: Calculated,
+    notices: NoticePolicy,
     stall_warned: bool,
 }
 
@@ -36,19 +59,52 @@ impl WingFmu {
         &self.calculated
     }
 
+    /// Whether |alpha| is past the stall angle now.
+    fn past_stall(&self) -> bool {
+        self.wing.state().pitch().abs() > self.wing.params().stall_angle
+    }
+
     /// The stall notice, the first time |alpha| exceeds the stall angle.
-    fn stall_notice(&mut self, time: f64) -> Option<String> {
-        let pitch = self.wing.state().pitch();
-        let stall = self.wing.params().stall_angle;
-        if self.stall_warned || pitch.abs() <= stall {
+    fn stall_notice(&mut self, time: f64) -> Option<Notice> {
+        if self.stall_warned || !self.past_stall() {
             return None;
         }
         self.stall_warned = true;
-        Some(format!(
-            "At t = {time} s |alpha| = {} rad exceeds alpha_stall = {stall} rad: the linear \
-             aerodynamics are outside their range (warned once)",
-            pitch.abs()
-        ))
+        let message = format!(
+            "At t = {time} s |alpha| = {} rad exceeds alpha_stall = {} rad: the linear \
+             aerodynamics are outside their range (the results follow the model; told once)",
+            self.wing.state().pitch().abs(),
+            self.wing.params().stall_angle
+        );
+        Some(self.notice(message))
+    }
+
+    fn notice(&self, message: String) -> Notice {
+        match self.notices {
+            NoticePolicy::LogOnly => Notice::Log(message),
+            NoticePolicy::WarningStatus | NoticePolicy::RefusePastStall => Notice::Warning(message),
+        }
+    }
+}
+
+/// The FMI answer to a step the library refused.
+fn failure(error: &StepError) -> StepFailure {
+    match error {
+        // The wing was rolled back by the library; past flutter with nothing to stop the growth,
+        // no shorter step helps.
+        StepError::Diverged { .. } => StepFailure::Discard {
+            message: format!("{error} (the motion grows without bound: past flutter?)"),
+            terminate: true,
+        },
+        // Shorter communication steps help.
+        StepError::TooManySubsteps { .. } => StepFailure::Discard {
+            message: error.to_string(),
+            terminate: false,
+        },
+        // The layer refuses non-finite and negative inputs and bad steps before they get here.
+        StepError::NonFiniteInput { .. }
+        | StepError::NegativeAirspeed(_)
+        | StepError::BadInterval(_) => StepFailure::Error(error.to_string()),
     }
 }
 
@@ -66,7 +122,7 @@ validated; f_alpha, f_y, V_flutter and f_flutter are computed there. The FMU sta
 serialize) holds the complete instance, so a master can roll back or checkpoint a run.</p>";
 
 impl FmuModel for WingFmu {
-    type Parameters = Params;
+    type Parameters = WingParams;
     type Inputs = Inputs;
     type Outputs = Outputs;
 
@@ -85,28 +141,44 @@ impl FmuModel for WingFmu {
         &variables::VARIABLES
     }
 
-    fn initialize(params: &Params) -> Result<(Self, Option<String>), String> {
-        let wing = Wing::new(*params).map_err(|e| e.to_string())?;
-        let (calculated, flutters) = variables::calculated_parameters(params);
-        let notice = (!flutters).then(|| {
-            format!(
-                "No linear flutter below {FLUTTER_SEARCH_LIMIT} m/s: V_flutter = 0 and \
-                 f_flutter = 0"
-            )
-        });
-        let model = WingFmu {
+    fn initialize(params: &WingParams) -> Result<(Self, Option<Notice>), String> {
+        let wing = Wing::new(params.wing).map_err(|e| e.to_string())?;
+        let (calculated, flutters) = variables::calculated_parameters(&params.wing);
+        let mut model = WingFmu {
             wing,
             calculated,
+            notices: params.notices,
             stall_warned: false,
         };
+        let notice = (!flutters).then(|| {
+            model.notice(format!(
+                "No linear flutter below {FLUTTER_SEARCH_LIMIT} m/s: V_flutter = 0 and \
+                 f_flutter = 0"
+            ))
+        });
+        // Released past the stall angle: said at once, not at the first step.
+        let notice = notice.or_else(|| model.stall_notice(0.0));
         Ok((model, notice))
     }
 
-    fn step(&mut self, interval: f64, inputs: &Inputs) -> Result<StepReport, String> {
+    fn step(&mut self, interval: f64, inputs: &Inputs) -> Result<StepReport, StepFailure> {
+        let before = (self.notices == NoticePolicy::RefusePastStall).then(|| self.wing.clone());
         let start = self.wing.time();
         self.wing
             .advance(interval, *inputs)
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| failure(&e))?;
+        if let Some(before) = before.filter(|_| self.past_stall()) {
+            self.wing = before;
+            return Err(StepFailure::Discard {
+                message: format!(
+                    "|alpha| would pass alpha_stall = {} rad at t = {} s, and notices = \
+                     refuse_past_stall",
+                    self.wing.params().stall_angle,
+                    start + interval
+                ),
+                terminate: true,
+            });
+        }
         Ok(StepReport {
             notice: self.stall_notice(start + interval),
         })

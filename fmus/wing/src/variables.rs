@@ -4,7 +4,7 @@
 //!
 //! The value reference of a variable is its position in [`VARIABLES`], so a lookup is an index.
 
-use crate::WingFmu;
+use crate::{NoticePolicy, WingFmu, WingParams};
 use aeroelastic_wing::params::{limits, Limits};
 use aeroelastic_wing::{AeroModel, Inputs, Outputs, Params, Solver};
 use fmi_export::{Binding, Dependencies, Enumeration, Variable};
@@ -34,6 +34,25 @@ pub static AERO_MODEL_TYPE: Enumeration = Enumeration {
             "unsteady",
             2,
             "Wagner's function with R. T. Jones' approximation (two lag states)",
+        ),
+    ],
+};
+
+/// What a notice that leaves the results valid does: values of the `notices` parameter.
+pub static NOTICE_TYPE: Enumeration = Enumeration {
+    name: "NoticePolicy",
+    description: "What a notice that leaves the results valid does to the call's status",
+    items: &[
+        (
+            "log_only",
+            1,
+            "logged under logStatusWarning; the call returns OK",
+        ),
+        ("warning_status", 2, "logged; the call returns Warning"),
+        (
+            "refuse_past_stall",
+            3,
+            "a step that would end past alpha_stall is refused with Discard",
         ),
     ],
 };
@@ -107,8 +126,8 @@ const fn parameter(
     name: &'static str,
     unit: Option<&'static str>,
     description: &'static str,
-    get: fn(&Params) -> f64,
-    set: fn(&mut Params, f64),
+    get: fn(&WingParams) -> f64,
+    set: fn(&mut WingParams, f64),
 ) -> Var {
     Variable::new(name, unit, description, Binding::Parameter { get, set })
 }
@@ -124,33 +143,51 @@ const fn non_negative(v: Var) -> Var {
     v.non_negative()
 }
 
-fn solver_value(p: &Params) -> f64 {
-    match p.solver {
+fn solver_value(p: &WingParams) -> f64 {
+    match p.wing.solver {
         Solver::Rk4 => 1.0,
         Solver::Houbolt => 2.0,
     }
 }
 
-fn set_solver(p: &mut Params, v: f64) {
-    p.solver = if v == 2.0 {
+fn set_solver(p: &mut WingParams, v: f64) {
+    p.wing.solver = if v == 2.0 {
         Solver::Houbolt
     } else {
         Solver::Rk4
     };
 }
 
-fn aero_model_value(p: &Params) -> f64 {
-    match p.aero_model {
+fn aero_model_value(p: &WingParams) -> f64 {
+    match p.wing.aero_model {
         AeroModel::QuasiSteady => 1.0,
         AeroModel::Unsteady => 2.0,
     }
 }
 
-fn set_aero_model(p: &mut Params, v: f64) {
-    p.aero_model = if v == 2.0 {
+fn set_aero_model(p: &mut WingParams, v: f64) {
+    p.wing.aero_model = if v == 2.0 {
         AeroModel::Unsteady
     } else {
         AeroModel::QuasiSteady
+    };
+}
+
+fn notice_value(p: &WingParams) -> f64 {
+    match p.notices {
+        NoticePolicy::LogOnly => 1.0,
+        NoticePolicy::WarningStatus => 2.0,
+        NoticePolicy::RefusePastStall => 3.0,
+    }
+}
+
+fn set_notice(p: &mut WingParams, v: f64) {
+    p.notices = if v == 2.0 {
+        NoticePolicy::WarningStatus
+    } else if v == 3.0 {
+        NoticePolicy::RefusePastStall
+    } else {
+        NoticePolicy::LogOnly
     };
 }
 
@@ -163,7 +200,7 @@ const fn boolean(v: Var) -> Var {
 }
 
 /// Number of variables in the table.
-pub const COUNT: usize = 43;
+pub const COUNT: usize = 44;
 
 /// The table: inputs, outputs, calculated parameters, then parameters in the order of SPEC
 /// section 3. The value reference of each is its index.
@@ -193,65 +230,68 @@ pub static VARIABLES: [Var; COUNT] = [
     calculated("f_flutter", "Hz", "Frequency of the mode that goes unstable at V_flutter; 0 for static divergence or no instability",
         |m| m.calculated().f_flutter),
     limited(parameter("m_T", Some("kg"), "Total mass that plunges (carriage + wing), > 0",
-        |p| p.plunge_mass, |p, v| p.plunge_mass = v), limits::MASS),
+        |p| p.wing.plunge_mass, |p, v| p.wing.plunge_mass = v), limits::MASS),
     limited(parameter("m_w", Some("kg"), "Mass that pitches (the wing), > 0",
-        |p| p.pitch_mass, |p, v| p.pitch_mass = v), limits::MASS),
+        |p| p.wing.pitch_mass, |p, v| p.wing.pitch_mass = v), limits::MASS),
     limited(parameter("I_e", Some("kg.m2"), "Moment of inertia of the wing about the elastic axis, > 0",
-        |p| p.pitch_inertia, |p, v| p.pitch_inertia = v), limits::INERTIA),
+        |p| p.wing.pitch_inertia, |p, v| p.wing.pitch_inertia = v), limits::INERTIA),
     limited(parameter("r", Some("m"), "Distance from the elastic axis to the c.g., positive aft",
-        |p| p.cg_offset, |p, v| p.cg_offset = v), limits::CG_OFFSET),
-    limited(parameter("b", Some("m"), "Semichord, > 0", |p| p.semichord, |p, v| p.semichord = v), limits::SEMICHORD),
+        |p| p.wing.cg_offset, |p, v| p.wing.cg_offset = v), limits::CG_OFFSET),
+    limited(parameter("b", Some("m"), "Semichord, > 0", |p| p.wing.semichord, |p, v| p.wing.semichord = v), limits::SEMICHORD),
     limited(parameter("span", Some("m"), "Span s (the loads per unit span are multiplied by it), > 0",
-        |p| p.span, |p, v| p.span = v), limits::SPAN),
+        |p| p.wing.span, |p, v| p.wing.span = v), limits::SPAN),
     limited(parameter("a", None, "Elastic-axis position aft of midchord in semichords, -1 < a < 1",
-        |p| p.elastic_axis, |p, v| p.elastic_axis = v), limits::ELASTIC_AXIS),
+        |p| p.wing.elastic_axis, |p, v| p.wing.elastic_axis = v), limits::ELASTIC_AXIS),
     limited(parameter("K_y", Some("N/m"), "Linear plunge stiffness, > 0",
-        |p| p.plunge_stiffness, |p, v| p.plunge_stiffness = v), limits::PLUNGE_STIFFNESS),
+        |p| p.wing.plunge_stiffness, |p, v| p.wing.plunge_stiffness = v), limits::PLUNGE_STIFFNESS),
     limited(parameter("K_alpha", Some("N.m/rad"), "Linear pitch stiffness, > 0",
-        |p| p.pitch_stiffness, |p, v| p.pitch_stiffness = v), limits::PITCH_STIFFNESS),
+        |p| p.wing.pitch_stiffness, |p, v| p.wing.pitch_stiffness = v), limits::PITCH_STIFFNESS),
     limited(parameter("xi", Some("1/m2"), "Cubic hardening of the plunge spring: K_y (y + xi y^3) (Fig. 8: 0.09)",
-        |p| p.plunge_hardening, |p, v| p.plunge_hardening = v), limits::PLUNGE_HARDENING),
+        |p| p.wing.plunge_hardening, |p, v| p.wing.plunge_hardening = v), limits::PLUNGE_HARDENING),
     limited(parameter("zeta", Some("1/rad2"),
         "Cubic hardening of the pitch spring: K_alpha (alpha + zeta alpha^3) (Fig. 8: 50)",
-        |p| p.pitch_hardening, |p, v| p.pitch_hardening = v), limits::PITCH_HARDENING),
+        |p| p.wing.pitch_hardening, |p, v| p.wing.pitch_hardening = v), limits::PITCH_HARDENING),
     limited(parameter("C_y", Some("kg/s"), "Viscous plunge damping",
-        |p| p.plunge_damping, |p, v| p.plunge_damping = v), limits::PLUNGE_DAMPING),
+        |p| p.wing.plunge_damping, |p, v| p.wing.plunge_damping = v), limits::PLUNGE_DAMPING),
     limited(parameter("C_alpha", Some("kg.m2/s"), "Viscous pitch damping",
-        |p| p.pitch_damping, |p, v| p.pitch_damping = v), limits::PITCH_DAMPING),
+        |p| p.wing.pitch_damping, |p, v| p.wing.pitch_damping = v), limits::PITCH_DAMPING),
     limited(parameter("mu_y", None, "Coulomb coefficient of the plunge carriage (force mu_y m_T g)",
-        |p| p.plunge_friction, |p, v| p.plunge_friction = v), limits::FRICTION),
+        |p| p.wing.plunge_friction, |p, v| p.wing.plunge_friction = v), limits::FRICTION),
     limited(parameter("mu_alpha", None, "Coulomb coefficient of the pitch bearing (moment mu_alpha m_w g r_b)",
-        |p| p.pitch_friction, |p, v| p.pitch_friction = v), limits::FRICTION),
+        |p| p.wing.pitch_friction, |p, v| p.wing.pitch_friction = v), limits::FRICTION),
     limited(parameter("r_b", Some("m"), "Reference length of the pitch friction, the bearing radius (not in the seed)",
-        |p| p.bearing_radius, |p, v| p.bearing_radius = v), limits::BEARING_RADIUS),
+        |p| p.wing.bearing_radius, |p, v| p.wing.bearing_radius = v), limits::BEARING_RADIUS),
     limited(parameter("rho", Some("kg/m3"), "Air density (not in the seed; ISA sea level)",
-        |p| p.air_density, |p, v| p.air_density = v), limits::AIR_DENSITY),
+        |p| p.wing.air_density, |p, v| p.wing.air_density = v), limits::AIR_DENSITY),
     limited(parameter("g", Some("m/s2"), "Gravitational acceleration (sets the Coulomb friction loads)",
-        |p| p.gravity, |p, v| p.gravity = v), limits::GRAVITY),
+        |p| p.wing.gravity, |p, v| p.wing.gravity = v), limits::GRAVITY),
     limited(with_display(parameter("theta", Some("rad"), "Static angle of attack",
-        |p| p.static_angle, |p, v| p.static_angle = v), "deg"), limits::STATIC_ANGLE),
+        |p| p.wing.static_angle, |p, v| p.wing.static_angle = v), "deg"), limits::STATIC_ANGLE),
     limited(with_display(parameter("alpha_stall", Some("rad"),
-        "Edge of linear aerodynamics, > 0: past it the FMU warns once, it does not stop",
-        |p| p.stall_angle, |p, v| p.stall_angle = v), "deg"), limits::STALL_ANGLE),
+        "Edge of linear aerodynamics, > 0: past it the FMU logs a notice once (see notices)",
+        |p| p.wing.stall_angle, |p, v| p.wing.stall_angle = v), "deg"), limits::STALL_ANGLE),
     limited(parameter("y0", Some("m"), "Initial plunge displacement",
-        |p| p.initial_plunge, |p, v| p.initial_plunge = v), limits::INITIAL_PLUNGE),
+        |p| p.wing.initial_plunge, |p, v| p.wing.initial_plunge = v), limits::INITIAL_PLUNGE),
     limited(with_display(parameter("alpha0", Some("rad"), "Initial pitch angle",
-        |p| p.initial_pitch, |p, v| p.initial_pitch = v), "deg"), limits::INITIAL_PITCH),
+        |p| p.wing.initial_pitch, |p, v| p.wing.initial_pitch = v), "deg"), limits::INITIAL_PITCH),
     limited(parameter("y_dot0", Some("m/s"), "Initial plunge rate",
-        |p| p.initial_plunge_rate, |p, v| p.initial_plunge_rate = v), limits::INITIAL_PLUNGE_RATE),
+        |p| p.wing.initial_plunge_rate, |p, v| p.wing.initial_plunge_rate = v), limits::INITIAL_PLUNGE_RATE),
     limited(with_display(parameter("alpha_dot0", Some("rad/s"), "Initial pitch rate",
-        |p| p.initial_pitch_rate, |p, v| p.initial_pitch_rate = v), "deg/s"), limits::INITIAL_PITCH_RATE),
+        |p| p.wing.initial_pitch_rate, |p, v| p.wing.initial_pitch_rate = v), "deg/s"), limits::INITIAL_PITCH_RATE),
     limited(parameter("h_internal", Some("s"),
         "Largest internal step, 0 or at least 1e-6 s; 0 = automatic (1/256 of the shorter free-vibration period at V = 0)",
-        |p| p.internal_step, |p, v| p.internal_step = v), limits::INTERNAL_STEP),
+        |p| p.wing.internal_step, |p, v| p.wing.internal_step = v), limits::INTERNAL_STEP),
     enumeration(parameter("solver", None, "Fixed-step integrator: rk4 = 1, houbolt = 2",
         solver_value, set_solver), &SOLVER_TYPE),
     enumeration(parameter("aero_model", None, "Aerodynamic model: quasi_steady = 1, unsteady = 2",
         aero_model_value, set_aero_model), &AERO_MODEL_TYPE),
     boolean(parameter("kinematic_nonlinearity", None,
         "Keep the paper's cos/sin kinematic terms; false gives the classical linear kinematics",
-        |p| f64::from(u8::from(p.kinematic_nonlinearity)),
-        |p, v| p.kinematic_nonlinearity = v != 0.0)),
+        |p| f64::from(u8::from(p.wing.kinematic_nonlinearity)),
+        |p, v| p.wing.kinematic_nonlinearity = v != 0.0)),
+    enumeration(parameter("notices", None,
+        "What a notice does that leaves the results valid (stall, no flutter): log_only = 1 logs it and the call returns OK; warning_status = 2 also returns Warning; refuse_past_stall = 3 returns Warning for the flutter notice and refuses (Discard) a step that would end past the stall angle",
+        notice_value, set_notice), &NOTICE_TYPE),
 ];
 
 /// Description of `V_flutter`, which also says what 0 means.
@@ -319,7 +359,7 @@ mod tests {
     fn parameter_setters_write_the_field_their_getters_read() {
         for v in &VARIABLES {
             if let Binding::Parameter { get, set } = v.binding {
-                let mut p = Params::default();
+                let mut p = WingParams::default();
                 let value = match v.kind {
                     Kind::Real => get(&p) + 0.5,
                     Kind::Enumeration(_) => 3.0 - get(&p),
@@ -327,7 +367,7 @@ mod tests {
                 };
                 set(&mut p, value);
                 assert_eq!(get(&p), value, "{}", v.name);
-                assert_ne!(p, Params::default(), "{}", v.name);
+                assert_ne!(p, WingParams::default(), "{}", v.name);
             }
         }
     }
@@ -337,7 +377,7 @@ mod tests {
         // Each parameter set through the table to a value of its own must come out of the
         // library under that name: a swapped pair of getters and setters (y_dot0 and
         // alpha_dot0 both start at 0) fails here.
-        let mut params = Params::default();
+        let mut params = WingParams::default();
         let mut expected = Vec::new();
         for (k, v) in VARIABLES.iter().enumerate() {
             if let (Binding::Parameter { set, .. }, Kind::Real) = (v.binding, v.kind) {
@@ -348,7 +388,7 @@ mod tests {
                 expected.push((v.name, value));
             }
         }
-        let named = params.named_values();
+        let named = params.wing.named_values();
         assert_eq!(named.len(), expected.len());
         for (name, value) in expected {
             let got = named.iter().find(|(n, _)| *n == name).map(|(_, x)| *x);

@@ -168,15 +168,23 @@ fn communication_point_mismatch_is_logged_with_both_values() {
     assert_eq!(c.step(0.001 + 1e-17, 1e-3), OK);
 }
 
+/// Sets the `notices` enumeration (log_only = 1, warning_status = 2, refuse_past_stall = 3).
+fn set_notices(c: &Instance, policy: i32) {
+    assert_eq!(
+        unsafe { fmi2SetInteger(c.0, &vr("notices"), 1, &policy) },
+        OK
+    );
+}
+
 #[test]
-fn stall_is_warned_once() {
+fn stall_is_logged_once_and_a_strict_master_runs_on() {
+    // The default wing at V = 0 swings past the stall angle at t = 0.27 s.
     let master = Master::new();
     let c = master.instantiate();
-    c.initialize();
+    assert_eq!(c.initialize(), OK);
     let h = 1e-3;
     for k in 0..3000 {
-        let status = c.step(f64::from(k) * h, h);
-        assert!(matches!(status, OK | fmi2Status::fmi2Warning));
+        assert_eq!(c.step(f64::from(k) * h, h), OK, "step {k}");
     }
     assert_eq!(
         master.count(fmi2Status::fmi2Warning),
@@ -185,6 +193,89 @@ fn stall_is_warned_once() {
         master.messages()
     );
     assert!(master.logged("exceeds alpha_stall"));
+}
+
+#[test]
+fn with_warning_status_the_stall_step_returns_warning_once() {
+    let master = Master::new();
+    let c = master.instantiate();
+    set_notices(&c, 2);
+    c.initialize();
+    let h = 1e-3;
+    let warnings = (0..3000)
+        .map(|k| c.step(f64::from(k) * h, h))
+        .filter(|&s| s == fmi2Status::fmi2Warning)
+        .count();
+    assert_eq!(warnings, 1);
+}
+
+#[test]
+fn with_refuse_past_stall_the_stall_step_is_discarded() {
+    let master = Master::new();
+    let c = master.instantiate();
+    set_notices(&c, 3);
+    c.initialize();
+    let h = 1e-3;
+    let discarded = (0..3000)
+        .find(|&k| c.step(f64::from(k) * h, h) != OK)
+        .expect("the wing reaches the stall angle");
+    let (mut time, mut terminated) = (f64::NAN, 0);
+    unsafe {
+        fmi2GetRealStatus(c.0, FMI2_LAST_SUCCESSFUL_TIME, &mut time);
+        fmi2GetBooleanStatus(c.0, FMI2_TERMINATED, &mut terminated);
+    }
+    assert!((time - f64::from(discarded) * h).abs() < 1e-12, "{time}");
+    assert_eq!(terminated, 1);
+    let (_, alpha) = c.get_real("alpha");
+    assert!(
+        alpha.abs() <= 0.2618,
+        "the outputs stay before the stall: {alpha}"
+    );
+    assert!(master.logged("would pass alpha_stall"));
+    assert_eq!(c.step(f64::from(discarded) * h, h), ERROR, "stepFailed");
+    assert!(master.logged("not allowed in state StepFailed"));
+}
+
+#[test]
+fn three_times_the_flutter_speed_ends_with_discard_and_finite_outputs() {
+    let master = Master::new();
+    let c = master.instantiate();
+    for (name, value) in [("mu_y", 0.0), ("mu_alpha", 0.0)] {
+        c.set_real(name, value);
+    }
+    c.initialize();
+    let (_, flutter) = c.get_real("V_flutter");
+    assert_eq!(c.set_real("V_inf", 3.0 * flutter), OK);
+    let h = 0.01;
+    let last = (0..100_000)
+        .find(|&k| c.step(f64::from(k) * h, h) != OK)
+        .expect("linear springs past flutter diverge");
+    assert!(master.logged("discarded"), "{:?}", master.messages());
+    let (mut time, mut terminated) = (f64::NAN, 0);
+    unsafe {
+        assert_eq!(
+            fmi2GetRealStatus(c.0, FMI2_LAST_SUCCESSFUL_TIME, &mut time),
+            OK
+        );
+        fmi2GetBooleanStatus(c.0, FMI2_TERMINATED, &mut terminated);
+    }
+    assert!((time - f64::from(last) * h).abs() < 1e-9);
+    assert_eq!(terminated, 1, "retrying cannot help");
+    for name in [
+        "y",
+        "alpha",
+        "y_dot",
+        "alpha_dot",
+        "y_ddot",
+        "alpha_ddot",
+        "lift",
+        "moment",
+    ] {
+        let (status, value) = c.get_real(name);
+        assert_eq!(status, OK);
+        assert!(value.is_finite(), "{name} = {value}");
+    }
+    assert_eq!(unsafe { fmi2Terminate(c.0) }, OK);
 }
 
 #[test]
@@ -201,11 +292,16 @@ fn no_flutter_gives_zero_speed_and_a_warning() {
         aeroelastic_wing::analysis::flutter(&stiff).is_none(),
         "premise"
     );
-    let status = c.initialize();
-    assert_eq!(status, fmi2Status::fmi2Warning);
+    // Logged, and OK by default, so that strict masters start.
+    assert_eq!(c.initialize(), OK);
     assert_eq!(c.get_real("V_flutter"), (OK, 0.0));
     assert_eq!(c.get_real("f_flutter"), (OK, 0.0));
     assert!(master.logged("No linear flutter below"));
+    // With notices = warning_status the same initialization returns Warning.
+    let c = master.instantiate();
+    c.set_real("K_alpha", 1e6);
+    set_notices(&c, 2);
+    assert_eq!(c.initialize(), fmi2Status::fmi2Warning);
 }
 
 #[test]
@@ -283,6 +379,30 @@ fn status_functions_report_the_last_successful_time() {
         );
     }
     assert_eq!((time, terminated), (0.25, 0));
+    // A status kind the FMU does not provide: Discard (FMI 2.0 section 4.2.3), with a reason.
+    let (mut status, mut pending) = (fmi2Status::fmi2OK, 0.0);
+    unsafe {
+        assert_eq!(fmi2GetStatus(c.0, 0, &mut status), fmi2Status::fmi2Discard);
+        assert_eq!(
+            fmi2GetRealStatus(c.0, FMI2_TERMINATED, &mut pending),
+            fmi2Status::fmi2Discard
+        );
+    }
+    assert!(master.logged("status kind 0 is not provided"));
+}
+
+#[test]
+fn status_functions_are_refused_before_stepping() {
+    let master = Master::new();
+    let c = master.instantiate();
+    let mut time = f64::NAN;
+    unsafe {
+        assert_eq!(
+            fmi2GetRealStatus(c.0, FMI2_LAST_SUCCESSFUL_TIME, &mut time),
+            ERROR
+        );
+    }
+    assert!(master.logged("fmi2GetRealStatus: Illegal call sequence"));
 }
 
 #[test]
@@ -372,6 +492,9 @@ fn a_communication_step_beyond_the_substep_limit_is_refused() {
     let c = master.instantiate();
     assert_eq!(c.set_real("h_internal", 1e-6), OK);
     c.initialize();
-    assert_eq!(c.step(0.0, 10.0), ERROR);
+    assert_eq!(c.step(0.0, 10.0), fmi2Status::fmi2Discard);
     assert!(master.logged("more than the 1000000 allowed per step"));
+    let mut terminated = 1;
+    unsafe { fmi2GetBooleanStatus(c.0, FMI2_TERMINATED, &mut terminated) };
+    assert_eq!(terminated, 0, "shorter steps help");
 }
