@@ -64,6 +64,7 @@
   <LogCategories>
     <Category name="logEvents" description="Life-cycle events: entering and leaving initialization, termination, reset, FMU state save and restore"/>
     <Category name="logStatusWarning" description="Warnings: nothing (the controller has no warnings)"/>
+    <Category name="logStatusDiscard" description="Steps not taken (Discard): the instance stays at the last successful time, and the reason says whether retrying can help"/>
     <Category name="logStatusError" description="Errors: illegal calls, bad values, invalid parameters, failed steps"/>
     <Category name="logAll" description="Every message"/>
   </LogCategories>

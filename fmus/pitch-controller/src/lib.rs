@@ -10,7 +10,7 @@ pub mod control;
 pub mod variables;
 
 use control::{Controller, ControllerParams, Measurements};
-use fmi_export::{FmuModel, ModelInfo, StepReport, Variable};
+use fmi_export::{FmuModel, ModelInfo, Notice, StepFailure, StepReport, Variable};
 use serde::{Deserialize, Serialize};
 
 /// One controller inside an FMU instance.
@@ -72,13 +72,20 @@ impl FmuModel for PitchControllerFmu {
         &variables::VARIABLES
     }
 
-    fn initialize(params: &ControllerParams) -> Result<(Self, Option<String>), String> {
+    fn initialize(params: &ControllerParams) -> Result<(Self, Option<Notice>), String> {
         let controller = Controller::new(*params)?;
         Ok((PitchControllerFmu { controller }, None))
     }
 
-    fn step(&mut self, interval: f64, inputs: &Measurements) -> Result<StepReport, String> {
-        self.controller.advance(interval, inputs)?;
+    fn step(&mut self, interval: f64, inputs: &Measurements) -> Result<StepReport, StepFailure> {
+        // A refused step leaves the controller untouched: the master may retry (the only
+        // refusal the layer's checks let through is a step of too many internal steps).
+        self.controller
+            .advance(interval, inputs)
+            .map_err(|message| StepFailure::Discard {
+                message,
+                terminate: false,
+            })?;
         Ok(StepReport::default())
     }
 

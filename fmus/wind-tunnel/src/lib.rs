@@ -9,7 +9,7 @@
 pub mod schedule;
 pub mod variables;
 
-use fmi_export::{FmuModel, ModelInfo, StepReport, Variable};
+use fmi_export::{FmuModel, ModelInfo, Notice, StepFailure, StepReport, Variable};
 use schedule::{Tunnel, TunnelParams};
 use serde::{Deserialize, Serialize};
 
@@ -64,13 +64,19 @@ impl FmuModel for WindTunnelFmu {
         &variables::VARIABLES
     }
 
-    fn initialize(params: &TunnelParams) -> Result<(Self, Option<String>), String> {
+    fn initialize(params: &TunnelParams) -> Result<(Self, Option<Notice>), String> {
         let tunnel = Tunnel::new(*params)?;
         Ok((WindTunnelFmu { tunnel }, None))
     }
 
-    fn step(&mut self, interval: f64, _inputs: &()) -> Result<StepReport, String> {
-        self.tunnel.advance(interval)?;
+    fn step(&mut self, interval: f64, _inputs: &()) -> Result<StepReport, StepFailure> {
+        // A refused step leaves the tunnel untouched (and the layer refuses bad steps first).
+        self.tunnel
+            .advance(interval)
+            .map_err(|message| StepFailure::Discard {
+                message,
+                terminate: false,
+            })?;
         Ok(StepReport::default())
     }
 
