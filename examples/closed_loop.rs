@@ -14,12 +14,15 @@
 //! cargo run --release --example closed_loop -- --set controller.law=2  # feedback linearisation
 //! ```
 //!
-//! Options: `--fmi 2` (the FMI version of the FMUs under `target/fmu/<version>.0/`), `--step H`
+//! Options: `--fmi 2` or `--fmi 3` (the FMI version of the FMUs under `target/fmu/<version>.0/`), `--step H`
 //! (s, default 2^-10), `--stop T` (s, default 30), `--set component.variable=value` (repeatable;
 //! parameters, applied before initialization; enumerations and Booleans as numbers).
 
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::instance::{CoSimulation as _, Common as _, InstanceCS};
+use fmi::fmi3::import::Fmi3Import;
+use fmi::fmi3::schema::VariableType;
+use fmi::fmi3::{CoSimulation as _, Fmi3Model as _, GetSet as _};
 use fmi::schema::fmi2::ScalarVariableElement;
 use fmi::traits::FmiImport;
 use std::error::Error;
@@ -203,6 +206,7 @@ impl Slave for Fmi2Slave {
     }
 
     fn initialize(&mut self, parameters: &[(u32, Type, f64)]) -> Result<(), Box<dyn Error>> {
+        use fmi::fmi2::instance::Common;
         Common::setup_experiment(&mut self.instance, None, 0.0, None)
             .map_err(|e| fail("fmi2SetupExperiment", e))?;
         for &(vr, kind, value) in parameters {
@@ -220,6 +224,127 @@ impl Slave for Fmi2Slave {
             .do_step(t, h, true)
             .map(drop)
             .map_err(|e| fail(&format!("fmi2DoStep at t = {t}"), e))
+    }
+}
+
+/// An FMI 3.0 instance through the `fmi` crate.
+pub struct Fmi3Slave {
+    import: Fmi3Import,
+    instance: fmi::fmi3::instance::InstanceCS,
+    /// The modelDescription.xml, for the Enumeration variables the crate's schema (0.8) does
+    /// not read.
+    xml: String,
+}
+
+impl Fmi3Slave {
+    /// Loads `fmu` and instantiates it as `name` (no event mode, no early return).
+    ///
+    /// # Errors
+    /// The FMU does not load or instantiate.
+    pub fn new(fmu: &Path, name: &str) -> Result<Self, Box<dyn Error>> {
+        let import: Fmi3Import = fmi::import::from_path(fmu).map_err(|e| fail("import", e))?;
+        let instance = import
+            .instantiate_cs(name, false, true, false, false, &[])
+            .map_err(|e| fail("instantiate", e))?;
+        let xml = std::fs::read_to_string(import.archive_path().join("modelDescription.xml"))?;
+        Ok(Fmi3Slave {
+            import,
+            instance,
+            xml,
+        })
+    }
+
+    /// The value reference of the Enumeration variable `name`, read from the XML text.
+    fn enumeration(&self, name: &str) -> Option<u32> {
+        let tag = self
+            .xml
+            .split("<Enumeration ")
+            .skip(1)
+            .map(|rest| rest.split('>').next().unwrap_or(""))
+            .find(|tag| {
+                tag.contains(&format!(" name=\"{name}\""))
+                    || tag.starts_with(&format!("name=\"{name}\""))
+            })?;
+        let after = tag.split("valueReference=\"").nth(1)?;
+        after.split('"').next()?.parse().ok()
+    }
+}
+
+impl Slave for Fmi3Slave {
+    fn variable(&self, name: &str) -> Result<(u32, Type), Box<dyn Error>> {
+        let found = self
+            .import
+            .model_description()
+            .model_variables
+            .find_by_name(name);
+        let Some(v) = found else {
+            return self
+                .enumeration(name)
+                .map(|vr| (vr, Type::Integer))
+                .ok_or_else(|| format!("no variable {name}").into());
+        };
+        let kind = match v.data_type() {
+            VariableType::FmiFloat64 => Type::Real,
+            VariableType::FmiInt64 => Type::Integer,
+            VariableType::FmiBoolean => Type::Boolean,
+            other => return Err(format!("{name} is of type {other:?}").into()),
+        };
+        Ok((v.value_reference(), kind))
+    }
+
+    fn set(&mut self, vr: u32, kind: Type, value: f64) -> Result<(), Box<dyn Error>> {
+        let i = &mut self.instance;
+        match kind {
+            Type::Real => i.set_float64(&[vr], &[value]).map(drop),
+            Type::Integer => i.set_int64(&[vr], &[value as i64]).map(drop),
+            Type::Boolean => i.set_boolean(&[vr], &[value != 0.0]).map(drop),
+        }
+        .map_err(|e| fail("set", e))
+    }
+
+    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Box<dyn Error>> {
+        self.instance
+            .set_float64(vrs, values)
+            .map(drop)
+            .map_err(|e| fail("fmi3SetFloat64", e))
+    }
+
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), Box<dyn Error>> {
+        self.instance
+            .get_float64(vrs, values)
+            .map(drop)
+            .map_err(|e| fail("fmi3GetFloat64", e))
+    }
+
+    fn initialize(&mut self, parameters: &[(u32, Type, f64)]) -> Result<(), Box<dyn Error>> {
+        use fmi::fmi3::Common;
+        for &(vr, kind, value) in parameters {
+            self.set(vr, kind, value)?;
+        }
+        Common::enter_initialization_mode(&mut self.instance, None, 0.0, None)
+            .map_err(|e| fail("fmi3EnterInitializationMode", e))?;
+        Common::exit_initialization_mode(&mut self.instance)
+            .map_err(|e| fail("fmi3ExitInitializationMode", e))?;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), Box<dyn Error>> {
+        let (mut event, mut terminate, mut early, mut reached) = (false, false, false, 0.0);
+        self.instance
+            .do_step(
+                t,
+                h,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut reached,
+            )
+            .map_err(|e| fail(&format!("fmi3DoStep at t = {t}"), e))?;
+        if terminate || early {
+            return Err(format!("fmi3DoStep at t = {t} ended early at {reached}").into());
+        }
+        Ok(())
     }
 }
 
@@ -242,6 +367,7 @@ pub fn load(fmu_dir: &Path, version: u32) -> Result<Vec<Box<dyn Slave>>, Box<dyn
             let path = fmu_path(fmu_dir, version, identifier);
             let slave: Box<dyn Slave> = match version {
                 2 => Box::new(Fmi2Slave::new(&path, name)?),
+                3 => Box::new(Fmi3Slave::new(&path, name)?),
                 _ => return Err(format!("FMI {version} is not supported").into()),
             };
             Ok(slave)
