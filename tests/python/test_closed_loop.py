@@ -96,3 +96,25 @@ def test_tunnel_steps_follow_the_analytic_first_order_response(system):
     finally:
         slave.close()
     assert worst < 1e-9, worst
+
+
+def fmi3_packaged():
+    return all(cl.fmu_file(f, 3).is_file() for f in NEW_FMUS + ["AeroelasticWing.fmu"])
+
+
+@pytest.mark.skipif(not fmi3_packaged(), reason="cargo build-fmu packages no FMI 3.0 FMUs yet")
+@pytest.mark.parametrize("fmu", NEW_FMUS)
+def test_fmpy_finds_no_problems_in_fmi3(system, fmu):
+    assert validate_fmu(str(cl.fmu_file(fmu, 3))) == []
+
+
+@pytest.mark.skipif(not fmi3_packaged(), reason="cargo build-fmu packages no FMI 3.0 FMUs yet")
+@pytest.mark.parametrize("law", list(cl.LAW))
+def test_fmi3_runs_agree_with_fmi2(system, law):
+    # The Python and the Rust master on the FMI 3.0 FMUs, against the Python master on FMI 2.0.
+    fmi2 = cl.run_master(2, law=law, stop_time=20.0)
+    for name, run in [("python", cl.run_master(3, law=law, stop_time=20.0)),
+                      ("rust", cl.run_rust(3, law=law, stop_time=20.0))]:
+        difference = cl.max_difference(run, fmi2)
+        print(f"{law}: max |{name} FMI 3.0 - FMI 2.0| = {difference:.3e}")
+        assert difference <= AGREEMENT, (name, difference)
