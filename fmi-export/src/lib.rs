@@ -1,6 +1,6 @@
 //! # fmi-export
 //!
-//! Exports a Rust model as FMI 2.0 (and FMI 3.0) co-simulation FMUs. A model implements
+//! Exports a Rust model as FMI 2.0 and FMI 3.0 co-simulation FMUs. A model implements
 //! [`FmuModel`] (its variable table, initialization, one communication step, its outputs; its
 //! state through serde); the layer does the rest:
 //!
@@ -9,17 +9,21 @@
 //! - [`instance`]: one FMU instance, version-agnostic: the life cycle, the communication-point
 //!   checks, logging, FMU state;
 //! - [`fmu_state`]: the versioned, checksummed byte format of a serialized FMU state;
-//! - [`fmi2`]: the C API, generic over the model, exported for one model by [`export_fmi2!`];
+//! - [`fmi2`], [`fmi3`]: the C APIs, generic over the model, exported for one model by
+//!   [`export_fmi2!`] and [`export_fmi3!`] (or both at once by [`export_fmu!`]); what they
+//!   share beyond their signatures is in [`adapter`];
 //! - [`description`]: modelDescription.xml and documentation/index.html.
 //!
 //! The FMU crate of a model is then a table, a trait impl and one line:
-//! `fmi_export::export_fmi2!(MyModel);`. All `unsafe` code lives in this crate's adapters.
+//! `fmi_export::export_fmu!(MyModel);`. All `unsafe` code lives in this crate's adapters.
 
 #![warn(missing_docs)]
 
+pub mod adapter;
 pub mod description;
 pub mod ffi;
 pub mod fmi2;
+pub mod fmi3;
 pub mod fmu_state;
 pub mod instance;
 pub mod logging;

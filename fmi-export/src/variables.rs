@@ -357,6 +357,17 @@ pub fn variable<M: FmuModel>(vr: u32) -> Option<&'static Variable<M>> {
     M::variables().get(vr as usize)
 }
 
+/// The name of the independent variable, which FMI 3.0 requires every modelDescription to
+/// declare (FMI 3.0 section 2.4.7.4); FMI 2.0 leaves it implicit.
+pub const TIME: &str = "time";
+
+/// The value reference of the independent variable [`TIME`] in FMI 3.0: the first after the
+/// table's, so that the table's value references stay their positions.
+#[must_use]
+pub fn time_value_reference<M: FmuModel>() -> u32 {
+    M::variables().len() as u32
+}
+
 /// The variable of model `M` called `name`.
 #[must_use]
 pub fn by_name<M: FmuModel>(name: &str) -> Option<&'static Variable<M>> {

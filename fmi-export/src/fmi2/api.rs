@@ -1,18 +1,30 @@
 //! The generic functions behind the FMI 2.0 C API, one per function of `fmi2Functions.h`,
 //! named as in the standard; [`export_fmi2!`](crate::export_fmi2) exports them for one model.
+//! What FMI 3.0 does alike is in [`adapter`](crate::adapter); this file converts FMI 2.0's
+//! types and names.
 
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use super::types::*;
-use crate::ffi::{self, null_argument, slice, slice_mut, text, unsupported};
+use crate::adapter::{self, Arrays, Dialect, Request};
+use crate::ffi::{null_argument, unsupported};
 use crate::instance::{Allowed, Instance};
 use crate::logging::{CallResult, LogSink, Status};
 use crate::model::FmuModel;
-use crate::variables::{self, Kind};
+use crate::variables::Kind;
 use std::ffi::c_char;
-use std::panic::catch_unwind;
 
 const MODEL_EXCHANGE: &str = "this FMU implements co-simulation only";
+
+/// FMI 2.0's names in the shared logic's messages.
+const FMI2: Dialect = Dialect {
+    value_references: "vr",
+    values: "value",
+    state: "FMUstate",
+    state_size: "fmi2SerializedFMUstateSize",
+    token: "GUID",
+    declares_time: false,
+};
 
 /// The generic functions' safety contract, shared by all: `c` is NULL or a component returned
 /// by [`fmi2Instantiate`] for the same model and not yet freed; array pointers are NULL or hold
@@ -22,7 +34,7 @@ unsafe fn call<M: FmuModel>(
     function: &str,
     call: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> fmi2Status {
-    ffi::with_instance(c, function, call).into()
+    adapter::call(c, function, call).into()
 }
 
 /// A sink that forwards to the master's logger with a "%s" format, so that a '%' in a message
@@ -30,11 +42,9 @@ unsafe fn call<M: FmuModel>(
 fn master_sink(functions: Option<fmi2CallbackFunctions>, name: &str) -> LogSink {
     let logger = functions.and_then(|f| f.logger);
     let env = functions.map_or(std::ptr::null_mut(), |f| f.componentEnvironment);
-    let name = ffi::c_string(name);
-    Box::new(move |status, category, message| {
+    let name = crate::ffi::c_string(name);
+    adapter::sink(move |status, category, message| {
         let Some(logger) = logger else { return };
-        let category = ffi::c_string(category.name());
-        let message = ffi::c_string(message);
         // SAFETY: the master promised a valid logger; every pointer is a live C string.
         unsafe {
             logger(
@@ -70,20 +80,14 @@ pub unsafe fn fmi2SetDebugLogging<M: FmuModel>(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetDebugLogging";
-    call::<M>(c, F, |instance| {
-        let Some(pointers) = slice(categories, nCategories) else {
-            return Err(null_argument(instance, F, "categories"));
-        };
-        let mut names = Vec::with_capacity(pointers.len());
-        for &p in pointers {
-            match text(p) {
-                Some(name) => names.push(name),
-                None => return Err(null_argument(instance, F, "categories[i]")),
-            }
-        }
-        instance.set_debug_logging(F, loggingOn != 0, names.iter().map(|n| n.as_ref()))
-    })
+    adapter::set_debug_logging::<M>(
+        c,
+        "fmi2SetDebugLogging",
+        loggingOn != 0,
+        nCategories,
+        categories,
+    )
+    .into()
 }
 
 /// `fmi2Instantiate`: a new instance, or NULL (with a logged reason) for a wrong GUID, a
@@ -98,49 +102,21 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     let callbacks = (!functions.is_null()).then(|| *functions);
-    let name = text(instanceName).map(|n| n.into_owned());
-    let guid = text(fmuGUID).map(|g| g.into_owned());
-    catch_unwind(|| instantiate::<M>(name, fmuType, guid, callbacks, loggingOn != 0))
-        .unwrap_or(std::ptr::null_mut())
-}
-
-fn instantiate<M: FmuModel>(
-    name: Option<String>,
-    fmu_type: fmi2Type,
-    guid: Option<String>,
-    callbacks: Option<fmi2CallbackFunctions>,
-    logging_on: bool,
-) -> fmi2Component {
-    let id = M::INFO.model_identifier;
-    let shown = name.clone().filter(|n| !n.is_empty());
-    let shown = shown.as_deref().unwrap_or(id);
-    let instance = Instance::<M>::new(shown, logging_on, master_sink(callbacks, shown));
-    let expected = variables::token::<M>();
-    let refusal = if name.as_deref().is_none_or(str::is_empty) {
-        Some("fmi2Instantiate: missing instance name".to_owned())
-    } else if fmu_type != FMI2_CO_SIMULATION {
-        Some(format!(
-            "fmi2Instantiate: fmuType = {fmu_type} requested, but {MODEL_EXCHANGE} (fmi2CoSimulation = 1)"
-        ))
-    } else if guid.as_deref() != Some(expected.as_str()) {
-        Some(format!(
-            "fmi2Instantiate: wrong GUID {} (this binary is {expected}): the modelDescription \
-             does not belong to this binary",
-            guid.as_deref().unwrap_or("NULL")
-        ))
-    } else {
-        None
-    };
-    if let Some(message) = refusal {
-        instance.fail(&message);
-        return std::ptr::null_mut();
-    }
-    ffi::into_handle(instance)
+    let refusal = (fmuType != FMI2_CO_SIMULATION).then(|| {
+        format!("fmuType = {fmuType} requested, but {MODEL_EXCHANGE} (fmi2CoSimulation = 1)")
+    });
+    adapter::instantiate::<M>(
+        "fmi2Instantiate",
+        &FMI2,
+        Request::new(instanceName, fmuGUID, loggingOn != 0),
+        |name| master_sink(callbacks, name),
+        refusal,
+    )
 }
 
 /// `fmi2FreeInstance`.
 pub unsafe fn fmi2FreeInstance<M: FmuModel>(c: fmi2Component) {
-    ffi::free_handle::<M>(c);
+    crate::ffi::free_handle::<M>(c);
 }
 
 /// `fmi2SetupExperiment`: the start time is taken, and the stop time when it is defined; the
@@ -188,18 +164,11 @@ unsafe fn get_values<M: FmuModel, T>(
     c: fmi2Component,
     function: &str,
     kind: Kind,
-    (vr, nvr, value): (*const fmi2ValueReference, usize, *mut T),
+    (vr, nvr, values): (*const fmi2ValueReference, usize, *mut T),
     convert: impl Fn(f64) -> T,
 ) -> fmi2Status {
-    call::<M>(c, function, |instance| {
-        let Some(vrs) = slice(vr, nvr) else {
-            return Err(null_argument(instance, function, "vr"));
-        };
-        let Some(values) = slice_mut(value, nvr) else {
-            return Err(null_argument(instance, function, "value"));
-        };
-        instance.get(function, kind, vrs, |i, x| values[i] = convert(x))
-    })
+    let arrays = Arrays::new(vr, nvr, values, nvr);
+    adapter::get_values::<M, T>(c, function, &FMI2, kind, arrays, convert).into()
 }
 
 /// Sets values of `kind`, each converted by `convert`.
@@ -207,18 +176,11 @@ unsafe fn set_values<M: FmuModel, T: Copy>(
     c: fmi2Component,
     function: &str,
     kind: Kind,
-    (vr, nvr, value): (*const fmi2ValueReference, usize, *const T),
+    (vr, nvr, values): (*const fmi2ValueReference, usize, *const T),
     convert: impl Fn(T) -> f64,
 ) -> fmi2Status {
-    call::<M>(c, function, |instance| {
-        let Some(vrs) = slice(vr, nvr) else {
-            return Err(null_argument(instance, function, "vr"));
-        };
-        let Some(values) = slice(value, nvr) else {
-            return Err(null_argument(instance, function, "value"));
-        };
-        instance.set(function, kind, vrs, |i| convert(values[i]))
-    })
+    let arrays = Arrays::new(vr, nvr, values, nvr);
+    adapter::set_values::<M, T>(c, function, &FMI2, kind, arrays, convert).into()
 }
 
 /// `fmi2GetReal`.
@@ -320,18 +282,7 @@ unsafe fn no_strings<M: FmuModel>(
     vr: *const fmi2ValueReference,
     nvr: usize,
 ) -> fmi2Status {
-    call::<M>(c, function, |instance| {
-        instance.allow(function, allowed)?;
-        let Some(vrs) = slice(vr, nvr) else {
-            return Err(null_argument(instance, function, "vr"));
-        };
-        match vrs.first() {
-            None => Ok(Status::Ok),
-            Some(vr) => Err(instance.fail(&format!(
-                "{function}: value reference {vr} is not a String variable (this FMU has none)"
-            ))),
-        }
-    })
+    adapter::no_variables_of_type::<M>(c, function, &FMI2, allowed, (vr, nvr), "String").into()
 }
 
 // ---- FMU state ---------------------------------------------------------------------------
@@ -339,49 +290,17 @@ unsafe fn no_strings<M: FmuModel>(
 /// `fmi2GetFMUstate`: a new saved state in `*s`, or, when `*s` already holds one of this
 /// FMU's states, that state overwritten.
 pub unsafe fn fmi2GetFMUstate<M: FmuModel>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2GetFMUstate";
-    call::<M>(c, F, |instance| {
-        if s.is_null() {
-            return Err(null_argument(instance, F, "FMUstate"));
-        }
-        match ffi::state_of::<M>(*s) {
-            Some(existing) => instance.snapshot_into(&mut existing.snapshot),
-            None => *s = ffi::state_handle(instance.snapshot()),
-        }
-        Ok(Status::Ok)
-    })
+    adapter::get_state::<M>(c, "fmi2GetFMUstate", &FMI2, s).into()
 }
 
 /// `fmi2SetFMUstate`.
 pub unsafe fn fmi2SetFMUstate<M: FmuModel>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2SetFMUstate";
-    call::<M>(c, F, |instance| match ffi::state_of::<M>(s) {
-        Some(saved) => instance.restore(&saved.snapshot),
-        None => Err(instance.fail(&format!(
-            "{F}: FMUstate {s:?} is not a state of this FMU (NULL, freed or foreign)"
-        ))),
-    })
+    adapter::set_state::<M>(c, "fmi2SetFMUstate", &FMI2, s).into()
 }
 
 /// `fmi2FreeFMUstate`: frees `*s` and sets it to NULL (a NULL `*s` is ignored).
 pub unsafe fn fmi2FreeFMUstate<M: FmuModel>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    const F: &str = "fmi2FreeFMUstate";
-    call::<M>(c, F, |instance| {
-        if s.is_null() {
-            return Err(null_argument(instance, F, "FMUstate"));
-        }
-        if (*s).is_null() {
-            return Ok(Status::Ok);
-        }
-        if !ffi::free_state::<M>(*s) {
-            return Err(instance.fail(&format!(
-                "{F}: FMUstate {:?} is not a state of this FMU (freed or foreign)",
-                *s
-            )));
-        }
-        *s = std::ptr::null_mut();
-        Ok(Status::Ok)
-    })
+    adapter::free_state::<M>(c, "fmi2FreeFMUstate", &FMI2, s).into()
 }
 
 /// `fmi2SerializedFMUstateSize`.
@@ -390,17 +309,7 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: FmuModel>(
     s: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializedFMUstateSize";
-    call::<M>(c, F, |instance| {
-        if size.is_null() {
-            return Err(null_argument(instance, F, "size"));
-        }
-        let Some(saved) = ffi::state_of::<M>(s) else {
-            return Err(instance.fail(&format!("{F}: FMUstate {s:?} is not a state of this FMU")));
-        };
-        *size = instance.serialize(&saved.snapshot).len();
-        Ok(Status::Ok)
-    })
+    adapter::serialized_size::<M>(c, "fmi2SerializedFMUstateSize", &FMI2, s, size).into()
 }
 
 /// `fmi2SerializeFMUstate`: writes the state's bytes into `serializedState` of `size` bytes.
@@ -410,24 +319,8 @@ pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    const F: &str = "fmi2SerializeFMUstate";
-    call::<M>(c, F, |instance| {
-        let Some(saved) = ffi::state_of::<M>(s) else {
-            return Err(instance.fail(&format!("{F}: FMUstate {s:?} is not a state of this FMU")));
-        };
-        let bytes = instance.serialize(&saved.snapshot);
-        let Some(out) = slice_mut(serializedState.cast::<u8>(), size) else {
-            return Err(null_argument(instance, F, "serializedState"));
-        };
-        if out.len() != bytes.len() {
-            return Err(instance.fail(&format!(
-                "{F}: size = {size}, but the state takes {} bytes (fmi2SerializedFMUstateSize)",
-                bytes.len()
-            )));
-        }
-        out.copy_from_slice(&bytes);
-        Ok(Status::Ok)
-    })
+    let bytes = (serializedState.cast::<u8>(), size);
+    adapter::serialize::<M>(c, "fmi2SerializeFMUstate", &FMI2, s, bytes).into()
 }
 
 /// `fmi2DeSerializeFMUstate`: a new saved state in `*s` from `size` bytes.
@@ -437,21 +330,8 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: FmuModel>(
     size: usize,
     s: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    const F: &str = "fmi2DeSerializeFMUstate";
-    call::<M>(c, F, |instance| {
-        if s.is_null() {
-            return Err(null_argument(instance, F, "FMUstate"));
-        }
-        let Some(bytes) = slice(serializedState.cast::<u8>(), size) else {
-            return Err(null_argument(instance, F, "serializedState"));
-        };
-        let snapshot = instance.deserialize(F, bytes)?;
-        match ffi::state_of::<M>(*s) {
-            Some(existing) => existing.snapshot = snapshot,
-            None => *s = ffi::state_handle(snapshot),
-        }
-        Ok(Status::Ok)
-    })
+    let bytes = (serializedState.cast::<u8>(), size);
+    adapter::deserialize::<M>(c, "fmi2DeSerializeFMUstate", &FMI2, bytes, s).into()
 }
 
 // ---- what this layer does not provide ----------------------------------------------------

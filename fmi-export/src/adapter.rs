@@ -1,0 +1,492 @@
+//! The logic both C adapters share beyond their signatures: instantiation's checks, the shape of
+//! the log sink, SetDebugLogging, the get and set loops with their pointer and count checks, the
+//! refusal of types the layer does not have, and the FMU-state functions. `fmi2::api` and
+//! `fmi3::api` only convert their C types and pass their names ([`Dialect`]).
+//!
+//! Every function here takes the C handle as `*mut c_void` and returns the version-neutral
+//! [`Status`], which each adapter converts into its own status enum.
+
+use crate::ffi::{self, null_argument, slice, slice_mut, text};
+use crate::instance::{Allowed, Instance};
+use crate::logging::{CallResult, LogSink, Status};
+use crate::model::FmuModel;
+use crate::variables::{self, Kind};
+use std::ffi::{c_char, c_void, CStr};
+use std::panic::catch_unwind;
+
+/// The names one FMI version gives to the arguments and functions the shared logic mentions in
+/// its messages.
+#[derive(Debug, Clone, Copy)]
+pub struct Dialect {
+    /// The value-reference array of get and set ("vr", "valueReferences").
+    pub value_references: &'static str,
+    /// The value array of get and set ("value", "values").
+    pub values: &'static str,
+    /// The FMU-state argument ("FMUstate", "FMUState").
+    pub state: &'static str,
+    /// The function that tells the size of a serialized state.
+    pub state_size: &'static str,
+    /// What the instantiation token is called ("GUID", "instantiationToken").
+    pub token: &'static str,
+    /// Whether the independent variable `time` has a value reference (FMI 3.0 declares it at
+    /// [`variables::time_value_reference`]; FMI 2.0 does not declare it).
+    pub declares_time: bool,
+}
+
+/// Runs `call` on the instance behind `c` (see [`ffi::with_instance`]).
+///
+/// # Safety
+/// `c` is NULL or a handle made by [`instantiate`] for the same `M`, not yet freed.
+pub unsafe fn call<M: FmuModel>(
+    c: *mut c_void,
+    function: &str,
+    call: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> Status {
+    ffi::with_instance(c, function, call)
+}
+
+// ---- instantiation and logging -----------------------------------------------------------
+
+/// A sink that hands each message to `forward` as C strings (category, message), so that an
+/// adapter only says how its version's callback is called.
+pub fn sink(forward: impl Fn(Status, &CStr, &CStr) + 'static) -> LogSink {
+    Box::new(move |status, category, message| {
+        let category = ffi::c_string(category.name());
+        let message = ffi::c_string(message);
+        forward(status, &category, &message);
+    })
+}
+
+/// What an instantiate call asks for, read from its C arguments.
+pub struct Request {
+    /// The instance name (NULL: `None`).
+    pub name: Option<String>,
+    /// The GUID or instantiation token (NULL: `None`).
+    pub token: Option<String>,
+    /// loggingOn.
+    pub logging_on: bool,
+}
+
+impl Request {
+    /// The request of a call with these C strings.
+    ///
+    /// # Safety
+    /// Each pointer is NULL or a NUL-terminated string.
+    #[must_use]
+    pub unsafe fn new(name: *const c_char, token: *const c_char, logging_on: bool) -> Self {
+        Request {
+            name: text(name).map(|n| n.into_owned()),
+            token: text(token).map(|t| t.into_owned()),
+            logging_on,
+        }
+    }
+}
+
+/// A new instance, or NULL after logging why not: a missing instance name, `refusal` (what the
+/// version itself refuses, such as an interface type this FMU does not implement) or a token
+/// that is not this binary's. `sink` makes the instance's log sink for the name it logs under.
+pub fn instantiate<M: FmuModel>(
+    function: &str,
+    dialect: &Dialect,
+    request: Request,
+    sink: impl FnOnce(&str) -> LogSink,
+    refusal: Option<String>,
+) -> *mut c_void {
+    catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let Request {
+            name,
+            token,
+            logging_on,
+        } = request;
+        let given = name.filter(|n| !n.trim().is_empty());
+        let shown = given.as_deref().unwrap_or(M::INFO.model_identifier);
+        let instance = Instance::<M>::new(shown, logging_on, sink(shown));
+        let expected = variables::token::<M>();
+        let refusal = if given.is_none() {
+            Some(format!("{function}: missing instance name"))
+        } else if let Some(refusal) = refusal {
+            Some(format!("{function}: {refusal}"))
+        } else if token.as_deref() != Some(expected.as_str()) {
+            Some(format!(
+                "{function}: wrong {} {} (this binary is {expected}): the modelDescription \
+                 does not belong to this binary",
+                dialect.token,
+                token.as_deref().unwrap_or("NULL")
+            ))
+        } else {
+            None
+        };
+        match refusal {
+            Some(message) => {
+                instance.fail(&message);
+                std::ptr::null_mut()
+            }
+            None => ffi::into_handle(instance),
+        }
+    }))
+    .unwrap_or(std::ptr::null_mut())
+}
+
+/// SetDebugLogging: `n` category names at `categories`.
+///
+/// # Safety
+/// As [`call`]; `categories` is NULL or holds `n` pointers, each NULL or a C string.
+pub unsafe fn set_debug_logging<M: FmuModel>(
+    c: *mut c_void,
+    function: &str,
+    logging_on: bool,
+    n: usize,
+    categories: *const *const c_char,
+) -> Status {
+    call::<M>(c, function, |instance| {
+        let Some(pointers) = slice(categories, n) else {
+            return Err(null_argument(instance, function, "categories"));
+        };
+        let mut names = Vec::with_capacity(pointers.len());
+        for &p in pointers {
+            match text(p) {
+                Some(name) => names.push(name),
+                None => return Err(null_argument(instance, function, "categories[i]")),
+            }
+        }
+        instance.set_debug_logging(function, logging_on, names.iter().map(|n| n.as_ref()))
+    })
+}
+
+// ---- getting and setting values ----------------------------------------------------------
+
+/// The C arrays of a get or set call: `nvr` value references and `nvalues` values (FMI 2.0
+/// passes `nvr` for both).
+pub struct Arrays<V> {
+    /// The value references.
+    pub vr: *const u32,
+    /// How many.
+    pub nvr: usize,
+    /// The values (`*mut T` for get, `*const T` for set).
+    pub values: V,
+    /// How many.
+    pub nvalues: usize,
+}
+
+impl<V> Arrays<V> {
+    /// The arrays of a call.
+    #[must_use]
+    pub fn new(vr: *const u32, nvr: usize, values: V, nvalues: usize) -> Self {
+        Arrays {
+            vr,
+            nvr,
+            values,
+            nvalues,
+        }
+    }
+}
+
+/// The value references of a get or set call, after checking that there is one value per
+/// value reference (every variable of the layer is a scalar).
+///
+/// # Safety
+/// `arrays.vr` is NULL or holds `arrays.nvr` elements.
+unsafe fn value_references<'a, M: FmuModel, V>(
+    instance: &Instance<M>,
+    function: &str,
+    dialect: &Dialect,
+    arrays: &Arrays<V>,
+) -> Result<&'a [u32], Status> {
+    let Some(vrs) = slice(arrays.vr, arrays.nvr) else {
+        return Err(null_argument(instance, function, dialect.value_references));
+    };
+    if arrays.nvr == arrays.nvalues {
+        Ok(vrs)
+    } else {
+        Err(instance.fail(&format!(
+            "{function}: nValues = {}, but the {} variables are scalars, so nValues must be \
+             nValueReferences = {}",
+            arrays.nvalues, arrays.nvr, arrays.nvr
+        )))
+    }
+}
+
+/// A get call: reads the values of `kind` through `convert` into the master's array.
+///
+/// # Safety
+/// As [`call`]; the arrays are NULL or hold their stated number of elements.
+pub unsafe fn get_values<M: FmuModel, T>(
+    c: *mut c_void,
+    function: &str,
+    dialect: &Dialect,
+    kind: Kind,
+    arrays: Arrays<*mut T>,
+    convert: impl Fn(f64) -> T,
+) -> Status {
+    call::<M>(c, function, |instance| {
+        let vrs = value_references(instance, function, dialect, &arrays)?;
+        let Some(values) = slice_mut(arrays.values, arrays.nvalues) else {
+            return Err(null_argument(instance, function, dialect.values));
+        };
+        let mut store = |i: usize, x: f64| values[i] = convert(x);
+        match time_position::<M>(dialect, vrs) {
+            None => instance.get(function, kind, vrs, store),
+            Some(_) => get_with_time(instance, function, kind, vrs, &mut store),
+        }
+    })
+}
+
+/// A set call: sets the variables of `kind` to the master's values, each converted by `convert`.
+///
+/// # Safety
+/// As [`get_values`].
+pub unsafe fn set_values<M: FmuModel, T: Copy>(
+    c: *mut c_void,
+    function: &str,
+    dialect: &Dialect,
+    kind: Kind,
+    arrays: Arrays<*const T>,
+    convert: impl Fn(T) -> f64,
+) -> Status {
+    call::<M>(c, function, |instance| {
+        let vrs = value_references(instance, function, dialect, &arrays)?;
+        let Some(values) = slice(arrays.values, arrays.nvalues) else {
+            return Err(null_argument(instance, function, dialect.values));
+        };
+        // The values before a refused one are set; time, the independent variable, is refused.
+        let settable = time_position::<M>(dialect, vrs).unwrap_or(vrs.len());
+        instance.set(function, kind, &vrs[..settable], |i| convert(values[i]))?;
+        match vrs.get(settable) {
+            None => Ok(Status::Ok),
+            Some(&vr) => Err(instance.fail(&format!(
+                "{function}: {} (value reference {vr}) is the independent variable and \
+                 cannot be set",
+                variables::TIME
+            ))),
+        }
+    })
+}
+
+/// Where the first value reference of the independent variable stands in `vrs`, if the
+/// version declares one.
+fn time_position<M: FmuModel>(dialect: &Dialect, vrs: &[u32]) -> Option<usize> {
+    let time = variables::time_value_reference::<M>();
+    dialect
+        .declares_time
+        .then(|| vrs.iter().position(|&vr| vr == time))
+        .flatten()
+}
+
+/// A get whose value references include the independent variable: the runs between its
+/// occurrences go to [`Instance::get`], the time itself comes from the instance.
+fn get_with_time<M: FmuModel>(
+    instance: &mut Instance<M>,
+    function: &str,
+    kind: Kind,
+    vrs: &[u32],
+    store: &mut impl FnMut(usize, f64),
+) -> CallResult {
+    instance.allow(function, Allowed::READABLE)?;
+    let time = variables::time_value_reference::<M>();
+    if kind != Kind::Real {
+        return Err(instance.fail(&format!(
+            "{function}: {} (value reference {time}) is a Float64 variable",
+            variables::TIME
+        )));
+    }
+    let mut start = 0;
+    for (i, &vr) in vrs.iter().enumerate() {
+        if vr == time {
+            instance.get(function, kind, &vrs[start..i], |j, x| store(start + j, x))?;
+            store(i, instance.time());
+            start = i + 1;
+        }
+    }
+    instance.get(function, kind, &vrs[start..], |j, x| store(start + j, x))
+}
+
+/// A get or set of a type the layer has no variables of: refused for the first value
+/// reference, as "value reference 7 is not a `type_name` variable"; no value references is
+/// fine.
+///
+/// # Safety
+/// As [`call`]; `vr` is NULL or holds `nvr` elements.
+pub unsafe fn no_variables_of_type<M: FmuModel>(
+    c: *mut c_void,
+    function: &str,
+    dialect: &Dialect,
+    allowed: Allowed,
+    (vr, nvr): (*const u32, usize),
+    type_name: &str,
+) -> Status {
+    call::<M>(c, function, |instance| {
+        instance.allow(function, allowed)?;
+        let Some(vrs) = slice(vr, nvr) else {
+            return Err(null_argument(instance, function, dialect.value_references));
+        };
+        match vrs.first() {
+            None => Ok(Status::Ok),
+            Some(vr) => Err(instance.fail(&format!(
+                "{function}: value reference {vr} is not a {type_name} variable (this FMU has \
+                 none)"
+            ))),
+        }
+    })
+}
+
+// ---- FMU state ---------------------------------------------------------------------------
+
+/// GetFMUState: a new saved state in `*s`, or, when `*s` already holds one of this FMU's
+/// states, that state overwritten (as both standards say).
+///
+/// # Safety
+/// As [`call`]; `s` is NULL or points to NULL or to a state of this FMU.
+pub unsafe fn get_state<M: FmuModel>(
+    c: *mut c_void,
+    function: &str,
+    dialect: &Dialect,
+    s: *mut *mut c_void,
+) -> Status {
+    call::<M>(c, function, |instance| {
+        if s.is_null() {
+            return Err(null_argument(instance, function, dialect.state));
+        }
+        match ffi::state_of::<M>(*s) {
+            Some(existing) => instance.snapshot_into(&mut existing.snapshot),
+            None => *s = ffi::state_handle(instance.snapshot()),
+        }
+        Ok(Status::Ok)
+    })
+}
+
+/// The saved state behind `s`, or a logged refusal.
+unsafe fn saved<'a, M: FmuModel>(
+    instance: &Instance<M>,
+    function: &str,
+    dialect: &Dialect,
+    s: *mut c_void,
+) -> Result<&'a mut ffi::StateBox<M>, Status> {
+    ffi::state_of::<M>(s).ok_or_else(|| {
+        instance.fail(&format!(
+            "{function}: {} {s:?} is not a state of this FMU (NULL, freed or foreign)",
+            dialect.state
+        ))
+    })
+}
+
+/// SetFMUState.
+///
+/// # Safety
+/// As [`get_state`], `s` itself.
+pub unsafe fn set_state<M: FmuModel>(
+    c: *mut c_void,
+    function: &str,
+    dialect: &Dialect,
+    s: *mut c_void,
+) -> Status {
+    call::<M>(c, function, |instance| {
+        let saved = saved(instance, function, dialect, s)?;
+        instance.restore(&saved.snapshot)
+    })
+}
+
+/// FreeFMUState: frees `*s` and sets it to NULL (a NULL `*s` is ignored).
+///
+/// # Safety
+/// As [`get_state`].
+pub unsafe fn free_state<M: FmuModel>(
+    c: *mut c_void,
+    function: &str,
+    dialect: &Dialect,
+    s: *mut *mut c_void,
+) -> Status {
+    call::<M>(c, function, |instance| {
+        if s.is_null() {
+            return Err(null_argument(instance, function, dialect.state));
+        }
+        if (*s).is_null() {
+            return Ok(Status::Ok);
+        }
+        if !ffi::free_state::<M>(*s) {
+            return Err(instance.fail(&format!(
+                "{function}: {} {:?} is not a state of this FMU (freed or foreign)",
+                dialect.state, *s
+            )));
+        }
+        *s = std::ptr::null_mut();
+        Ok(Status::Ok)
+    })
+}
+
+/// SerializedFMUStateSize.
+///
+/// # Safety
+/// As [`set_state`]; `size` is NULL or writable.
+pub unsafe fn serialized_size<M: FmuModel>(
+    c: *mut c_void,
+    function: &str,
+    dialect: &Dialect,
+    s: *mut c_void,
+    size: *mut usize,
+) -> Status {
+    call::<M>(c, function, |instance| {
+        if size.is_null() {
+            return Err(null_argument(instance, function, "size"));
+        }
+        let saved = saved(instance, function, dialect, s)?;
+        *size = instance.serialize(&saved.snapshot).len();
+        Ok(Status::Ok)
+    })
+}
+
+/// SerializeFMUState: writes the state's bytes into the `size` bytes at `bytes`.
+///
+/// # Safety
+/// As [`set_state`]; `bytes` is NULL or holds `size` writable bytes.
+pub unsafe fn serialize<M: FmuModel>(
+    c: *mut c_void,
+    function: &str,
+    dialect: &Dialect,
+    s: *mut c_void,
+    (bytes, size): (*mut u8, usize),
+) -> Status {
+    call::<M>(c, function, |instance| {
+        let saved = saved(instance, function, dialect, s)?;
+        let record = instance.serialize(&saved.snapshot);
+        let Some(out) = slice_mut(bytes, size) else {
+            return Err(null_argument(instance, function, "serializedState"));
+        };
+        if out.len() != record.len() {
+            return Err(instance.fail(&format!(
+                "{function}: size = {size}, but the state takes {} bytes ({})",
+                record.len(),
+                dialect.state_size
+            )));
+        }
+        out.copy_from_slice(&record);
+        Ok(Status::Ok)
+    })
+}
+
+/// DeserializeFMUState: a saved state in `*s` from `size` bytes (overwriting `*s` when it is
+/// already one of this FMU's states).
+///
+/// # Safety
+/// As [`get_state`]; `bytes` is NULL or holds `size` bytes.
+pub unsafe fn deserialize<M: FmuModel>(
+    c: *mut c_void,
+    function: &str,
+    dialect: &Dialect,
+    (bytes, size): (*const u8, usize),
+    s: *mut *mut c_void,
+) -> Status {
+    call::<M>(c, function, |instance| {
+        if s.is_null() {
+            return Err(null_argument(instance, function, dialect.state));
+        }
+        let Some(record) = slice(bytes, size) else {
+            return Err(null_argument(instance, function, "serializedState"));
+        };
+        let snapshot = instance.deserialize(function, record)?;
+        match ffi::state_of::<M>(*s) {
+            Some(existing) => existing.snapshot = snapshot,
+            None => *s = ffi::state_handle(snapshot),
+        }
+        Ok(Status::Ok)
+    })
+}

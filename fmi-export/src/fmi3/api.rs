@@ -1,0 +1,500 @@
+//! The generic functions behind the FMI 3.0 C API, one per function of `fmi3Functions.h`,
+//! named as in the standard; [`export_fmi3!`](crate::export_fmi3) exports them for one model.
+//! What FMI 2.0 does alike is in [`adapter`](crate::adapter); this file converts FMI 3.0's
+//! types and names and adds what only FMI 3.0 has (the co-simulation state machine without
+//! Event Mode, `fmi3DoStep`'s out-arguments, `nValues`, the many typed accessors).
+//!
+//! Co-simulation without Event Mode (FMI 3.0 section 4.2): fmi3InstantiateCoSimulation puts the
+//! instance in Instantiated, fmi3EnterInitializationMode (with the experiment's times) in
+//! Initialization Mode, fmi3ExitInitializationMode straight in Step Mode, since
+//! `eventModeUsed = false` is the only choice this FMU accepts; fmi3EnterStepMode (which leaves
+//! Event Mode) is therefore never legal.
+
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+use super::types::*;
+use crate::adapter::{self, Arrays, Dialect, Request};
+use crate::ffi::{null_argument, unsupported};
+use crate::instance::{Allowed, Instance};
+use crate::logging::{CallResult, LogSink};
+use crate::model::FmuModel;
+use crate::variables::Kind;
+use std::ffi::c_char;
+
+/// FMI 3.0's names in the shared logic's messages.
+const FMI3: Dialect = Dialect {
+    value_references: "valueReferences",
+    values: "values",
+    state: "FMUState",
+    state_size: "fmi3SerializedFMUStateSize",
+    token: "instantiationToken",
+    declares_time: true,
+};
+
+/// Why model-exchange functions are refused.
+pub const MODEL_EXCHANGE: &str = "this FMU implements co-simulation only";
+/// Why scheduled-execution functions are refused.
+pub const SCHEDULED_EXECUTION: &str = "this FMU implements co-simulation only, not scheduled \
+                                       execution";
+/// Why Event Mode functions are refused.
+pub const NO_EVENT_MODE: &str = "hasEventMode = false: the instance is in Step Mode from \
+                                 fmi3ExitInitializationMode on";
+/// Why clock functions are refused.
+pub const NO_CLOCKS: &str = "this FMU has no clocks";
+/// Why configuration-mode functions are refused.
+pub const NO_STRUCTURAL_PARAMETERS: &str = "this FMU has no structural parameters";
+
+/// The generic functions' safety contract, shared by all: `c` is NULL or an instance returned
+/// by [`fmi3InstantiateCoSimulation`] for the same model and not yet freed; array pointers are
+/// NULL or hold the stated number of elements; string pointers are NULL or NUL-terminated.
+unsafe fn call<M: FmuModel>(
+    c: fmi3Instance,
+    function: &str,
+    call: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> fmi3Status {
+    adapter::call(c, function, call).into()
+}
+
+/// A sink that forwards to the importer's logMessage callback (FMI 3.0's is not variadic).
+fn importer_sink(environment: fmi3InstanceEnvironment, log: fmi3LogMessageCallback) -> LogSink {
+    adapter::sink(move |status, category, message| {
+        let Some(log) = log else { return };
+        // SAFETY: the importer promised a valid callback; both pointers are live C strings.
+        unsafe {
+            log(
+                environment,
+                status.into(),
+                category.as_ptr(),
+                message.as_ptr(),
+            )
+        }
+    })
+}
+
+// ---- common functions --------------------------------------------------------------------
+
+/// `fmi3GetVersion`: "3.0".
+#[must_use]
+pub fn fmi3GetVersion() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// `fmi3SetDebugLogging`.
+pub unsafe fn fmi3SetDebugLogging<M: FmuModel>(
+    c: fmi3Instance,
+    loggingOn: fmi3Boolean,
+    nCategories: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
+    adapter::set_debug_logging::<M>(c, "fmi3SetDebugLogging", loggingOn, nCategories, categories)
+        .into()
+}
+
+/// `fmi3InstantiateCoSimulation`: a new instance, or NULL (with a logged reason) for a wrong
+/// instantiation token, a missing instance name, or a request for what this FMU declares it
+/// does not do (Event Mode, early return, intermediate variables). The intermediateUpdate
+/// callback is never called (providesIntermediateUpdate = false).
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn fmi3InstantiateCoSimulation<M: FmuModel>(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    eventModeUsed: fmi3Boolean,
+    earlyReturnAllowed: fmi3Boolean,
+    _requiredIntermediateVariables: *const fmi3ValueReference,
+    nRequiredIntermediateVariables: usize,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    _intermediateUpdate: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    let refusal = if eventModeUsed {
+        Some("eventModeUsed = true, but this FMU has no Event Mode (hasEventMode = false)".into())
+    } else if earlyReturnAllowed {
+        Some(
+            "earlyReturnAllowed = true, but this FMU never returns early \
+             (canReturnEarlyAfterIntermediateUpdate = false)"
+                .into(),
+        )
+    } else if nRequiredIntermediateVariables > 0 {
+        Some(format!(
+            "{nRequiredIntermediateVariables} requiredIntermediateVariables, but this FMU \
+             provides no intermediate update (providesIntermediateUpdate = false)"
+        ))
+    } else {
+        None
+    };
+    adapter::instantiate::<M>(
+        "fmi3InstantiateCoSimulation",
+        &FMI3,
+        Request::new(instanceName, instantiationToken, loggingOn),
+        |_| importer_sink(instanceEnvironment, logMessage),
+        refusal,
+    )
+}
+
+/// `fmi3InstantiateModelExchange`: always NULL, with the reason logged.
+pub unsafe fn fmi3InstantiateModelExchange<M: FmuModel>(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    refuse_interface::<M>(
+        "fmi3InstantiateModelExchange",
+        Request::new(instanceName, instantiationToken, loggingOn),
+        importer_sink(instanceEnvironment, logMessage),
+        MODEL_EXCHANGE,
+    )
+}
+
+/// `fmi3InstantiateScheduledExecution`: always NULL, with the reason logged.
+pub unsafe fn fmi3InstantiateScheduledExecution<M: FmuModel>(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    refuse_interface::<M>(
+        "fmi3InstantiateScheduledExecution",
+        Request::new(instanceName, instantiationToken, loggingOn),
+        importer_sink(instanceEnvironment, logMessage),
+        SCHEDULED_EXECUTION,
+    )
+}
+
+fn refuse_interface<M: FmuModel>(
+    function: &str,
+    request: Request,
+    sink: LogSink,
+    why: &str,
+) -> fmi3Instance {
+    let refusal = Some(format!("not supported: {why}"));
+    adapter::instantiate::<M>(function, &FMI3, request, |_| sink, refusal)
+}
+
+/// `fmi3FreeInstance`.
+pub unsafe fn fmi3FreeInstance<M: FmuModel>(c: fmi3Instance) {
+    crate::ffi::free_handle::<M>(c);
+}
+
+/// `fmi3EnterInitializationMode`: takes the experiment (start time, and the stop time when it
+/// is defined; the tolerance does not matter to a fixed-step model) and enters
+/// Initialization Mode.
+pub unsafe fn fmi3EnterInitializationMode<M: FmuModel>(
+    c: fmi3Instance,
+    _toleranceDefined: fmi3Boolean,
+    _tolerance: fmi3Float64,
+    startTime: fmi3Float64,
+    stopTimeDefined: fmi3Boolean,
+    stopTime: fmi3Float64,
+) -> fmi3Status {
+    const F: &str = "fmi3EnterInitializationMode";
+    let stop = stopTimeDefined.then_some(stopTime);
+    call::<M>(c, F, |i| {
+        i.setup_experiment(F, startTime, stop)?;
+        i.enter_initialization_mode(F)
+    })
+}
+
+/// `fmi3ExitInitializationMode`: validates the parameters, computes the calculated ones and
+/// enters Step Mode.
+pub unsafe fn fmi3ExitInitializationMode<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
+    const F: &str = "fmi3ExitInitializationMode";
+    call::<M>(c, F, |i| i.exit_initialization_mode(F))
+}
+
+/// `fmi3Terminate`.
+pub unsafe fn fmi3Terminate<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
+    const F: &str = "fmi3Terminate";
+    call::<M>(c, F, |i| i.terminate(F))
+}
+
+/// `fmi3Reset`.
+pub unsafe fn fmi3Reset<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
+    call::<M>(c, "fmi3Reset", Instance::reset)
+}
+
+// ---- getting and setting values ----------------------------------------------------------
+
+/// Reads values of `kind` through `convert`.
+unsafe fn get_values<M: FmuModel, T>(
+    c: fmi3Instance,
+    function: &str,
+    kind: Kind,
+    arrays: Arrays<*mut T>,
+    convert: impl Fn(f64) -> T,
+) -> fmi3Status {
+    adapter::get_values::<M, T>(c, function, &FMI3, kind, arrays, convert).into()
+}
+
+/// Sets values of `kind`, each converted by `convert`.
+unsafe fn set_values<M: FmuModel, T: Copy>(
+    c: fmi3Instance,
+    function: &str,
+    kind: Kind,
+    arrays: Arrays<*const T>,
+    convert: impl Fn(T) -> f64,
+) -> fmi3Status {
+    adapter::set_values::<M, T>(c, function, &FMI3, kind, arrays, convert).into()
+}
+
+/// `fmi3GetFloat64`: the Real variables and `time`.
+pub unsafe fn fmi3GetFloat64<M: FmuModel>(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
+    get_values::<M, _>(c, "fmi3GetFloat64", Kind::Real, arrays, |x| x)
+}
+
+/// `fmi3SetFloat64`.
+pub unsafe fn fmi3SetFloat64<M: FmuModel>(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
+    set_values::<M, _>(c, "fmi3SetFloat64", Kind::Real, arrays, |x| x)
+}
+
+/// `fmi3GetInt64`: the enumerations (FMI 3.0 passes enumerations as Int64).
+pub unsafe fn fmi3GetInt64<M: FmuModel>(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Int64,
+    nValues: usize,
+) -> fmi3Status {
+    let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
+    get_values::<M, _>(c, "fmi3GetInt64", crate::INTEGER, arrays, |x| x as i64)
+}
+
+/// `fmi3SetInt64`: the enumerations. A value far outside every item's value may round on its
+/// way to f64, but it cannot round onto an item, so it is refused all the same.
+pub unsafe fn fmi3SetInt64<M: FmuModel>(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Int64,
+    nValues: usize,
+) -> fmi3Status {
+    let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
+    set_values::<M, _>(c, "fmi3SetInt64", crate::INTEGER, arrays, |x| x as f64)
+}
+
+/// `fmi3GetBoolean`.
+pub unsafe fn fmi3GetBoolean<M: FmuModel>(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
+    get_values::<M, _>(c, "fmi3GetBoolean", Kind::Boolean, arrays, |x| x != 0.0)
+}
+
+/// `fmi3SetBoolean`.
+pub unsafe fn fmi3SetBoolean<M: FmuModel>(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
+    set_values::<M, _>(c, "fmi3SetBoolean", Kind::Boolean, arrays, |b| {
+        f64::from(u8::from(b))
+    })
+}
+
+/// The getters and setters of the types the layer has no variables of: each refuses its first
+/// value reference with "value reference .. is not a Float32 variable" (and so on); with no
+/// value references it does nothing and succeeds. Only the value references are read, the
+/// export passes nothing else.
+macro_rules! no_variables_of_type {
+    ($($function:ident: $allowed:ident, $type_name:literal;)*) => {$(
+        #[doc = concat!("`", stringify!($function), "`: this FMU has no ", $type_name,
+                        " variables.")]
+        pub unsafe fn $function<M: FmuModel>(
+            c: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+        ) -> fmi3Status {
+            let vrs = (valueReferences, nValueReferences);
+            adapter::no_variables_of_type::<M>(
+                c, stringify!($function), &FMI3, Allowed::$allowed, vrs, $type_name,
+            )
+            .into()
+        }
+    )*};
+}
+
+no_variables_of_type! {
+    fmi3GetFloat32: READABLE, "Float32";
+    fmi3GetInt8: READABLE, "Int8";
+    fmi3GetUInt8: READABLE, "UInt8";
+    fmi3GetInt16: READABLE, "Int16";
+    fmi3GetUInt16: READABLE, "UInt16";
+    fmi3GetInt32: READABLE, "Int32";
+    fmi3GetUInt32: READABLE, "UInt32";
+    fmi3GetUInt64: READABLE, "UInt64";
+    fmi3GetString: READABLE, "String";
+    fmi3GetBinary: READABLE, "Binary";
+    fmi3GetClock: READABLE, "Clock";
+    fmi3SetFloat32: SETTABLE, "Float32";
+    fmi3SetInt8: SETTABLE, "Int8";
+    fmi3SetUInt8: SETTABLE, "UInt8";
+    fmi3SetInt16: SETTABLE, "Int16";
+    fmi3SetUInt16: SETTABLE, "UInt16";
+    fmi3SetInt32: SETTABLE, "Int32";
+    fmi3SetUInt32: SETTABLE, "UInt32";
+    fmi3SetUInt64: SETTABLE, "UInt64";
+    fmi3SetString: SETTABLE, "String";
+    fmi3SetBinary: SETTABLE, "Binary";
+    fmi3SetClock: SETTABLE, "Clock";
+}
+
+// ---- FMU state ---------------------------------------------------------------------------
+
+/// `fmi3GetFMUState`: a new saved state in `*s`, or, when `*s` already holds one of this
+/// FMU's states, that state overwritten.
+pub unsafe fn fmi3GetFMUState<M: FmuModel>(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
+    adapter::get_state::<M>(c, "fmi3GetFMUState", &FMI3, s).into()
+}
+
+/// `fmi3SetFMUState`.
+pub unsafe fn fmi3SetFMUState<M: FmuModel>(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status {
+    adapter::set_state::<M>(c, "fmi3SetFMUState", &FMI3, s).into()
+}
+
+/// `fmi3FreeFMUState`: frees `*s` and sets it to NULL (a NULL `*s` is ignored).
+pub unsafe fn fmi3FreeFMUState<M: FmuModel>(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
+    adapter::free_state::<M>(c, "fmi3FreeFMUState", &FMI3, s).into()
+}
+
+/// `fmi3SerializedFMUStateSize`.
+pub unsafe fn fmi3SerializedFMUStateSize<M: FmuModel>(
+    c: fmi3Instance,
+    s: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
+    adapter::serialized_size::<M>(c, "fmi3SerializedFMUStateSize", &FMI3, s, size).into()
+}
+
+/// `fmi3SerializeFMUState`: writes the state's bytes into `serializedState` of `size` bytes.
+pub unsafe fn fmi3SerializeFMUState<M: FmuModel>(
+    c: fmi3Instance,
+    s: fmi3FMUState,
+    serializedState: *mut fmi3Byte,
+    size: usize,
+) -> fmi3Status {
+    let bytes = (serializedState, size);
+    adapter::serialize::<M>(c, "fmi3SerializeFMUState", &FMI3, s, bytes).into()
+}
+
+/// `fmi3DeserializeFMUState`: a saved state in `*s` from `size` bytes.
+pub unsafe fn fmi3DeserializeFMUState<M: FmuModel>(
+    c: fmi3Instance,
+    serializedState: *const fmi3Byte,
+    size: usize,
+    s: *mut fmi3FMUState,
+) -> fmi3Status {
+    let bytes = (serializedState, size);
+    adapter::deserialize::<M>(c, "fmi3DeserializeFMUState", &FMI3, bytes, s).into()
+}
+
+// ---- co-simulation -----------------------------------------------------------------------
+
+/// `fmi3DoStep`: integrates exactly the step the importer gives. The out-arguments say that
+/// no event needs handling, the FMU does not ask to stop, it did not return early, and the
+/// time it reached (the end of the step, or the start after a refused step).
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn fmi3DoStep<M: FmuModel>(
+    c: fmi3Instance,
+    currentCommunicationPoint: fmi3Float64,
+    communicationStepSize: fmi3Float64,
+    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    eventHandlingNeeded: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    earlyReturn: *mut fmi3Boolean,
+    lastSuccessfulTime: *mut fmi3Float64,
+) -> fmi3Status {
+    const F: &str = "fmi3DoStep";
+    call::<M>(c, F, |instance| {
+        let flags = [
+            (eventHandlingNeeded, "eventHandlingNeeded"),
+            (terminateSimulation, "terminateSimulation"),
+            (earlyReturn, "earlyReturn"),
+        ];
+        if let Some((_, name)) = flags.iter().find(|(p, _)| p.is_null()) {
+            return Err(null_argument(instance, F, name));
+        }
+        if lastSuccessfulTime.is_null() {
+            return Err(null_argument(instance, F, "lastSuccessfulTime"));
+        }
+        let result = instance.do_step(F, currentCommunicationPoint, communicationStepSize);
+        for (flag, _) in flags {
+            *flag = false;
+        }
+        *lastSuccessfulTime = instance.last_successful_time();
+        result
+    })
+}
+
+// ---- what this FMU does not offer --------------------------------------------------------
+
+/// The functions of what this FMU does not offer: each refuses with "`name`: not supported:
+/// `why`". Only the instance is read, the export passes nothing else.
+macro_rules! refused {
+    ($($function:ident: $why:expr;)*) => {$(
+        #[doc = concat!("`", stringify!($function), "`: not supported.")]
+        pub unsafe fn $function<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
+            call::<M>(c, stringify!($function), unsupported(stringify!($function), $why))
+        }
+    )*};
+}
+
+refused! {
+    fmi3EnterEventMode: NO_EVENT_MODE;
+    fmi3EvaluateDiscreteStates: "providesEvaluateDiscreteStates = false";
+    fmi3UpdateDiscreteStates: NO_EVENT_MODE;
+    fmi3EnterStepMode: NO_EVENT_MODE;
+    fmi3GetOutputDerivatives: "maxOutputDerivativeOrder = 0";
+    fmi3GetNumberOfVariableDependencies:
+        "providesPerElementDependencies = false (the dependencies are in the ModelStructure)";
+    fmi3GetVariableDependencies:
+        "providesPerElementDependencies = false (the dependencies are in the ModelStructure)";
+    fmi3GetDirectionalDerivative: "providesDirectionalDerivatives = false";
+    fmi3GetAdjointDerivative: "providesAdjointDerivatives = false";
+    fmi3EnterConfigurationMode: NO_STRUCTURAL_PARAMETERS;
+    fmi3ExitConfigurationMode: NO_STRUCTURAL_PARAMETERS;
+    fmi3GetIntervalDecimal: NO_CLOCKS;
+    fmi3GetIntervalFraction: NO_CLOCKS;
+    fmi3GetShiftDecimal: NO_CLOCKS;
+    fmi3GetShiftFraction: NO_CLOCKS;
+    fmi3SetIntervalDecimal: NO_CLOCKS;
+    fmi3SetIntervalFraction: NO_CLOCKS;
+    fmi3SetShiftDecimal: NO_CLOCKS;
+    fmi3SetShiftFraction: NO_CLOCKS;
+    fmi3EnterContinuousTimeMode: MODEL_EXCHANGE;
+    fmi3CompletedIntegratorStep: MODEL_EXCHANGE;
+    fmi3SetTime: MODEL_EXCHANGE;
+    fmi3SetContinuousStates: MODEL_EXCHANGE;
+    fmi3GetContinuousStateDerivatives: MODEL_EXCHANGE;
+    fmi3GetEventIndicators: MODEL_EXCHANGE;
+    fmi3GetContinuousStates: MODEL_EXCHANGE;
+    fmi3GetNominalsOfContinuousStates: MODEL_EXCHANGE;
+    fmi3GetNumberOfEventIndicators: MODEL_EXCHANGE;
+    fmi3GetNumberOfContinuousStates: MODEL_EXCHANGE;
+    fmi3ActivateModelPartition: SCHEDULED_EXECUTION;
+}

@@ -1,0 +1,18 @@
+//! The FMI 3.0 co-simulation C API for any [`FmuModel`](crate::FmuModel): its C types, and
+//! every function of `fmi3Functions.h` as a generic function in [`api`], each a thin
+//! translation into [`Instance`](crate::Instance) (through [`adapter`](crate::adapter) where
+//! FMI 2.0 does the same); the [`export_fmi3!`](crate::export_fmi3) macro turns them into the
+//! exported C symbols of one model.
+//!
+//! Every function checks its pointers, catches panics (a panic must not unwind into the
+//! importer) and returns `fmi3Error` with a logged message when something is wrong. What this
+//! FMU does not offer (model exchange, scheduled execution, Event Mode, clocks, Configuration
+//! Mode, directional and adjoint derivatives, intermediate update) is exported too, because
+//! importers refuse a binary with missing symbols, and returns `fmi3Error` with a logged reason
+//! (or NULL, for the instantiate functions of the other interfaces).
+
+pub mod api;
+mod export;
+mod types;
+
+pub use types::*;
