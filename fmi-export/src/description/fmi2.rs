@@ -1,9 +1,9 @@
 //! The FMI 2.0 co-simulation modelDescription.xml.
 
 use super::{
-    dependency_positions, escape, indices, initial_unknowns, real_text, units, LAYER_VERSION,
+    default_experiment, dependency_positions, enumeration_items, escape, indices, initial_unknowns,
+    log_categories, real_text, root_element, unit_definitions, units,
 };
-use crate::logging::{Category, LOG_ALL, LOG_ALL_DESCRIPTION};
 use crate::model::FmuModel;
 use crate::variables::{self, Causality, Enumeration, Initial, Kind, Variable};
 use std::fmt::Write;
@@ -13,17 +13,10 @@ use std::fmt::Write;
 pub fn model_description<M: FmuModel>() -> String {
     let mut xml = String::new();
     header::<M>(&mut xml);
-    unit_definitions::<M>(&mut xml);
+    unit_definitions(&mut xml, &units::used::<M>());
     type_definitions::<M>(&mut xml);
     log_categories::<M>(&mut xml);
-    let (start, stop, step) = M::INFO.default_experiment;
-    let _ = writeln!(
-        xml,
-        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
-        real_text(start),
-        real_text(stop),
-        real_text(step)
-    );
+    default_experiment::<M>(&mut xml);
     model_variables::<M>(&mut xml);
     model_structure::<M>(&mut xml);
     xml += "</fmiModelDescription>\n";
@@ -31,20 +24,8 @@ pub fn model_description<M: FmuModel>() -> String {
 }
 
 fn header<M: FmuModel>(xml: &mut String) {
-    let info = M::INFO;
-    let id = info.model_identifier;
-    xml.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = write!(
-        xml,
-        "<fmiModelDescription\n  fmiVersion=\"2.0\"\n  modelName=\"{id}\"\n  \
-         guid=\"{}\"\n  description=\"{}\"\n  author=\"AeroelasticWing contributors\"\n  \
-         version=\"{}\"\n  copyright=\"AeroelasticWing contributors\"\n  \
-         license=\"MIT OR Apache-2.0\"\n  generationTool=\"fmi-export {LAYER_VERSION}\"\n  \
-         variableNamingConvention=\"flat\"\n  numberOfEventIndicators=\"0\">\n",
-        variables::token::<M>(),
-        escape(info.description),
-        info.version,
-    );
+    let id = M::INFO.model_identifier;
+    root_element::<M>(xml, "2.0", "guid", "\n  numberOfEventIndicators=\"0\"");
     let _ = writeln!(
         xml,
         "  <CoSimulation\n    modelIdentifier=\"{id}\"\n    \
@@ -52,36 +33,6 @@ fn header<M: FmuModel>(xml: &mut String) {
          maxOutputDerivativeOrder=\"0\"\n    canGetAndSetFMUstate=\"true\"\n    \
          canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>"
     );
-}
-
-fn unit_definitions<M: FmuModel>(xml: &mut String) {
-    let used = units::used::<M>();
-    if used.is_empty() {
-        return;
-    }
-    xml.push_str("  <UnitDefinitions>\n");
-    for u in used {
-        let base: String = u
-            .exponents
-            .iter()
-            .filter(|(_, e)| *e != 0)
-            .map(|(k, e)| format!(" {k}=\"{e}\""))
-            .collect();
-        let _ = write!(
-            xml,
-            "    <Unit name=\"{}\">\n      <BaseUnit{base}/>\n",
-            u.name
-        );
-        if let Some((d, factor)) = u.display {
-            let _ = writeln!(
-                xml,
-                "      <DisplayUnit name=\"{d}\" factor=\"{}\"/>",
-                real_text(factor)
-            );
-        }
-        xml.push_str("    </Unit>\n");
-    }
-    xml.push_str("  </UnitDefinitions>\n");
 }
 
 fn type_definitions<M: FmuModel>(xml: &mut String) {
@@ -103,29 +54,8 @@ fn enumeration_type(xml: &mut String, e: &Enumeration) {
         e.name,
         escape(e.description)
     );
-    for (name, value, description) in e.items {
-        let _ = writeln!(
-            xml,
-            "        <Item name=\"{name}\" value=\"{value}\" description=\"{}\"/>",
-            escape(description)
-        );
-    }
+    enumeration_items(xml, e, "        ");
     xml.push_str("      </Enumeration>\n    </SimpleType>\n");
-}
-
-fn log_categories<M: FmuModel>(xml: &mut String) {
-    xml.push_str("  <LogCategories>\n");
-    let categories = Category::ALL
-        .iter()
-        .map(|c| (c.name(), c.description(M::INFO.warnings)));
-    for (name, description) in categories.chain([(LOG_ALL, LOG_ALL_DESCRIPTION.to_owned())]) {
-        let _ = writeln!(
-            xml,
-            "    <Category name=\"{name}\" description=\"{}\"/>",
-            escape(&description)
-        );
-    }
-    xml.push_str("  </LogCategories>\n");
 }
 
 fn model_variables<M: FmuModel>(xml: &mut String) {

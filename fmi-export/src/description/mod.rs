@@ -4,11 +4,14 @@
 //! Plain string formatting: the documents are small and their structure fixed by the standard.
 
 pub mod fmi2;
+pub mod fmi3;
 pub mod html;
 pub mod units;
 
+use crate::logging::{Category, LOG_ALL, LOG_ALL_DESCRIPTION};
 use crate::model::FmuModel;
-use crate::variables::{Causality, Dependencies, Initial, Variable};
+use crate::variables::{Causality, Dependencies, Enumeration, Initial, Variable};
+use std::fmt::Write;
 
 /// XML attribute escaping (also used for HTML text).
 #[must_use]
@@ -67,15 +70,105 @@ pub(crate) fn initial_unknowns<M: FmuModel>() -> impl Iterator<Item = (usize, &'
         .filter(|(_, v)| v.initial == Some(Initial::Calculated))
 }
 
+/// The XML declaration and the opening `<fmiModelDescription ...>` of FMI `version`, whose
+/// instantiation token is the attribute `token`, with the version's `extra` attributes last.
+pub(crate) fn root_element<M: FmuModel>(xml: &mut String, version: &str, token: &str, extra: &str) {
+    let info = M::INFO;
+    xml.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        xml,
+        "<fmiModelDescription\n  fmiVersion=\"{version}\"\n  modelName=\"{}\"\n  \
+         {token}=\"{}\"\n  description=\"{}\"\n  author=\"AeroelasticWing contributors\"\n  \
+         version=\"{}\"\n  copyright=\"AeroelasticWing contributors\"\n  \
+         license=\"MIT OR Apache-2.0\"\n  generationTool=\"fmi-export {LAYER_VERSION}\"\n  \
+         variableNamingConvention=\"flat\"{extra}>",
+        info.model_identifier,
+        crate::variables::token::<M>(),
+        escape(info.description),
+        info.version,
+    );
+}
+
+/// `<UnitDefinitions>` of `used` (the same in FMI 2.0 and 3.0): each unit with its SI base-unit
+/// exponents and its display unit.
+pub(crate) fn unit_definitions(xml: &mut String, used: &[&units::Unit]) {
+    if used.is_empty() {
+        return;
+    }
+    xml.push_str("  <UnitDefinitions>\n");
+    for u in used {
+        let base: String = u
+            .exponents
+            .iter()
+            .filter(|(_, e)| *e != 0)
+            .map(|(k, e)| format!(" {k}=\"{e}\""))
+            .collect();
+        let _ = write!(
+            xml,
+            "    <Unit name=\"{}\">\n      <BaseUnit{base}/>\n",
+            u.name
+        );
+        if let Some((d, factor)) = u.display {
+            let _ = writeln!(
+                xml,
+                "      <DisplayUnit name=\"{d}\" factor=\"{}\"/>",
+                real_text(factor)
+            );
+        }
+        xml.push_str("    </Unit>\n");
+    }
+    xml.push_str("  </UnitDefinitions>\n");
+}
+
+/// The `<Item>`s of an enumeration type, each line starting with `indent`.
+pub(crate) fn enumeration_items(xml: &mut String, e: &Enumeration, indent: &str) {
+    for (name, value, description) in e.items {
+        let _ = writeln!(
+            xml,
+            "{indent}<Item name=\"{name}\" value=\"{value}\" description=\"{}\"/>",
+            escape(description)
+        );
+    }
+}
+
+/// `<LogCategories>` (the same in FMI 2.0 and 3.0).
+pub(crate) fn log_categories<M: FmuModel>(xml: &mut String) {
+    xml.push_str("  <LogCategories>\n");
+    let categories = Category::ALL
+        .iter()
+        .map(|c| (c.name(), c.description(M::INFO.warnings)));
+    for (name, description) in categories.chain([(LOG_ALL, LOG_ALL_DESCRIPTION.to_owned())]) {
+        let _ = writeln!(
+            xml,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(&description)
+        );
+    }
+    xml.push_str("  </LogCategories>\n");
+}
+
+/// `<DefaultExperiment>` (the same in FMI 2.0 and 3.0).
+pub(crate) fn default_experiment<M: FmuModel>(xml: &mut String) {
+    let (start, stop, step) = M::INFO.default_experiment;
+    let _ = writeln!(
+        xml,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        real_text(start),
+        real_text(stop),
+        real_text(step)
+    );
+}
+
 /// The version of this layer, for `generationTool`.
 pub(crate) const LAYER_VERSION: &str = env!("CARGO_PKG_VERSION");
 
-/// The files a model's FMUs are packaged from, by their name: `FMI2.xml` (the FMI 2.0
-/// modelDescription) and `index.html` (the documentation).
+/// The files a model's FMUs are packaged from, by their name: `FMI2.xml` and `FMI3.xml` (the
+/// modelDescriptions of FMI 2.0 and 3.0) and `index.html` (the documentation).
 #[must_use]
 pub fn files<M: FmuModel>() -> Vec<(&'static str, String)> {
     vec![
         ("FMI2.xml", fmi2::model_description::<M>()),
+        ("FMI3.xml", fmi3::model_description::<M>()),
         ("index.html", html::documentation::<M>()),
     ]
 }
