@@ -11,7 +11,7 @@ pub type Entry = (String, Vec<u8>);
 
 /// How one FMI version lays out an archive.
 pub struct Version {
-    /// The folder under `target/fmu/` ("2.0").
+    /// The folder under `target/fmu/` ("2.0", "3.0").
     pub name: &'static str,
     /// The file of `modelDescription/<model>/` that becomes `modelDescription.xml`.
     pub model_description: &'static str,
@@ -19,12 +19,20 @@ pub struct Version {
     pub binaries: &'static str,
 }
 
-/// The versions every FMU is packaged for.
-pub const VERSIONS: [Version; 1] = [Version {
-    name: "2.0",
-    model_description: "FMI2.xml",
-    binaries: "binaries/linux64",
-}];
+/// The versions every FMU is packaged for, each with the same binary (it exports both APIs)
+/// under the platform folder its standard names.
+pub const VERSIONS: [Version; 2] = [
+    Version {
+        name: "2.0",
+        model_description: "FMI2.xml",
+        binaries: "binaries/linux64",
+    },
+    Version {
+        name: "3.0",
+        model_description: "FMI3.xml",
+        binaries: "binaries/x86_64-linux",
+    },
+];
 
 /// The files of one FMU archive, sorted by path.
 pub fn entries(
@@ -91,38 +99,60 @@ pub fn check(fmu: &Path, entries: &[Entry]) -> Result<(), Box<dyn Error>> {
 mod tests {
     use super::*;
 
-    fn fmi2_entries(xml: &str, binary: &[u8]) -> Vec<Entry> {
-        entries(&VERSIONS[0], "AeroelasticWing", xml, binary, "<html/>")
+    fn entries_of(version: &Version, xml: &str, binary: &[u8]) -> Vec<Entry> {
+        entries(version, "AeroelasticWing", xml, binary, "<html/>")
     }
 
     #[test]
     fn the_same_sources_give_the_same_bytes() {
-        let entries = fmi2_entries("<xml/>", b"binary");
-        let first = zip(&entries).unwrap();
-        std::thread::sleep(std::time::Duration::from_millis(1100));
-        assert_eq!(zip(&entries).unwrap(), first);
+        for version in &VERSIONS {
+            let entries = entries_of(version, "<xml/>", b"binary");
+            let first = zip(&entries).unwrap();
+            std::thread::sleep(std::time::Duration::from_millis(1100));
+            assert_eq!(zip(&entries).unwrap(), first, "FMI {}", version.name);
+        }
     }
 
     #[test]
     fn entries_are_sorted_and_laid_out_as_fmi_requires() {
-        let names: Vec<String> = fmi2_entries("<xml/>", b"binary")
-            .into_iter()
-            .map(|(p, _)| p)
-            .collect();
+        let layout = |version: &Version| -> Vec<String> {
+            entries_of(version, "<xml/>", b"binary")
+                .into_iter()
+                .map(|(p, _)| p)
+                .collect()
+        };
         assert_eq!(
-            names,
+            layout(&VERSIONS[0]),
             [
                 "binaries/linux64/AeroelasticWing.so",
                 "documentation/index.html",
                 "modelDescription.xml"
             ]
         );
+        // FMI 3.0 section 2.5.1: platform tuples name the binary folders.
+        assert_eq!(
+            layout(&VERSIONS[1]),
+            [
+                "binaries/x86_64-linux/AeroelasticWing.so",
+                "documentation/index.html",
+                "modelDescription.xml"
+            ]
+        );
+        assert_eq!(
+            VERSIONS.map(|v| (v.name, v.model_description)),
+            [("2.0", "FMI2.xml"), ("3.0", "FMI3.xml")]
+        );
     }
 
     #[test]
     fn other_sources_give_other_bytes() {
-        let a = zip(&fmi2_entries("<xml/>", b"binary")).unwrap();
-        let b = zip(&fmi2_entries("<xml/>", b"binarz")).unwrap();
-        assert_ne!(a, b);
+        for version in &VERSIONS {
+            let a = zip(&entries_of(version, "<xml/>", b"binary")).unwrap();
+            let b = zip(&entries_of(version, "<xml/>", b"binarz")).unwrap();
+            assert_ne!(a, b, "FMI {}", version.name);
+        }
+        let fmi2 = zip(&entries_of(&VERSIONS[0], "<xml/>", b"binary")).unwrap();
+        let fmi3 = zip(&entries_of(&VERSIONS[1], "<xml/>", b"binary")).unwrap();
+        assert_ne!(fmi2, fmi3);
     }
 }

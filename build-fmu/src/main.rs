@@ -1,7 +1,8 @@
 //! `cargo build-fmu [-- --no-demo]`: builds every FMU crate of the workspace in release mode,
 //! writes their modelDescription files under `modelDescription/<model>/`, lays out and zips
-//! each FMU reproducibly for FMI 2.0, checks the archives and their binaries, and runs a short
-//! demonstration of the wing through its packaged binary's C API.
+//! each FMU reproducibly for FMI 2.0 and FMI 3.0 (one binary exports both APIs), checks the
+//! archives and their binaries, and runs a short demonstration of the wing through its packaged
+//! FMI 2.0 binary's C API.
 
 mod archive;
 mod demo;

@@ -1,0 +1,193 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="3.0"
+  modelName="AeroelasticWing"
+  instantiationToken="{03f42bca-9b1c-b3ba-221f-410433b24208}"
+  description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
+  author="AeroelasticWing contributors"
+  version="0.1.0"
+  copyright="AeroelasticWing contributors"
+  license="MIT OR Apache-2.0"
+  generationTool="fmi-export 0.1.0"
+  variableNamingConvention="flat">
+  <CoSimulation
+    modelIdentifier="AeroelasticWing"
+    canHandleVariableCommunicationStepSize="true"
+    maxOutputDerivativeOrder="0"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="false"
+    providesAdjointDerivatives="false"
+    providesPerElementDependencies="false"
+    hasEventMode="false"
+    providesIntermediateUpdate="false"
+    mightReturnEarlyFromDoStep="false"
+    canReturnEarlyAfterIntermediateUpdate="false"
+    providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="1/m2">
+      <BaseUnit m="-2"/>
+    </Unit>
+    <Unit name="1/rad2">
+      <BaseUnit rad="-2"/>
+    </Unit>
+    <Unit name="kg/s">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="kg.m2/s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="s" unit="s"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="rad shown in deg" unit="rad" displayUnit="deg"/>
+    <Float64Type name="rad/s shown in deg/s" unit="rad/s" displayUnit="deg/s"/>
+    <Float64Type name="m/s2" unit="m/s2"/>
+    <Float64Type name="rad/s2 shown in deg/s2" unit="rad/s2" displayUnit="deg/s2"/>
+    <Float64Type name="Hz" unit="Hz"/>
+    <Float64Type name="kg" unit="kg"/>
+    <Float64Type name="kg.m2" unit="kg.m2"/>
+    <Float64Type name="N/m" unit="N/m"/>
+    <Float64Type name="N.m/rad" unit="N.m/rad"/>
+    <Float64Type name="1/m2" unit="1/m2"/>
+    <Float64Type name="1/rad2" unit="1/rad2"/>
+    <Float64Type name="kg/s" unit="kg/s"/>
+    <Float64Type name="kg.m2/s" unit="kg.m2/s"/>
+    <Float64Type name="kg/m3" unit="kg/m3"/>
+    <EnumerationType name="Solver" description="Fixed-step integrator">
+      <Item name="rk4" value="1" description="classical fourth-order Runge-Kutta"/>
+      <Item name="houbolt" value="2" description="Houbolt's implicit backward-difference method (the paper's)"/>
+    </EnumerationType>
+    <EnumerationType name="AeroModel" description="Circulatory aerodynamic model">
+      <Item name="quasi_steady" value="1" description="Theodorsen's C = 1 (the paper's choice)"/>
+      <Item name="unsteady" value="2" description="Wagner's function with R. T. Jones' approximation (two lag states)"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Life-cycle events: entering and leaving initialization, termination, reset, FMU state save and restore"/>
+    <Category name="logStatusWarning" description="Warnings: flight past the stall angle, no flutter below the search limit"/>
+    <Category name="logStatusError" description="Errors: illegal calls, bad values, invalid parameters, failed steps"/>
+    <Category name="logAll" description="Every message"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="43" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="V_inf" valueReference="0" description="Freestream velocity (from a tunnel or flight model), &gt;= 0" causality="input" variability="continuous" declaredType="m/s" start="0" min="0"/>
+    <Float64 name="F_ext" valueReference="1" description="External force on the elastic axis along +y (downward)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="M_ext" valueReference="2" description="External moment about the elastic axis, nose-up (e.g. from a control law)" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="y" valueReference="3" description="Plunge displacement of the elastic axis, positive down" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="alpha" valueReference="4" description="Pitch angle, positive nose-up" causality="output" variability="continuous" initial="calculated" declaredType="rad shown in deg"/>
+    <Float64 name="y_dot" valueReference="5" description="Plunge rate" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="alpha_dot" valueReference="6" description="Pitch rate" causality="output" variability="continuous" initial="calculated" declaredType="rad/s shown in deg/s"/>
+    <Float64 name="y_ddot" valueReference="7" description="Plunge acceleration (what the carriage accelerometer measures)" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="alpha_ddot" valueReference="8" description="Pitch acceleration" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2 shown in deg/s2"/>
+    <Float64 name="lift" valueReference="9" description="Total aerodynamic lift over the span, positive up" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="moment" valueReference="10" description="Total aerodynamic moment about the elastic axis, positive nose-up" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="f_alpha" valueReference="11" description="Undamped frequency of the coupled pitch-dominated mode at V = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Hz"/>
+    <Float64 name="f_y" valueReference="12" description="Undamped frequency of the coupled plunge-dominated mode at V = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Hz"/>
+    <Float64 name="V_flutter" valueReference="13" description="Linear flutter speed from an eigenvalue analysis: the smallest V at which a mode's damping crosses zero (static divergence when f_flutter = 0); 0 when the wing is stable up to 300 m/s (the search limit; a warning is logged)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="m/s"/>
+    <Float64 name="f_flutter" valueReference="14" description="Frequency of the mode that goes unstable at V_flutter; 0 for static divergence or no instability" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Hz"/>
+    <Float64 name="m_T" valueReference="15" description="Total mass that plunges (carriage + wing), &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="10.3" min="0"/>
+    <Float64 name="m_w" valueReference="16" description="Mass that pitches (the wing), &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="1.662" min="0"/>
+    <Float64 name="I_e" valueReference="17" description="Moment of inertia of the wing about the elastic axis, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" start="0.0174" min="0"/>
+    <Float64 name="r" valueReference="18" description="Distance from the elastic axis to the c.g., positive aft" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0287"/>
+    <Float64 name="b" valueReference="19" description="Semichord, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.1064" min="0"/>
+    <Float64 name="span" valueReference="20" description="Span s (the loads per unit span are multiplied by it), &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.6" min="0"/>
+    <Float64 name="a" valueReference="21" description="Elastic-axis position aft of midchord in semichords, -1 &lt; a &lt; 1" causality="parameter" variability="fixed" initial="exact" start="-0.45" min="-1" max="1"/>
+    <Float64 name="K_y" valueReference="22" description="Linear plunge stiffness, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="2860" min="0"/>
+    <Float64 name="K_alpha" valueReference="23" description="Linear pitch stiffness, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" start="2.57" min="0"/>
+    <Float64 name="xi" valueReference="24" description="Cubic hardening of the plunge spring: K_y (y + xi y^3) (Fig. 8: 0.09)" causality="parameter" variability="fixed" initial="exact" declaredType="1/m2" start="0" min="0"/>
+    <Float64 name="zeta" valueReference="25" description="Cubic hardening of the pitch spring: K_alpha (alpha + zeta alpha^3) (Fig. 8: 50)" causality="parameter" variability="fixed" initial="exact" declaredType="1/rad2" start="0" min="0"/>
+    <Float64 name="C_y" valueReference="26" description="Viscous plunge damping" causality="parameter" variability="fixed" initial="exact" declaredType="kg/s" start="7.3" min="0"/>
+    <Float64 name="C_alpha" valueReference="27" description="Viscous pitch damping" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2/s" start="0.008" min="0"/>
+    <Float64 name="mu_y" valueReference="28" description="Coulomb coefficient of the plunge carriage (force mu_y m_T g)" causality="parameter" variability="fixed" initial="exact" start="0.0125" min="0"/>
+    <Float64 name="mu_alpha" valueReference="29" description="Coulomb coefficient of the pitch bearing (moment mu_alpha m_w g r_b)" causality="parameter" variability="fixed" initial="exact" start="0.0252" min="0"/>
+    <Float64 name="r_b" valueReference="30" description="Reference length of the pitch friction, the bearing radius (not in the seed)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0127" min="0"/>
+    <Float64 name="rho" valueReference="31" description="Air density (not in the seed; ISA sea level)" causality="parameter" variability="fixed" initial="exact" declaredType="kg/m3" start="1.225" min="0"/>
+    <Float64 name="g" valueReference="32" description="Gravitational acceleration (sets the Coulomb friction loads)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" start="9.81" min="0"/>
+    <Float64 name="theta" valueReference="33" description="Static angle of attack" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0"/>
+    <Float64 name="alpha_stall" valueReference="34" description="Edge of linear aerodynamics, &gt; 0: past it the FMU warns once, it does not stop" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0.2618" min="0"/>
+    <Float64 name="y0" valueReference="35" description="Initial plunge displacement" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0254"/>
+    <Float64 name="alpha0" valueReference="36" description="Initial pitch angle" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0.175"/>
+    <Float64 name="y_dot0" valueReference="37" description="Initial plunge rate" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" start="0"/>
+    <Float64 name="alpha_dot0" valueReference="38" description="Initial pitch rate" causality="parameter" variability="fixed" initial="exact" declaredType="rad/s shown in deg/s" start="0"/>
+    <Float64 name="h_internal" valueReference="39" description="Largest internal step; 0 = automatic (1/256 of the shorter free-vibration period at V = 0)" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0" min="0"/>
+    <Enumeration name="solver" valueReference="40" description="Fixed-step integrator: rk4 = 1, houbolt = 2" causality="parameter" variability="fixed" initial="exact" declaredType="Solver" start="1"/>
+    <Enumeration name="aero_model" valueReference="41" description="Aerodynamic model: quasi_steady = 1, unsteady = 2" causality="parameter" variability="fixed" initial="exact" declaredType="AeroModel" start="1"/>
+    <Boolean name="kinematic_nonlinearity" valueReference="42" description="Keep the paper's cos/sin kinematic terms; false gives the classical linear kinematics" causality="parameter" variability="fixed" initial="exact" start="true"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="3" dependencies=""/>
+    <Output valueReference="4" dependencies=""/>
+    <Output valueReference="5" dependencies=""/>
+    <Output valueReference="6" dependencies=""/>
+    <Output valueReference="7" dependencies="0 1 2"/>
+    <Output valueReference="8" dependencies="0 1 2"/>
+    <Output valueReference="9" dependencies="0 1 2"/>
+    <Output valueReference="10" dependencies="0 1 2"/>
+    <InitialUnknown valueReference="3" dependencies="35"/>
+    <InitialUnknown valueReference="4" dependencies="36"/>
+    <InitialUnknown valueReference="5" dependencies="37"/>
+    <InitialUnknown valueReference="6" dependencies="38"/>
+    <InitialUnknown valueReference="7"/>
+    <InitialUnknown valueReference="8"/>
+    <InitialUnknown valueReference="9"/>
+    <InitialUnknown valueReference="10"/>
+    <InitialUnknown valueReference="11"/>
+    <InitialUnknown valueReference="12"/>
+    <InitialUnknown valueReference="13"/>
+    <InitialUnknown valueReference="14"/>
+  </ModelStructure>
+</fmiModelDescription>
