@@ -1,9 +1,11 @@
-//! The normal step path (set inputs, fmi2DoStep, read outputs) allocates nothing, so a master
-//! with real-time needs can call it.
+//! The normal step path (set inputs, DoStep, read outputs) allocates nothing, through either FMI
+//! version, so a master with real-time needs can call it.
 
 use aeroelastic_wing_fmu::fmi2_exports::*;
+use aeroelastic_wing_fmu::fmi3_exports::*;
 use aeroelastic_wing_fmu::WingFmu;
 use fmi_export::fmi2::*;
+use fmi_export::fmi3::*;
 use fmi_export::variables;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -43,7 +45,12 @@ fn stepping_allocates_nothing() {
         assert_eq!(
             allocations_while_stepping(solver, aero_model),
             0,
-            "solver {solver}, aero_model {aero_model}"
+            "FMI 2.0, solver {solver}, aero_model {aero_model}"
+        );
+        assert_eq!(
+            allocations_while_stepping_fmi3(solver.into(), aero_model.into()),
+            0,
+            "FMI 3.0, solver {solver}, aero_model {aero_model}"
         );
     }
     // The counter itself works.
@@ -95,6 +102,75 @@ fn allocations_while_stepping(solver: i32, aero_model: i32) -> usize {
         }
         let after = ALLOCATIONS.with(Cell::get);
         fmi2FreeInstance(c);
+        after - before
+    }
+}
+
+/// As [`allocations_while_stepping`], through FMI 3.0: SetFloat64, fmi3DoStep with its
+/// out-arguments, GetFloat64 of outputs and of the independent variable `time`.
+fn allocations_while_stepping_fmi3(solver: i64, aero_model: i64) -> usize {
+    let token = CString::new(variables::token::<WingFmu>()).unwrap();
+    let inputs = [vr("V_inf"), vr("F_ext"), vr("M_ext")];
+    let time = variables::time_value_reference::<WingFmu>();
+    let outputs = [
+        vr("y"),
+        time,
+        vr("alpha"),
+        vr("y_ddot"),
+        vr("lift"),
+        vr("moment"),
+    ];
+    let mut values = [0.0; 6];
+    let (mut event, mut terminate, mut early, mut reached) = (false, false, false, 0.0);
+    unsafe {
+        let c = fmi3InstantiateCoSimulation(
+            c"a".as_ptr(),
+            token.as_ptr(),
+            null(),
+            false,
+            false,
+            false,
+            false,
+            null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            None,
+        );
+        assert_eq!(
+            fmi3SetFloat64(c, &vr("alpha0"), 1, &0.01, 1),
+            fmi3Status::fmi3OK
+        );
+        let enumerations = [vr("solver"), vr("aero_model")];
+        let choice = [solver, aero_model];
+        let status = fmi3SetInt64(c, enumerations.as_ptr(), 2, choice.as_ptr(), 2);
+        assert_eq!(status, fmi3Status::fmi3OK);
+        fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0);
+        fmi3ExitInitializationMode(c);
+        let before = ALLOCATIONS.with(Cell::get);
+        for k in 0..2000 {
+            let t = f64::from(k) * 1e-3;
+            let u = [10.0, (3.0 * t).sin(), 0.0];
+            let status = fmi3SetFloat64(c, inputs.as_ptr(), 3, u.as_ptr(), 3);
+            assert_eq!(status, fmi3Status::fmi3OK);
+            let status = fmi3DoStep(
+                c,
+                t,
+                1e-3,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut reached,
+            );
+            assert_eq!(status, fmi3Status::fmi3OK);
+            let n = outputs.len();
+            let status = fmi3GetFloat64(c, outputs.as_ptr(), n, values.as_mut_ptr(), n);
+            assert_eq!(status, fmi3Status::fmi3OK);
+        }
+        let after = ALLOCATIONS.with(Cell::get);
+        assert_eq!(values[1], reached, "time is read");
+        fmi3FreeInstance(c);
         after - before
     }
 }

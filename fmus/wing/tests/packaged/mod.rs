@@ -1,4 +1,4 @@
-//! Helpers shared by the integration tests that load the packaged FMU.
+//! Helpers shared by the integration tests that load the packaged FMUs.
 
 #![allow(dead_code)]
 
@@ -6,14 +6,32 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-/// The packaged FMU, (re)built once per test binary by `cargo run --release -p build-fmu`.
+/// The packaged FMI 2.0 FMU, target/fmu/2.0/AeroelasticWing.fmu (see [`packaged`]).
+pub fn packaged_fmu() -> &'static Path {
+    static FMU: OnceLock<PathBuf> = OnceLock::new();
+    FMU.get_or_init(|| packaged("2.0"))
+}
+
+/// The packaged FMI 3.0 FMU, target/fmu/3.0/AeroelasticWing.fmu (see [`packaged`]).
+pub fn packaged_fmu3() -> &'static Path {
+    static FMU: OnceLock<PathBuf> = OnceLock::new();
+    FMU.get_or_init(|| packaged("3.0"))
+}
+
+/// The workspace root.
+pub fn workspace_root() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
+/// The FMU of FMI `version`, after the packaging has run once per test binary
+/// (`cargo run --release -p build-fmu`).
 ///
 /// The packager is incremental: when nothing changed it only re-zips the same bytes, so the
 /// tests always see an FMU built from the current sources, never a stale one.
-pub fn packaged_fmu() -> &'static Path {
-    static FMU: OnceLock<PathBuf> = OnceLock::new();
-    FMU.get_or_init(|| {
-        let root = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+fn packaged(version: &str) -> PathBuf {
+    static BUILT: OnceLock<()> = OnceLock::new();
+    let root = workspace_root();
+    BUILT.get_or_init(|| {
         let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
         let status = Command::new(cargo)
             .current_dir(root)
@@ -32,12 +50,12 @@ pub fn packaged_fmu() -> &'static Path {
             status.success(),
             "building the FMU failed ({status}); run `cargo build-fmu` to see why"
         );
-        let fmu = root.join("target/fmu/2.0/AeroelasticWing.fmu");
-        assert!(
-            fmu.is_file(),
-            "{} is missing; run `cargo build-fmu`",
-            fmu.display()
-        );
-        fmu
-    })
+    });
+    let fmu = root.join(format!("target/fmu/{version}/AeroelasticWing.fmu"));
+    assert!(
+        fmu.is_file(),
+        "{} is missing; run `cargo build-fmu`",
+        fmu.display()
+    );
+    fmu
 }

@@ -1,0 +1,678 @@
+//! The FMI 3.0 C API called directly from Rust (the FMU crate's rlib exports the same functions
+//! as the packaged binary): the co-simulation state machine, fmi3DoStep's out-arguments,
+//! nValues, the typed accessors, and misuse refused with a logged reason, never a crash.
+
+use aeroelastic_wing_fmu::fmi3_exports::*;
+use aeroelastic_wing_fmu::WingFmu;
+use fmi_export::fmi3::*;
+use fmi_export::variables;
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::ptr::{null, null_mut};
+use std::sync::Mutex;
+
+/// What the FMU logged: (status, category, message).
+type Log = Mutex<Vec<(fmi3Status, String, String)>>;
+
+/// The logMessage callback; `env` is the [`Log`].
+unsafe extern "C" fn log_message(
+    env: fmi3InstanceEnvironment,
+    status: fmi3Status,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+    let log = &*env.cast::<Log>();
+    log.lock()
+        .unwrap()
+        .push((status, text(category), text(message)));
+}
+
+/// An importer's side of instances: the log their callback fills.
+struct Importer {
+    log: Box<Log>,
+}
+
+/// What an instantiation asks for besides the token.
+#[derive(Clone, Copy, Default)]
+struct Options {
+    event_mode_used: bool,
+    early_return_allowed: bool,
+    intermediate_variables: usize,
+}
+
+impl Importer {
+    fn new() -> Self {
+        Importer {
+            log: Box::default(),
+        }
+    }
+
+    fn env(&self) -> *mut c_void {
+        (&*self.log as *const Log).cast_mut().cast()
+    }
+
+    fn instantiate_with(&self, token: &str, options: Options) -> fmi3Instance {
+        let token = CString::new(token).unwrap();
+        let required = [vr("V_inf"); 2];
+        unsafe {
+            fmi3InstantiateCoSimulation(
+                c"test".as_ptr(),
+                token.as_ptr(),
+                null(),
+                false,
+                false,
+                options.event_mode_used,
+                options.early_return_allowed,
+                required.as_ptr(),
+                options.intermediate_variables,
+                self.env(),
+                Some(log_message),
+                None,
+            )
+        }
+    }
+
+    fn instantiate(&self) -> Instance {
+        let c = self.instantiate_with(&variables::token::<WingFmu>(), Options::default());
+        assert!(!c.is_null(), "instantiates: {:?}", self.messages());
+        Instance(c)
+    }
+
+    fn messages(&self) -> Vec<String> {
+        let log = self.log.lock().unwrap();
+        log.iter().map(|(_, _, m)| m.clone()).collect()
+    }
+
+    fn logged(&self, text: &str) -> bool {
+        self.messages().iter().any(|m| m.contains(text))
+    }
+
+    #[track_caller]
+    fn assert_logged(&self, text: &str) {
+        assert!(self.logged(text), "no {text:?} in {:#?}", self.messages());
+    }
+}
+
+/// An instance, freed on drop.
+struct Instance(fmi3Instance);
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        unsafe { fmi3FreeInstance(self.0) }
+    }
+}
+
+fn vr(name: &str) -> u32 {
+    variables::value_reference::<WingFmu>(name).unwrap()
+}
+
+/// What fmi3DoStep returned and wrote.
+#[derive(Debug, PartialEq)]
+struct Step {
+    status: fmi3Status,
+    event_handling_needed: bool,
+    terminate_simulation: bool,
+    early_return: bool,
+    last_successful_time: f64,
+}
+
+impl Instance {
+    fn set(&self, name: &str, value: f64) -> fmi3Status {
+        unsafe { fmi3SetFloat64(self.0, &vr(name), 1, &value, 1) }
+    }
+
+    fn get(&self, name: &str) -> (fmi3Status, f64) {
+        let mut value = f64::NAN;
+        let status = unsafe { fmi3GetFloat64(self.0, &vr(name), 1, &mut value, 1) };
+        (status, value)
+    }
+
+    fn enter_initialization(&self, stop: Option<f64>) -> fmi3Status {
+        let stop_time = stop.unwrap_or(0.0);
+        unsafe { fmi3EnterInitializationMode(self.0, false, 0.0, 0.0, stop.is_some(), stop_time) }
+    }
+
+    fn initialize(&self) -> fmi3Status {
+        assert_eq!(self.enter_initialization(None), OK);
+        unsafe { fmi3ExitInitializationMode(self.0) }
+    }
+
+    /// A step whose out-arguments start as the opposite of what the FMU must write.
+    fn step(&self, t: f64, h: f64) -> Step {
+        let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
+        let status = unsafe {
+            fmi3DoStep(
+                self.0,
+                t,
+                h,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+        };
+        Step {
+            status,
+            event_handling_needed: event,
+            terminate_simulation: terminate,
+            early_return: early,
+            last_successful_time: last,
+        }
+    }
+}
+
+const ERROR: fmi3Status = fmi3Status::fmi3Error;
+const OK: fmi3Status = fmi3Status::fmi3OK;
+
+fn step_result(status: fmi3Status, last_successful_time: f64) -> Step {
+    Step {
+        status,
+        event_handling_needed: false,
+        terminate_simulation: false,
+        early_return: false,
+        last_successful_time,
+    }
+}
+
+#[test]
+fn version_is_that_of_the_headers() {
+    assert_eq!(unsafe { CStr::from_ptr(fmi3GetVersion()) }, c"3.0");
+}
+
+#[test]
+fn instantiation_checks_the_token_the_name_and_what_is_asked_for() {
+    let importer = Importer::new();
+    let token = variables::token::<WingFmu>();
+    let wrong = "{00000000-0000-0000-0000-000000000000}";
+    assert!(importer
+        .instantiate_with(wrong, Options::default())
+        .is_null());
+    importer.assert_logged(&format!("wrong instantiationToken {wrong}"));
+    let refusals = [
+        (
+            Options {
+                event_mode_used: true,
+                ..Options::default()
+            },
+            "hasEventMode = false",
+        ),
+        (
+            Options {
+                early_return_allowed: true,
+                ..Options::default()
+            },
+            "canReturnEarlyAfterIntermediateUpdate = false",
+        ),
+        (
+            Options {
+                intermediate_variables: 2,
+                ..Options::default()
+            },
+            "providesIntermediateUpdate = false",
+        ),
+    ];
+    for (options, reason) in refusals {
+        assert!(
+            importer.instantiate_with(&token, options).is_null(),
+            "{reason}"
+        );
+        importer.assert_logged(reason);
+    }
+    let token = CString::new(token).unwrap();
+    let env = importer.env();
+    let log = Some(log_message as unsafe extern "C" fn(_, _, _, _));
+    unsafe {
+        let blank = fmi3InstantiateCoSimulation(
+            c" ".as_ptr(),
+            token.as_ptr(),
+            null(),
+            false,
+            false,
+            false,
+            false,
+            null(),
+            0,
+            env,
+            log,
+            None,
+        );
+        assert!(blank.is_null());
+        importer.assert_logged("fmi3InstantiateCoSimulation: missing instance name");
+        let me = fmi3InstantiateModelExchange(
+            c"me".as_ptr(),
+            token.as_ptr(),
+            null(),
+            false,
+            false,
+            env,
+            log,
+        );
+        assert!(me.is_null());
+        importer.assert_logged("fmi3InstantiateModelExchange: not supported");
+        let se = fmi3InstantiateScheduledExecution(
+            c"se".as_ptr(),
+            token.as_ptr(),
+            null(),
+            false,
+            false,
+            env,
+            log,
+            None,
+            None,
+            None,
+        );
+        assert!(se.is_null());
+        importer.assert_logged("fmi3InstantiateScheduledExecution: not supported");
+    }
+}
+
+#[test]
+fn exit_initialization_leads_straight_to_step_mode() {
+    let importer = Importer::new();
+    let c = importer.instantiate();
+    assert_eq!(c.step(0.0, 1e-3), step_result(ERROR, 0.0));
+    importer.assert_logged("fmi3DoStep: Illegal call sequence");
+    assert_eq!(c.set("alpha0", 0.01), OK, "too small to stall (a warning)");
+    assert_eq!(c.initialize(), OK);
+    // No Event Mode, so fmi3EnterStepMode (which leaves it) is never legal ...
+    assert_eq!(unsafe { fmi3EnterStepMode(c.0) }, ERROR);
+    importer.assert_logged("fmi3EnterStepMode: not supported: hasEventMode = false");
+    // ... and the instance steps right away.
+    assert_eq!(c.step(0.0, 0.25), step_result(OK, 0.25));
+    assert_eq!(c.step(0.25, 0.5), step_result(OK, 0.75));
+    // A refused step reports the time the FMU is still at.
+    assert_eq!(c.step(0.5, 0.25), step_result(ERROR, 0.75));
+    importer.assert_logged("Expected currentCommunicationPoint = 0.75 but was 0.5");
+    assert_eq!(unsafe { fmi3Terminate(c.0) }, OK);
+    assert_eq!(c.step(0.75, 0.25), step_result(ERROR, 0.75));
+    assert_eq!(c.get("alpha").0, OK, "terminated instances are readable");
+    assert_eq!(unsafe { fmi3Reset(c.0) }, OK);
+    assert_eq!(c.get("alpha").0, ERROR, "a reset instance is Instantiated");
+    assert_eq!(c.set("alpha0", 0.01), OK);
+    assert_eq!(c.initialize(), OK);
+    assert_eq!(c.step(0.0, 0.25), step_result(OK, 0.25));
+}
+
+#[test]
+fn enter_initialization_mode_takes_the_experiment() {
+    let importer = Importer::new();
+    let c = importer.instantiate();
+    assert_eq!(c.set("alpha0", 0.01), OK);
+    let refused = unsafe { fmi3EnterInitializationMode(c.0, true, 1e-6, 1.0, true, 0.5) };
+    assert_eq!(refused, ERROR);
+    importer.assert_logged("stopTime = 0.5 must be finite and >= startTime = 1");
+    assert_eq!(
+        unsafe { fmi3EnterInitializationMode(c.0, true, 1e-6, 1.0, true, 1.5) },
+        OK
+    );
+    assert_eq!(unsafe { fmi3ExitInitializationMode(c.0) }, OK);
+    assert_eq!(c.step(1.0, 0.5), step_result(OK, 1.5));
+    assert_eq!(c.step(1.5, 0.5), step_result(ERROR, 1.5));
+    importer.assert_logged("would pass stopTime = 1.5");
+}
+
+#[test]
+fn values_are_arrays_with_one_value_per_scalar_variable() {
+    let importer = Importer::new();
+    let c = importer.instantiate();
+    assert_eq!(c.set("y0", 0.01), OK);
+    assert_eq!(c.initialize(), OK);
+    let vrs = [vr("y"), vr("m_T")];
+    let mut values = [f64::NAN; 3];
+    let status = unsafe { fmi3GetFloat64(c.0, vrs.as_ptr(), 2, values.as_mut_ptr(), 3) };
+    assert_eq!(status, ERROR);
+    importer.assert_logged("fmi3GetFloat64: nValues = 3, but the 2 variables are scalars");
+    let status = unsafe { fmi3GetFloat64(c.0, vrs.as_ptr(), 2, values.as_mut_ptr(), 2) };
+    assert_eq!((status, values[..2].to_vec()), (OK, vec![0.01, 10.3]));
+    let inputs = [vr("F_ext"), vr("M_ext")];
+    let status = unsafe { fmi3SetFloat64(c.0, inputs.as_ptr(), 2, [1.0; 2].as_ptr(), 1) };
+    assert_eq!(status, ERROR);
+    importer.assert_logged("fmi3SetFloat64: nValues = 1");
+    assert_eq!(c.get("F_ext"), (OK, 0.0), "nothing set by a refused call");
+}
+
+#[test]
+fn time_is_the_independent_variable() {
+    let importer = Importer::new();
+    let c = importer.instantiate();
+    assert_eq!(c.initialize(), OK);
+    assert_eq!(c.step(0.0, 0.125).status, OK);
+    let time = variables::time_value_reference::<WingFmu>();
+    let vrs = [time, vr("m_T"), time];
+    let mut values = [f64::NAN; 3];
+    let status = unsafe { fmi3GetFloat64(c.0, vrs.as_ptr(), 3, values.as_mut_ptr(), 3) };
+    assert_eq!((status, values), (OK, [0.125, 10.3, 0.125]));
+    let inputs = [vr("F_ext"), time];
+    let status = unsafe { fmi3SetFloat64(c.0, inputs.as_ptr(), 2, [2.0, 1.0].as_ptr(), 2) };
+    assert_eq!(status, ERROR);
+    importer.assert_logged(&format!(
+        "time (value reference {time}) is the independent variable and cannot be set"
+    ));
+    assert_eq!(
+        c.get("F_ext"),
+        (OK, 2.0),
+        "the values before the refused one are set"
+    );
+    let mut integer = 0;
+    assert_eq!(
+        unsafe { fmi3GetInt64(c.0, &time, 1, &mut integer, 1) },
+        ERROR
+    );
+    importer.assert_logged("is a Float64 variable");
+}
+
+#[test]
+fn enumerations_are_int64_and_booleans_c_bool() {
+    let importer = Importer::new();
+    let c = importer.instantiate();
+    let enumerations = [vr("solver"), vr("aero_model")];
+    let choice: [i64; 2] = [2, 2];
+    let status = unsafe { fmi3SetInt64(c.0, enumerations.as_ptr(), 2, choice.as_ptr(), 2) };
+    assert_eq!(status, OK);
+    for bad in [3, i64::MAX, i64::MIN] {
+        assert_eq!(
+            unsafe { fmi3SetInt64(c.0, &vr("solver"), 1, &bad, 1) },
+            ERROR
+        );
+        importer.assert_logged("is not an item of the enumeration Solver");
+    }
+    let off = false;
+    let flag = vr("kinematic_nonlinearity");
+    assert_eq!(unsafe { fmi3SetBoolean(c.0, &flag, 1, &off, 1) }, OK);
+    assert_eq!(c.initialize(), OK);
+    let (mut read, mut on) = ([0i64; 2], true);
+    let status = unsafe { fmi3GetInt64(c.0, enumerations.as_ptr(), 2, read.as_mut_ptr(), 2) };
+    assert_eq!((status, read), (OK, [2, 2]));
+    assert_eq!(unsafe { fmi3GetBoolean(c.0, &flag, 1, &mut on, 1) }, OK);
+    assert!(!on);
+    // A Real through the Int64 accessor, an enumeration through Float64's.
+    let mut x = 0.0;
+    assert_eq!(
+        unsafe { fmi3GetInt64(c.0, &vr("m_T"), 1, read.as_mut_ptr(), 1) },
+        ERROR
+    );
+    assert_eq!(
+        unsafe { fmi3GetFloat64(c.0, &vr("solver"), 1, &mut x, 1) },
+        ERROR
+    );
+    importer.assert_logged("variable m_T (value reference 15) is of type Real");
+    importer.assert_logged("variable solver (value reference 40) is of type Integer");
+}
+
+#[test]
+fn types_without_variables_name_the_value_reference() {
+    type Accessor = unsafe fn(fmi3Instance, *const u32, usize) -> fmi3Status;
+    // Each exported accessor, with value arrays long enough for one value.
+    let accessors: [(&str, Accessor); 22] = [
+        ("Float32", |c, v, n| unsafe {
+            fmi3GetFloat32(c, v, n, [0.0; 1].as_mut_ptr(), n)
+        }),
+        ("Float32", |c, v, n| unsafe {
+            fmi3SetFloat32(c, v, n, [0.0; 1].as_ptr(), n)
+        }),
+        ("Int8", |c, v, n| unsafe {
+            fmi3GetInt8(c, v, n, [0; 1].as_mut_ptr(), n)
+        }),
+        ("Int8", |c, v, n| unsafe {
+            fmi3SetInt8(c, v, n, [0; 1].as_ptr(), n)
+        }),
+        ("UInt8", |c, v, n| unsafe {
+            fmi3GetUInt8(c, v, n, [0; 1].as_mut_ptr(), n)
+        }),
+        ("UInt8", |c, v, n| unsafe {
+            fmi3SetUInt8(c, v, n, [0; 1].as_ptr(), n)
+        }),
+        ("Int16", |c, v, n| unsafe {
+            fmi3GetInt16(c, v, n, [0; 1].as_mut_ptr(), n)
+        }),
+        ("Int16", |c, v, n| unsafe {
+            fmi3SetInt16(c, v, n, [0; 1].as_ptr(), n)
+        }),
+        ("UInt16", |c, v, n| unsafe {
+            fmi3GetUInt16(c, v, n, [0; 1].as_mut_ptr(), n)
+        }),
+        ("UInt16", |c, v, n| unsafe {
+            fmi3SetUInt16(c, v, n, [0; 1].as_ptr(), n)
+        }),
+        ("Int32", |c, v, n| unsafe {
+            fmi3GetInt32(c, v, n, [0; 1].as_mut_ptr(), n)
+        }),
+        ("Int32", |c, v, n| unsafe {
+            fmi3SetInt32(c, v, n, [0; 1].as_ptr(), n)
+        }),
+        ("UInt32", |c, v, n| unsafe {
+            fmi3GetUInt32(c, v, n, [0; 1].as_mut_ptr(), n)
+        }),
+        ("UInt32", |c, v, n| unsafe {
+            fmi3SetUInt32(c, v, n, [0; 1].as_ptr(), n)
+        }),
+        ("UInt64", |c, v, n| unsafe {
+            fmi3GetUInt64(c, v, n, [0; 1].as_mut_ptr(), n)
+        }),
+        ("UInt64", |c, v, n| unsafe {
+            fmi3SetUInt64(c, v, n, [0; 1].as_ptr(), n)
+        }),
+        ("String", |c, v, n| unsafe {
+            fmi3GetString(c, v, n, [null(); 1].as_mut_ptr(), n)
+        }),
+        ("String", |c, v, n| unsafe {
+            fmi3SetString(c, v, n, [c"".as_ptr()].as_ptr(), n)
+        }),
+        ("Binary", |c, v, n| unsafe {
+            fmi3GetBinary(c, v, n, [0; 1].as_mut_ptr(), [null(); 1].as_mut_ptr(), n)
+        }),
+        ("Binary", |c, v, n| unsafe {
+            fmi3SetBinary(c, v, n, [0; 1].as_ptr(), [null(); 1].as_ptr(), n)
+        }),
+        ("Clock", |c, v, n| unsafe {
+            fmi3GetClock(c, v, n, [false; 1].as_mut_ptr())
+        }),
+        ("Clock", |c, v, n| unsafe {
+            fmi3SetClock(c, v, n, [false; 1].as_ptr())
+        }),
+    ];
+    let importer = Importer::new();
+    let c = importer.instantiate();
+    assert_eq!(c.enter_initialization(None), OK);
+    for (type_name, accessor) in accessors {
+        assert_eq!(unsafe { accessor(c.0, &3, 1) }, ERROR, "{type_name}");
+        importer.assert_logged(&format!("value reference 3 is not a {type_name} variable"));
+        assert_eq!(unsafe { accessor(c.0, null(), 0) }, OK, "{type_name}, none");
+    }
+}
+
+#[test]
+fn unknown_value_reference_is_an_error_naming_it() {
+    let importer = Importer::new();
+    let c = importer.instantiate();
+    assert_eq!(unsafe { fmi3SetFloat64(c.0, &999, 1, &1.0, 1) }, ERROR);
+    importer.assert_logged("fmi3SetFloat64: unknown value reference 999");
+}
+
+#[test]
+fn what_this_fmu_does_not_offer_is_refused_with_a_reason() {
+    let importer = Importer::new();
+    let c = importer.instantiate();
+    assert_eq!(c.initialize(), OK);
+    let (mut flag, mut x, seed, mut n) = (false, 0.0, 1.0, 0usize);
+    let flag: *mut bool = &mut flag;
+    let refused: [(&str, fmi3Status); 12] = unsafe {
+        [
+            ("fmi3EnterEventMode", fmi3EnterEventMode(c.0)),
+            (
+                "fmi3UpdateDiscreteStates",
+                fmi3UpdateDiscreteStates(c.0, flag, flag, flag, flag, flag, &mut x),
+            ),
+            (
+                "fmi3EnterConfigurationMode",
+                fmi3EnterConfigurationMode(c.0),
+            ),
+            (
+                "fmi3GetIntervalDecimal",
+                fmi3GetIntervalDecimal(c.0, &3, 1, &mut x, null_mut()),
+            ),
+            (
+                "fmi3SetShiftDecimal",
+                fmi3SetShiftDecimal(c.0, &3, 1, &seed),
+            ),
+            ("fmi3SetTime", fmi3SetTime(c.0, 1.0)),
+            (
+                "fmi3GetNumberOfContinuousStates",
+                fmi3GetNumberOfContinuousStates(c.0, &mut n),
+            ),
+            (
+                "fmi3GetDirectionalDerivative",
+                fmi3GetDirectionalDerivative(c.0, &3, 1, &0, 1, &seed, 1, &mut x, 1),
+            ),
+            (
+                "fmi3GetAdjointDerivative",
+                fmi3GetAdjointDerivative(c.0, &3, 1, &0, 1, &seed, 1, &mut x, 1),
+            ),
+            (
+                "fmi3GetOutputDerivatives",
+                fmi3GetOutputDerivatives(c.0, &3, 1, &1, &mut x, 1),
+            ),
+            (
+                "fmi3GetNumberOfVariableDependencies",
+                fmi3GetNumberOfVariableDependencies(c.0, 3, &mut n),
+            ),
+            (
+                "fmi3ActivateModelPartition",
+                fmi3ActivateModelPartition(c.0, 0, 0.0),
+            ),
+        ]
+    };
+    for (function, status) in refused {
+        assert_eq!(status, ERROR, "{function}");
+        importer.assert_logged(&format!("{function}: not supported: "));
+    }
+    assert_eq!(
+        c.step(0.0, 1e-3).status,
+        OK,
+        "refusals leave the instance usable"
+    );
+}
+
+#[test]
+fn null_pointers_do_not_crash() {
+    let importer = Importer::new();
+    let token = CString::new(variables::token::<WingFmu>()).unwrap();
+    let (mut flag, mut x) = (false, 0.0);
+    let (b, x): (*mut bool, *mut f64) = (&mut flag, &mut x);
+    unsafe {
+        assert_eq!(fmi3DoStep(null_mut(), 0.0, 1e-3, true, b, b, b, x), ERROR);
+        assert_eq!(fmi3GetFloat64(null_mut(), null(), 0, null_mut(), 0), ERROR);
+        assert_eq!(fmi3SetDebugLogging(null_mut(), true, 0, null()), ERROR);
+        assert_eq!(fmi3EnterEventMode(null_mut()), ERROR);
+        fmi3FreeInstance(null_mut());
+        assert!(fmi3InstantiateCoSimulation(
+            c"x".as_ptr(),
+            null(),
+            null(),
+            false,
+            true,
+            false,
+            false,
+            null(),
+            0,
+            null_mut(),
+            None,
+            None
+        )
+        .is_null());
+        // No logMessage callback: silent, but working.
+        let quiet = Instance(fmi3InstantiateCoSimulation(
+            c"quiet".as_ptr(),
+            token.as_ptr(),
+            null(),
+            false,
+            true,
+            false,
+            false,
+            null(),
+            0,
+            null_mut(),
+            None,
+            None,
+        ));
+        assert!(!quiet.0.is_null());
+        assert_eq!(quiet.step(0.0, 1e-3).status, ERROR);
+    }
+    let c = importer.instantiate();
+    assert_eq!(c.initialize(), OK);
+    let mut value = 0.0;
+    unsafe {
+        assert_eq!(fmi3GetFloat64(c.0, null(), 1, &mut value, 1), ERROR);
+        assert_eq!(fmi3GetFloat64(c.0, &vr("y"), 1, null_mut(), 1), ERROR);
+        assert_eq!(fmi3SetFloat64(c.0, &vr("V_inf"), 1, null(), 1), ERROR);
+        assert_eq!(fmi3GetFloat64(c.0, null(), 0, null_mut(), 0), OK);
+        assert_eq!(fmi3SetDebugLogging(c.0, true, 2, null()), ERROR);
+        let with_null = [c"logEvents".as_ptr(), null()];
+        assert_eq!(fmi3SetDebugLogging(c.0, true, 2, with_null.as_ptr()), ERROR);
+        let steps = [
+            fmi3DoStep(c.0, 0.0, 1e-3, true, null_mut(), b, b, x),
+            fmi3DoStep(c.0, 0.0, 1e-3, true, b, b, null_mut(), x),
+            fmi3DoStep(c.0, 0.0, 1e-3, true, b, b, b, null_mut()),
+        ];
+        assert_eq!(steps, [ERROR; 3]);
+    }
+    importer.assert_logged("fmi3GetFloat64: argument valueReferences is NULL");
+    importer.assert_logged("fmi3GetFloat64: argument values is NULL");
+    importer.assert_logged("fmi3SetDebugLogging: argument categories is NULL");
+    importer.assert_logged("fmi3DoStep: argument eventHandlingNeeded is NULL");
+    importer.assert_logged("fmi3DoStep: argument earlyReturn is NULL");
+    importer.assert_logged("fmi3DoStep: argument lastSuccessfulTime is NULL");
+    assert_eq!(
+        c.step(0.0, 1e-3).status,
+        OK,
+        "the refused steps did not step"
+    );
+}
+
+#[test]
+fn debug_logging_switches_categories() {
+    let importer = Importer::new();
+    let c = importer.instantiate();
+    let count = || importer.log.lock().unwrap().len();
+    assert_eq!(unsafe { fmi3SetDebugLogging(c.0, false, 0, null()) }, OK);
+    assert_eq!(c.step(0.0, 1e-3).status, ERROR);
+    assert_eq!(count(), 0, "everything off silences even errors");
+    let errors = [c"logStatusError".as_ptr()];
+    assert_eq!(
+        unsafe { fmi3SetDebugLogging(c.0, true, 1, errors.as_ptr()) },
+        OK
+    );
+    assert_eq!(c.step(0.0, 1e-3).status, ERROR);
+    assert_eq!(c.initialize(), OK);
+    assert_eq!(count(), 1, "only the error: {:?}", importer.messages());
+    let all = [c"logAll".as_ptr()];
+    assert_eq!(
+        unsafe { fmi3SetDebugLogging(c.0, true, 1, all.as_ptr()) },
+        OK
+    );
+    assert_eq!(unsafe { fmi3Terminate(c.0) }, OK);
+    importer.assert_logged("Terminated");
+    let log = importer.log.lock().unwrap();
+    let (status, category, _) = log.last().unwrap();
+    assert_eq!((*status, category.as_str()), (OK, "logEvents"));
+    drop(log);
+    let unknown = [c"logNothing".as_ptr()];
+    assert_eq!(
+        unsafe { fmi3SetDebugLogging(c.0, true, 1, unknown.as_ptr()) },
+        ERROR
+    );
+    importer.assert_logged("unknown log category \"logNothing\"");
+}
+
+#[test]
+fn a_percent_sign_in_a_message_reaches_the_importer_as_it_is() {
+    let importer = Importer::new();
+    let c = importer.instantiate();
+    let name = [c"%s%n".as_ptr()];
+    assert_eq!(
+        unsafe { fmi3SetDebugLogging(c.0, true, 1, name.as_ptr()) },
+        ERROR
+    );
+    importer.assert_logged("unknown log category \"%s%n\"");
+}
