@@ -1,161 +1,15 @@
 //! The FMI 2.0 C API called directly from Rust (the FMU crate's rlib exports the same functions
 //! as the packaged binary): misuse is refused with a logged reason and never crashes.
 
+mod master2;
+
 use aeroelastic_wing_fmu::fmi2_exports::*;
 use aeroelastic_wing_fmu::WingFmu;
 use fmi_export::fmi2::*;
 use fmi_export::variables;
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use master2::{vr, Instance, Master};
+use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};
-use std::sync::Mutex;
-
-/// What the FMU logged: (status, category, message).
-type Log = Mutex<Vec<(fmi2Status, String, String)>>;
-
-#[link(name = "fmi2_logger", kind = "static")]
-extern "C" {
-    /// The C-variadic logger of `support/fmi2_logger.c` (built by `build.rs`): formats the
-    /// message and passes it to [`fmi2_log_message`].
-    fn fmi2_forwarding_logger(
-        env: fmi2ComponentEnvironment,
-        instance: fmi2String,
-        status: fmi2Status,
-        category: fmi2String,
-        message: fmi2String,
-        ...
-    );
-}
-
-/// Called by `fmi2_forwarding_logger` with the formatted message; `env` is the [`Log`].
-#[no_mangle]
-extern "C" fn fmi2_log_message(
-    env: *mut c_void,
-    _instance: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-) {
-    let status = match status {
-        0 => fmi2Status::fmi2OK,
-        1 => fmi2Status::fmi2Warning,
-        2 => fmi2Status::fmi2Discard,
-        3 => fmi2Status::fmi2Error,
-        4 => fmi2Status::fmi2Fatal,
-        _ => fmi2Status::fmi2Pending,
-    };
-    // SAFETY: env is the Log of the Master that instantiated the FMU, and the strings are the
-    // FMU's NUL-terminated category and the C side's formatted buffer.
-    unsafe {
-        let log = &*env.cast::<Log>();
-        let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-        log.lock()
-            .unwrap()
-            .push((status, text(category), text(message)));
-    }
-}
-
-/// A master's side of one instance: its callbacks and what was logged.
-struct Master {
-    log: Box<Log>,
-    functions: fmi2CallbackFunctions,
-}
-
-impl Master {
-    fn new() -> Self {
-        let log = Box::new(Log::default());
-        let functions = fmi2CallbackFunctions {
-            logger: Some(fmi2_forwarding_logger),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: (&*log as *const Log).cast_mut().cast::<c_void>(),
-        };
-        Master { log, functions }
-    }
-
-    fn instantiate_with_guid(&self, guid: &str) -> fmi2Component {
-        let guid = CString::new(guid).unwrap();
-        unsafe {
-            fmi2Instantiate(
-                c"test".as_ptr(),
-                FMI2_CO_SIMULATION,
-                guid.as_ptr(),
-                null(),
-                &self.functions,
-                0,
-                0,
-            )
-        }
-    }
-
-    fn instantiate(&self) -> Instance {
-        let c = self.instantiate_with_guid(&variables::token::<WingFmu>());
-        assert!(!c.is_null(), "instantiates: {:?}", self.messages());
-        Instance(c)
-    }
-
-    fn messages(&self) -> Vec<String> {
-        self.log
-            .lock()
-            .unwrap()
-            .iter()
-            .map(|(_, _, m)| m.clone())
-            .collect()
-    }
-
-    fn logged(&self, text: &str) -> bool {
-        self.messages().iter().any(|m| m.contains(text))
-    }
-
-    fn count(&self, status: fmi2Status) -> usize {
-        self.log
-            .lock()
-            .unwrap()
-            .iter()
-            .filter(|(s, _, _)| *s == status)
-            .count()
-    }
-}
-
-/// An instance, freed on drop.
-struct Instance(fmi2Component);
-
-impl Drop for Instance {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.0) }
-    }
-}
-
-fn vr(name: &str) -> u32 {
-    variables::value_reference::<WingFmu>(name).unwrap()
-}
-
-impl Instance {
-    fn set_real(&self, name: &str, value: f64) -> fmi2Status {
-        unsafe { fmi2SetReal(self.0, &vr(name), 1, &value) }
-    }
-
-    fn get_real(&self, name: &str) -> (fmi2Status, f64) {
-        let mut value = f64::NAN;
-        let status = unsafe { fmi2GetReal(self.0, &vr(name), 1, &mut value) };
-        (status, value)
-    }
-
-    fn initialize(&self) -> fmi2Status {
-        unsafe {
-            assert_eq!(
-                fmi2SetupExperiment(self.0, 0, 0.0, 0.0, 0, 0.0),
-                fmi2Status::fmi2OK
-            );
-            assert_eq!(fmi2EnterInitializationMode(self.0), fmi2Status::fmi2OK);
-            fmi2ExitInitializationMode(self.0)
-        }
-    }
-
-    fn step(&self, t: f64, h: f64) -> fmi2Status {
-        unsafe { fmi2DoStep(self.0, t, h, 1) }
-    }
-}
 
 const ERROR: fmi2Status = fmi2Status::fmi2Error;
 const OK: fmi2Status = fmi2Status::fmi2OK;
@@ -263,9 +117,11 @@ fn value_outside_declared_bounds_is_an_error() {
 fn bad_parameter_at_exit_initialization_is_an_error_naming_it() {
     let master = Master::new();
     let c = master.instantiate();
-    assert_eq!(c.set_real("m_T", 0.0), OK);
+    // Within every declared min/max, but together not a wing: the c.g. so far aft that the
+    // mass matrix is not positive definite.
+    assert_eq!(c.set_real("r", 0.5), OK);
     assert_eq!(c.initialize(), ERROR);
-    assert!(master.logged("m_T = 0"), "{:?}", master.messages());
+    assert!(master.logged("r = 0.5"), "{:?}", master.messages());
     // Only reset gets the instance going again.
     assert_eq!(c.step(0.0, 1e-3), ERROR);
     assert_eq!(unsafe { fmi2Reset(c.0) }, OK);
@@ -482,4 +338,40 @@ fn null_pointers_do_not_crash() {
     }
     assert!(master.logged("argument vr is NULL"));
     assert!(master.logged("argument categories is NULL"));
+}
+
+#[test]
+fn an_infinite_input_is_refused_when_set_and_the_instance_steps_on() {
+    let master = Master::new();
+    let c = master.instantiate();
+    c.initialize();
+    for name in ["F_ext", "M_ext", "V_inf"] {
+        assert_eq!(c.set_real(name, f64::INFINITY), ERROR, "{name}");
+        assert!(master.logged(&format!("{name} = inf is not a finite number")));
+    }
+    assert_eq!(c.set_real("F_ext", f64::NEG_INFINITY), ERROR);
+    assert_eq!(c.step(0.0, 1e-3), OK, "{:?}", master.messages());
+}
+
+#[test]
+fn a_tiny_internal_step_is_refused_at_initialization() {
+    let master = Master::new();
+    let c = master.instantiate();
+    assert_eq!(c.set_real("h_internal", 1e-9), OK);
+    assert_eq!(c.initialize(), ERROR);
+    assert!(
+        master.logged("h_internal = 1e-9 is out of range"),
+        "{:?}",
+        master.messages()
+    );
+}
+
+#[test]
+fn a_communication_step_beyond_the_substep_limit_is_refused() {
+    let master = Master::new();
+    let c = master.instantiate();
+    assert_eq!(c.set_real("h_internal", 1e-6), OK);
+    c.initialize();
+    assert_eq!(c.step(0.0, 10.0), ERROR);
+    assert!(master.logged("more than the 1000000 allowed per step"));
 }
