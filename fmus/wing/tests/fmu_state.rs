@@ -1,14 +1,22 @@
-//! FMU state through the FMI 2.0 C API: save, roll back and replay bit for bit; serialize into
-//! bytes that a fresh instance in another process continues from; refuse bytes that are not a
-//! state of this FMU, whatever was done to them.
+//! FMU state through both C APIs, FMI 2.0 and FMI 3.0: save, roll back and replay bit for bit;
+//! serialize into bytes that a fresh instance in another process continues from (through
+//! either version); refuse bytes that are not a state of this FMU, whatever was done to them.
+//!
+//! Every test runs through each version's API ([`Fmu`], implemented by [`Wing2`] and
+//! [`Wing3`]).
 
 mod master2;
+mod master3;
 
 use aeroelastic_wing_fmu::fmi2_exports::*;
+use aeroelastic_wing_fmu::fmi3_exports::*;
 use aeroelastic_wing_fmu::WingFmu;
 use fmi_export::fmi2::*;
+use fmi_export::fmi3::*;
 use fmi_export::fmu_state::{fnv1a_64, FORMAT_VERSION};
-use master2::{vr, Instance, Master};
+use fmi_export::Status;
+use master2::vr;
+use std::ffi::c_void;
 use std::ptr::null_mut;
 
 /// The outputs compared bit for bit.
@@ -25,6 +33,211 @@ const OUTPUTS: [&str; 8] = [
 
 /// Communication step (s).
 const H: f64 = 1e-3;
+
+/// A saved FMU state (`fmi2FMUstate`, `fmi3FMUState`).
+type State = *mut c_void;
+
+/// The FMI versions whose C APIs the tests drive alike.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Version {
+    Fmi2,
+    Fmi3,
+}
+
+const VERSIONS: [Version; 2] = [Version::Fmi2, Version::Fmi3];
+
+/// One wing instance through one version's C API, with its importer. Statuses are reduced to
+/// the layer's three (Discard, Fatal and Pending are never returned).
+trait Fmu {
+    fn set_real(&self, name: &str, value: f64) -> Status;
+    fn set_enumerations(&self, solver: i32, aero_model: i32) -> Status;
+    fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Status;
+    /// The experiment from t = 0 without a stop time, and initialization mode.
+    fn enter_initialization(&self) -> Status;
+    fn exit_initialization(&self) -> Status;
+    fn step(&self, t: f64, h: f64) -> Status;
+    fn get_state(&self, state: &mut State) -> Status;
+    fn set_state(&self, state: State) -> Status;
+    fn free_state(&self, state: &mut State) -> Status;
+    fn serialized_size(&self, state: State, size: &mut usize) -> Status;
+    fn serialize_into(&self, state: State, bytes: &mut [u8]) -> Status;
+    fn deserialize(&self, bytes: &[u8], state: &mut State) -> Status;
+    /// The name of the deserialize function, which its messages start with.
+    fn deserialize_function(&self) -> &'static str;
+    fn messages(&self) -> Vec<String>;
+
+    fn get_real(&self, name: &str) -> (Status, f64) {
+        let mut value = [f64::NAN];
+        (self.get_reals(&[vr(name)], &mut value), value[0])
+    }
+
+    fn initialize(&self) -> Status {
+        assert_eq!(self.enter_initialization(), Status::Ok);
+        self.exit_initialization()
+    }
+
+    fn logged(&self, text: &str) -> bool {
+        self.messages().iter().any(|m| m.contains(text))
+    }
+}
+
+fn status2(s: fmi2Status) -> Status {
+    match s {
+        fmi2Status::fmi2OK => Status::Ok,
+        fmi2Status::fmi2Warning => Status::Warning,
+        _ => Status::Error,
+    }
+}
+
+fn status3(s: fmi3Status) -> Status {
+    match s {
+        fmi3Status::fmi3OK => Status::Ok,
+        fmi3Status::fmi3Warning => Status::Warning,
+        _ => Status::Error,
+    }
+}
+
+/// The FMI 2.0 side (fields drop in order: the instance before its master's log).
+struct Wing2 {
+    c: master2::Instance,
+    master: master2::Master,
+}
+
+impl Fmu for Wing2 {
+    fn set_real(&self, name: &str, value: f64) -> Status {
+        status2(self.c.set_real(name, value))
+    }
+    fn set_enumerations(&self, solver: i32, aero_model: i32) -> Status {
+        let (vrs, values) = ([vr("solver"), vr("aero_model")], [solver, aero_model]);
+        status2(unsafe { fmi2SetInteger(self.c.0, vrs.as_ptr(), 2, values.as_ptr()) })
+    }
+    fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Status {
+        let n = vrs.len();
+        status2(unsafe { fmi2GetReal(self.c.0, vrs.as_ptr(), n, values.as_mut_ptr()) })
+    }
+    fn enter_initialization(&self) -> Status {
+        let status = unsafe { fmi2SetupExperiment(self.c.0, 0, 0.0, 0.0, 0, 0.0) };
+        assert_eq!(status, fmi2Status::fmi2OK);
+        status2(unsafe { fmi2EnterInitializationMode(self.c.0) })
+    }
+    fn exit_initialization(&self) -> Status {
+        status2(unsafe { fmi2ExitInitializationMode(self.c.0) })
+    }
+    fn step(&self, t: f64, h: f64) -> Status {
+        status2(self.c.step(t, h))
+    }
+    fn get_state(&self, state: &mut State) -> Status {
+        status2(unsafe { fmi2GetFMUstate(self.c.0, state) })
+    }
+    fn set_state(&self, state: State) -> Status {
+        status2(unsafe { fmi2SetFMUstate(self.c.0, state) })
+    }
+    fn free_state(&self, state: &mut State) -> Status {
+        status2(unsafe { fmi2FreeFMUstate(self.c.0, state) })
+    }
+    fn serialized_size(&self, state: State, size: &mut usize) -> Status {
+        status2(unsafe { fmi2SerializedFMUstateSize(self.c.0, state, size) })
+    }
+    fn serialize_into(&self, state: State, bytes: &mut [u8]) -> Status {
+        let (at, n) = (bytes.as_mut_ptr().cast(), bytes.len());
+        status2(unsafe { fmi2SerializeFMUstate(self.c.0, state, at, n) })
+    }
+    fn deserialize(&self, bytes: &[u8], state: &mut State) -> Status {
+        let (at, n) = (bytes.as_ptr().cast(), bytes.len());
+        status2(unsafe { fmi2DeSerializeFMUstate(self.c.0, at, n, state) })
+    }
+    fn deserialize_function(&self) -> &'static str {
+        "fmi2DeSerializeFMUstate"
+    }
+    fn messages(&self) -> Vec<String> {
+        self.master.messages()
+    }
+}
+
+/// The FMI 3.0 side.
+struct Wing3 {
+    c: master3::Instance,
+    importer: master3::Importer,
+}
+
+impl Fmu for Wing3 {
+    fn set_real(&self, name: &str, value: f64) -> Status {
+        status3(self.c.set(name, value))
+    }
+    fn set_enumerations(&self, solver: i32, aero_model: i32) -> Status {
+        let vrs = [vr("solver"), vr("aero_model")];
+        let values = [i64::from(solver), i64::from(aero_model)];
+        status3(unsafe { fmi3SetInt64(self.c.0, vrs.as_ptr(), 2, values.as_ptr(), 2) })
+    }
+    fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Status {
+        let n = vrs.len();
+        status3(unsafe { fmi3GetFloat64(self.c.0, vrs.as_ptr(), n, values.as_mut_ptr(), n) })
+    }
+    fn enter_initialization(&self) -> Status {
+        status3(self.c.enter_initialization(None))
+    }
+    fn exit_initialization(&self) -> Status {
+        status3(unsafe { fmi3ExitInitializationMode(self.c.0) })
+    }
+    fn step(&self, t: f64, h: f64) -> Status {
+        let step = self.c.step(t, h);
+        assert_eq!(
+            step.last_successful_time,
+            if step.status == fmi3Status::fmi3Error {
+                t
+            } else {
+                t + h
+            }
+        );
+        status3(step.status)
+    }
+    fn get_state(&self, state: &mut State) -> Status {
+        status3(unsafe { fmi3GetFMUState(self.c.0, state) })
+    }
+    fn set_state(&self, state: State) -> Status {
+        status3(unsafe { fmi3SetFMUState(self.c.0, state) })
+    }
+    fn free_state(&self, state: &mut State) -> Status {
+        status3(unsafe { fmi3FreeFMUState(self.c.0, state) })
+    }
+    fn serialized_size(&self, state: State, size: &mut usize) -> Status {
+        status3(unsafe { fmi3SerializedFMUStateSize(self.c.0, state, size) })
+    }
+    fn serialize_into(&self, state: State, bytes: &mut [u8]) -> Status {
+        let (at, n) = (bytes.as_mut_ptr(), bytes.len());
+        status3(unsafe { fmi3SerializeFMUState(self.c.0, state, at, n) })
+    }
+    fn deserialize(&self, bytes: &[u8], state: &mut State) -> Status {
+        let (at, n) = (bytes.as_ptr(), bytes.len());
+        status3(unsafe { fmi3DeserializeFMUState(self.c.0, at, n, state) })
+    }
+    fn deserialize_function(&self) -> &'static str {
+        "fmi3DeserializeFMUState"
+    }
+    fn messages(&self) -> Vec<String> {
+        self.importer.messages()
+    }
+}
+
+/// A fresh instance through `version`'s API, in the Instantiated state.
+fn instantiate(version: Version) -> Box<dyn Fmu> {
+    match version {
+        Version::Fmi2 => {
+            let master = master2::Master::new();
+            Box::new(Wing2 {
+                c: master.instantiate(),
+                master,
+            })
+        }
+        Version::Fmi3 => {
+            let importer = master3::Importer::new();
+            Box::new(Wing3 {
+                c: importer.instantiate(),
+                importer,
+            })
+        }
+    }
+}
 
 /// A case: solver and aerodynamic model (enumeration values), and extra Real parameters.
 #[derive(Debug, Clone, Copy)]
@@ -55,149 +268,148 @@ fn sticking(solver: i32) -> Case {
     }
 }
 
-fn start(master: &Master, case: Case) -> Instance {
-    let c = master.instantiate();
-    unsafe {
-        for &(name, value) in case.reals {
-            assert_eq!(c.set_real(name, value), fmi2Status::fmi2OK, "{name}");
-        }
-        let enums = [vr("solver"), vr("aero_model")];
-        let values = [case.solver, case.aero_model];
-        assert_eq!(
-            fmi2SetInteger(c.0, enums.as_ptr(), 2, values.as_ptr()),
-            fmi2Status::fmi2OK
-        );
+/// An instance of `case` through `version`, initialized at t = 0.
+fn start(version: Version, case: Case) -> Box<dyn Fmu> {
+    let c = instantiate(version);
+    for &(name, value) in case.reals {
+        assert_eq!(c.set_real(name, value), Status::Ok, "{name}");
     }
-    assert_ne!(c.initialize(), fmi2Status::fmi2Error);
-    assert_eq!(c.set_real("V_inf", case.airspeed), fmi2Status::fmi2OK);
+    assert_eq!(c.set_enumerations(case.solver, case.aero_model), Status::Ok);
+    assert_ne!(c.initialize(), Status::Error);
+    assert_eq!(c.set_real("V_inf", case.airspeed), Status::Ok);
     c
 }
 
-fn outputs(c: &Instance) -> [u64; 8] {
+fn outputs(c: &dyn Fmu) -> [u64; 8] {
     let vrs = OUTPUTS.map(vr);
     let mut values = [f64::NAN; 8];
-    let status = unsafe { fmi2GetReal(c.0, vrs.as_ptr(), 8, values.as_mut_ptr()) };
-    assert_eq!(status, fmi2Status::fmi2OK);
+    assert_eq!(c.get_reals(&vrs, &mut values), Status::Ok);
     values.map(f64::to_bits)
 }
 
 /// Steps `n` times from step index `k0` and returns the outputs after each step, as bits.
-fn run(c: &Instance, k0: usize, n: usize) -> Vec<[u64; 8]> {
+fn run(c: &dyn Fmu, k0: usize, n: usize) -> Vec<[u64; 8]> {
     (k0..k0 + n)
         .map(|k| {
-            assert_ne!(c.step(k as f64 * H, H), fmi2Status::fmi2Error, "step {k}");
+            assert_ne!(c.step(k as f64 * H, H), Status::Error, "step {k}");
             outputs(c)
         })
         .collect()
 }
 
-fn get_state(c: &Instance, state: &mut fmi2FMUstate) {
-    assert_eq!(unsafe { fmi2GetFMUstate(c.0, state) }, fmi2Status::fmi2OK);
+fn get_state(c: &dyn Fmu, state: &mut State) {
+    assert_eq!(c.get_state(state), Status::Ok);
 }
 
-fn serialize(c: &Instance, state: fmi2FMUstate) -> Vec<u8> {
+fn serialize(c: &dyn Fmu, state: State) -> Vec<u8> {
     let mut size = 0;
-    unsafe {
-        assert_eq!(
-            fmi2SerializedFMUstateSize(c.0, state, &mut size),
-            fmi2Status::fmi2OK
-        );
-        let mut bytes = vec![0u8; size];
-        assert_eq!(
-            fmi2SerializeFMUstate(c.0, state, bytes.as_mut_ptr().cast(), size),
-            fmi2Status::fmi2OK
-        );
-        bytes
-    }
+    assert_eq!(c.serialized_size(state, &mut size), Status::Ok);
+    let mut bytes = vec![0u8; size];
+    assert_eq!(c.serialize_into(state, &mut bytes), Status::Ok);
+    bytes
 }
 
 /// Saves at step `k1`, runs `n` steps, restores, runs them again: the same bits.
-fn assert_replays(case: Case, k1: usize, n: usize) {
-    let master = Master::new();
-    let c = start(&master, case);
-    run(&c, 0, k1);
-    let mut state: fmi2FMUstate = null_mut();
-    get_state(&c, &mut state);
-    let first = run(&c, k1, n);
-    assert_eq!(unsafe { fmi2SetFMUstate(c.0, state) }, fmi2Status::fmi2OK);
-    let (_, time) = c.get_real("y"); // reading is allowed after a restore
-    assert!(time.is_finite());
-    let second = run(&c, k1, n);
-    assert_eq!(first, second, "{case:?}");
-    assert_eq!(
-        unsafe { fmi2FreeFMUstate(c.0, &mut state) },
-        fmi2Status::fmi2OK
-    );
-    assert!(state.is_null(), "fmi2FreeFMUstate sets the state to NULL");
+fn assert_replays(version: Version, case: Case, k1: usize, n: usize) {
+    let c = start(version, case);
+    run(&*c, 0, k1);
+    let mut state: State = null_mut();
+    get_state(&*c, &mut state);
+    let first = run(&*c, k1, n);
+    assert_eq!(c.set_state(state), Status::Ok);
+    let (_, y) = c.get_real("y"); // reading is allowed after a restore
+    assert!(y.is_finite());
+    let second = run(&*c, k1, n);
+    assert_eq!(first, second, "{version:?}, {case:?}");
+    assert_eq!(c.free_state(&mut state), Status::Ok);
+    assert!(state.is_null(), "FreeFMUState sets the state to NULL");
 }
 
 #[test]
 fn a_restored_state_replays_bit_for_bit_with_every_solver_and_aerodynamic_model() {
-    for solver in [1, 2] {
-        for aero_model in [1, 2] {
-            // 1003 steps: Houbolt saved in the middle of its history, not at a restart.
-            assert_replays(fig8(solver, aero_model), 1003, 700);
+    for version in VERSIONS {
+        for solver in [1, 2] {
+            for aero_model in [1, 2] {
+                // 1003 steps: Houbolt saved in the middle of its history, not at a restart.
+                assert_replays(version, fig8(solver, aero_model), 1003, 700);
+            }
         }
     }
 }
 
 #[test]
 fn a_state_saved_while_the_pitch_is_stuck_replays_bit_for_bit() {
-    for solver in [1, 2] {
-        let master = Master::new();
-        let c = start(&master, sticking(solver));
-        // Find a step at which the pitch is stuck (rate exactly 0) while the plunge moves.
-        let stuck_at = (0..4000)
-            .find(|&k| {
-                c.step(k as f64 * H, H);
-                let (_, pitch_rate) = c.get_real("alpha_dot");
-                let (_, plunge_rate) = c.get_real("y_dot");
-                pitch_rate == 0.0 && plunge_rate != 0.0
-            })
-            .expect("the sticky bearing holds the pitch while the carriage moves");
-        drop(c);
-        assert_replays(sticking(solver), stuck_at + 1, 1500);
+    for version in VERSIONS {
+        for solver in [1, 2] {
+            let c = start(version, sticking(solver));
+            // Find a step at which the pitch is stuck (rate exactly 0) while the plunge moves.
+            let stuck_at = (0..4000)
+                .find(|&k| {
+                    c.step(k as f64 * H, H);
+                    let (_, pitch_rate) = c.get_real("alpha_dot");
+                    let (_, plunge_rate) = c.get_real("y_dot");
+                    pitch_rate == 0.0 && plunge_rate != 0.0
+                })
+                .expect("the sticky bearing holds the pitch while the carriage moves");
+            drop(c);
+            assert_replays(version, sticking(solver), stuck_at + 1, 1500);
+        }
     }
 }
 
 #[test]
 fn get_fmu_state_on_an_existing_state_overwrites_it() {
-    let master = Master::new();
-    let c = start(&master, fig8(2, 1));
-    run(&c, 0, 100);
-    let mut state: fmi2FMUstate = null_mut();
-    get_state(&c, &mut state);
-    let early = serialize(&c, state);
-    run(&c, 100, 100);
-    let pointer = state;
-    get_state(&c, &mut state);
-    assert_eq!(state, pointer, "the same state object is reused");
-    let late = serialize(&c, state);
-    assert_ne!(early, late);
-    let expected = run(&c, 200, 50);
-    unsafe { fmi2SetFMUstate(c.0, state) };
-    assert_eq!(run(&c, 200, 50), expected);
-    unsafe { fmi2FreeFMUstate(c.0, &mut state) };
+    for version in VERSIONS {
+        let c = start(version, fig8(2, 1));
+        run(&*c, 0, 100);
+        let mut state: State = null_mut();
+        get_state(&*c, &mut state);
+        let early = serialize(&*c, state);
+        run(&*c, 100, 100);
+        let pointer = state;
+        get_state(&*c, &mut state);
+        assert_eq!(
+            state, pointer,
+            "{version:?}: the same state object is reused"
+        );
+        let late = serialize(&*c, state);
+        assert_ne!(early, late);
+        let expected = run(&*c, 200, 50);
+        assert_eq!(c.set_state(state), Status::Ok);
+        assert_eq!(run(&*c, 200, 50), expected);
+        c.free_state(&mut state);
+    }
 }
 
-/// The environment variable that turns [`continue_from_serialized_state`] into the child of
-/// [`a_serialized_state_continues_bit_for_bit_in_another_process`]: the directory it works in.
+/// The environment variables that turn [`continue_from_serialized_state`] into the child of
+/// [`a_serialized_state_continues_bit_for_bit_in_another_process`]: the directory it works in,
+/// and the FMI version it continues through.
 const CHILD_DIR: &str = "AEROELASTIC_STATE_CHILD_DIR";
+const CHILD_VERSION: &str = "AEROELASTIC_STATE_CHILD_VERSION";
 
 #[test]
 fn a_serialized_state_continues_bit_for_bit_in_another_process() {
-    for (solver, aero_model) in [(1, 1), (2, 2)] {
-        let master = Master::new();
-        let c = start(&master, fig8(solver, aero_model));
-        run(&c, 0, 1003);
-        let mut state: fmi2FMUstate = null_mut();
-        get_state(&c, &mut state);
-        let bytes = serialize(&c, state);
-        let expected = run(&c, 1003, 500);
-        unsafe { fmi2FreeFMUstate(c.0, &mut state) };
+    // Saved and continued through the same version, and across versions: the bytes are the
+    // layer's, the same for both APIs.
+    let runs = [
+        (Version::Fmi2, Version::Fmi2, (1, 1)),
+        (Version::Fmi2, Version::Fmi2, (2, 2)),
+        (Version::Fmi3, Version::Fmi3, (1, 1)),
+        (Version::Fmi3, Version::Fmi3, (2, 2)),
+        (Version::Fmi2, Version::Fmi3, (2, 2)),
+        (Version::Fmi3, Version::Fmi2, (2, 1)),
+    ];
+    for (saved_by, continued_by, (solver, aero_model)) in runs {
+        let c = start(saved_by, fig8(solver, aero_model));
+        run(&*c, 0, 1003);
+        let mut state: State = null_mut();
+        get_state(&*c, &mut state);
+        let bytes = serialize(&*c, state);
+        let expected = run(&*c, 1003, 500);
+        c.free_state(&mut state);
 
         let dir = std::env::temp_dir().join(format!(
-            "aeroelastic-state-{}-{solver}{aero_model}",
+            "aeroelastic-state-{}-{saved_by:?}-{continued_by:?}-{solver}{aero_model}",
             std::process::id()
         ));
         std::fs::create_dir_all(&dir).unwrap();
@@ -210,6 +422,7 @@ fn a_serialized_state_continues_bit_for_bit_in_another_process() {
                 "--nocapture",
             ])
             .env(CHILD_DIR, &dir)
+            .env(CHILD_VERSION, format!("{continued_by:?}"))
             .output()
             .expect("the test binary runs again");
         assert!(
@@ -228,7 +441,8 @@ fn a_serialized_state_continues_bit_for_bit_in_another_process() {
             .collect();
         assert_eq!(
             continued, expected,
-            "solver {solver}, aero_model {aero_model}"
+            "saved by {saved_by:?}, continued by {continued_by:?}, solver {solver}, \
+             aero_model {aero_model}"
         );
         std::fs::remove_dir_all(&dir).unwrap();
     }
@@ -240,21 +454,22 @@ fn a_serialized_state_continues_bit_for_bit_in_another_process() {
 #[ignore = "the child process of a_serialized_state_continues_bit_for_bit_in_another_process"]
 fn continue_from_serialized_state() {
     let dir = std::path::PathBuf::from(std::env::var_os(CHILD_DIR).expect("run by the parent"));
+    let version = match std::env::var(CHILD_VERSION).as_deref() {
+        Ok("Fmi3") => Version::Fmi3,
+        _ => Version::Fmi2,
+    };
     let bytes = std::fs::read(dir.join("state.bin")).unwrap();
-    let master = Master::new();
-    let c = master.instantiate();
-    let mut state: fmi2FMUstate = null_mut();
-    unsafe {
-        assert_eq!(
-            fmi2DeSerializeFMUstate(c.0, bytes.as_ptr().cast(), bytes.len(), &mut state),
-            fmi2Status::fmi2OK,
-            "{:?}",
-            master.messages()
-        );
-        assert_eq!(fmi2SetFMUstate(c.0, state), fmi2Status::fmi2OK);
-        fmi2FreeFMUstate(c.0, &mut state);
-    }
-    let rows = run(&c, 1003, 500);
+    let c = instantiate(version);
+    let mut state: State = null_mut();
+    assert_eq!(
+        c.deserialize(&bytes, &mut state),
+        Status::Ok,
+        "{:?}",
+        c.messages()
+    );
+    assert_eq!(c.set_state(state), Status::Ok);
+    c.free_state(&mut state);
+    let rows = run(&*c, 1003, 500);
     let flat: Vec<u8> = rows
         .iter()
         .flatten()
@@ -263,76 +478,82 @@ fn continue_from_serialized_state() {
     std::fs::write(dir.join("outputs.bin"), flat).unwrap();
 }
 
-/// Tries to deserialize `bytes`: the status and the messages logged.
-fn deserialize(bytes: &[u8]) -> (fmi2Status, Vec<String>) {
-    let master = Master::new();
-    let c = master.instantiate();
-    let mut state: fmi2FMUstate = null_mut();
-    let status =
-        unsafe { fmi2DeSerializeFMUstate(c.0, bytes.as_ptr().cast(), bytes.len(), &mut state) };
+/// Tries to deserialize `bytes` in a fresh instance: the status and the messages logged.
+fn deserialize(version: Version, bytes: &[u8]) -> (Status, Vec<String>) {
+    let c = instantiate(version);
+    let mut state: State = null_mut();
+    let status = c.deserialize(bytes, &mut state);
     if !state.is_null() {
-        unsafe { fmi2FreeFMUstate(c.0, &mut state) };
+        c.free_state(&mut state);
     }
-    (status, master.messages())
+    (status, c.messages())
 }
 
-fn saved_bytes() -> Vec<u8> {
-    let master = Master::new();
-    let c = start(&master, fig8(2, 2));
-    run(&c, 0, 123);
-    let mut state: fmi2FMUstate = null_mut();
-    get_state(&c, &mut state);
-    let bytes = serialize(&c, state);
-    unsafe { fmi2FreeFMUstate(c.0, &mut state) };
+fn saved_bytes(version: Version) -> Vec<u8> {
+    let c = start(version, fig8(2, 2));
+    run(&*c, 0, 123);
+    let mut state: State = null_mut();
+    get_state(&*c, &mut state);
+    let bytes = serialize(&*c, state);
+    c.free_state(&mut state);
     bytes
 }
 
-fn assert_refused(bytes: &[u8], reason: &str, what: &str) {
-    let (status, messages) = deserialize(bytes);
-    assert_eq!(status, fmi2Status::fmi2Error, "{what} was accepted");
+fn assert_refused(version: Version, bytes: &[u8], reason: &str, what: &str) {
+    let (status, messages) = deserialize(version, bytes);
+    assert_eq!(status, Status::Error, "{version:?}: {what} was accepted");
+    let function = instantiate(version).deserialize_function();
     assert!(
         messages
             .iter()
-            .any(|m| m.contains("fmi2DeSerializeFMUstate") && m.contains(reason)),
-        "{what}: {messages:?}"
+            .any(|m| m.contains(function) && m.contains(reason)),
+        "{version:?}, {what}: {messages:?}"
     );
 }
 
 #[test]
 fn the_saved_bytes_deserialize() {
-    let (status, messages) = deserialize(&saved_bytes());
-    assert_eq!(status, fmi2Status::fmi2OK, "{messages:?}");
+    for version in VERSIONS {
+        let (status, messages) = deserialize(version, &saved_bytes(version));
+        assert_eq!(status, Status::Ok, "{version:?}: {messages:?}");
+    }
 }
 
 #[test]
 fn every_flipped_byte_is_refused_with_a_message() {
-    let bytes = saved_bytes();
-    for at in 0..bytes.len() {
-        for flip in [0x01, 0x80, 0xff] {
-            let mut corrupted = bytes.clone();
-            corrupted[at] ^= flip;
-            assert_refused(
-                &corrupted,
-                "not a state of this FMU",
-                &format!("byte {at} ^ {flip:#x}"),
-            );
+    for version in VERSIONS {
+        let bytes = saved_bytes(version);
+        for at in 0..bytes.len() {
+            for flip in [0x01, 0x80, 0xff] {
+                let mut corrupted = bytes.clone();
+                corrupted[at] ^= flip;
+                assert_refused(
+                    version,
+                    &corrupted,
+                    "not a state of this FMU",
+                    &format!("byte {at} ^ {flip:#x}"),
+                );
+            }
         }
     }
 }
 
 #[test]
 fn every_truncation_and_extension_is_refused_with_a_message() {
-    let bytes = saved_bytes();
-    for length in 0..bytes.len() {
-        assert_refused(
-            &bytes[..length],
-            "not a state of this FMU",
-            &format!("{length} bytes"),
-        );
+    for version in VERSIONS {
+        let bytes = saved_bytes(version);
+        for length in 0..bytes.len() {
+            assert_refused(
+                version,
+                &bytes[..length],
+                "not a state of this FMU",
+                &format!("{length} bytes"),
+            );
+        }
+        let mut longer = bytes.clone();
+        longer.push(0);
+        assert_refused(version, &longer, "truncated or extended", "one byte more");
     }
-    let mut longer = bytes.clone();
-    longer.push(0);
-    assert_refused(&longer, "truncated or extended", "one byte more");
 }
 
 /// Rewrites the checksum, as a writer of another format or model would have.
@@ -350,147 +571,137 @@ fn body(bytes: &[u8]) -> Vec<u8> {
 
 #[test]
 fn another_format_version_is_refused_with_a_message() {
-    let mut other = body(&saved_bytes());
-    other[8..12].copy_from_slice(&(FORMAT_VERSION + 1).to_le_bytes());
-    assert_refused(&resealed(other), "format version 2", "version 2");
+    for version in VERSIONS {
+        let mut other = body(&saved_bytes(version));
+        other[8..12].copy_from_slice(&(FORMAT_VERSION + 1).to_le_bytes());
+        assert_refused(version, &resealed(other), "format version 2", "version 2");
+    }
 }
 
 #[test]
 fn another_models_state_is_refused_with_a_message() {
-    let mut other = body(&saved_bytes());
-    let name = b"AeroelasticWing";
-    let at = other.windows(name.len()).position(|w| w == name).unwrap();
-    other[at..at + name.len()].copy_from_slice(b"PitchController");
-    assert_refused(
-        &resealed(other),
-        "model \"PitchController\"",
-        "another model",
-    );
+    for version in VERSIONS {
+        let mut other = body(&saved_bytes(version));
+        let name = b"AeroelasticWing";
+        let at = other.windows(name.len()).position(|w| w == name).unwrap();
+        other[at..at + name.len()].copy_from_slice(b"PitchController");
+        let reason = "model \"PitchController\"";
+        assert_refused(version, &resealed(other), reason, "another model");
+    }
 }
 
 #[test]
 fn another_interfaces_state_is_refused_with_a_message() {
-    let mut other = body(&saved_bytes());
-    let token = fmi_export::variables::token::<WingFmu>();
-    let at = other
-        .windows(token.len())
-        .position(|w| w == token.as_bytes())
-        .unwrap();
-    other[at + 1] = if other[at + 1] == b'0' { b'1' } else { b'0' };
-    assert_refused(&resealed(other), "instantiation token", "another token");
+    for version in VERSIONS {
+        let mut other = body(&saved_bytes(version));
+        let token = fmi_export::variables::token::<WingFmu>();
+        let at = other
+            .windows(token.len())
+            .position(|w| w == token.as_bytes())
+            .unwrap();
+        other[at + 1] = if other[at + 1] == b'0' { b'1' } else { b'0' };
+        let reason = "instantiation token";
+        assert_refused(version, &resealed(other), reason, "another token");
+    }
 }
 
 #[test]
 fn a_resealed_nonsense_payload_is_refused_with_a_message() {
-    let bytes = saved_bytes();
-    let mut other = body(&bytes);
-    let payload_end = other.len();
-    // Past the header and token: overwrite the payload's end with 0xff, reseal.
-    for b in &mut other[payload_end - 40..payload_end] {
-        *b = 0xff;
+    for version in VERSIONS {
+        let mut other = body(&saved_bytes(version));
+        let payload_end = other.len();
+        // Past the header and token: overwrite the payload's end with 0xff, reseal.
+        for b in &mut other[payload_end - 40..payload_end] {
+            *b = 0xff;
+        }
+        let (status, messages) = deserialize(version, &resealed(other));
+        assert_eq!(status, Status::Error);
+        assert!(
+            messages
+                .iter()
+                .any(|m| m.contains("payload") || m.contains("inconsistent")),
+            "{version:?}: {messages:?}"
+        );
     }
-    let (status, messages) = deserialize(&resealed(other));
-    assert_eq!(status, fmi2Status::fmi2Error);
-    assert!(
-        messages
-            .iter()
-            .any(|m| m.contains("payload") || m.contains("inconsistent")),
-        "{messages:?}"
-    );
 }
 
 #[test]
 fn a_pointer_that_is_not_a_state_is_refused() {
-    let master = Master::new();
-    let c = start(&master, fig8(1, 1));
-    let mut bogus = [0u64; 8];
-    let status = unsafe { fmi2SetFMUstate(c.0, bogus.as_mut_ptr().cast()) };
-    assert_eq!(status, fmi2Status::fmi2Error);
-    assert_eq!(
-        unsafe { fmi2SetFMUstate(c.0, null_mut()) },
-        fmi2Status::fmi2Error
-    );
-    assert!(master.logged("is not a state of this FMU"));
+    for version in VERSIONS {
+        let c = start(version, fig8(1, 1));
+        let mut bogus = [0u64; 8];
+        assert_eq!(c.set_state(bogus.as_mut_ptr().cast()), Status::Error);
+        assert_eq!(c.set_state(null_mut()), Status::Error);
+        assert!(c.logged("is not a state of this FMU"), "{version:?}");
+    }
 }
 
 #[test]
 fn a_state_restores_into_another_instance_and_back_to_initialization() {
     // Saved in initialization mode (after parameters were set), restored into an instance that
     // has stepped: it is back in initialization mode with those parameters.
-    let master = Master::new();
-    let a = master.instantiate();
-    a.set_real("zeta", 50.0);
-    unsafe {
-        fmi2SetupExperiment(a.0, 0, 0.0, 0.0, 0, 0.0);
-        fmi2EnterInitializationMode(a.0);
+    for version in VERSIONS {
+        let a = instantiate(version);
+        a.set_real("zeta", 50.0);
+        assert_eq!(a.enter_initialization(), Status::Ok);
+        let mut state: State = null_mut();
+        get_state(&*a, &mut state);
+        let b = start(version, fig8(1, 1));
+        run(&*b, 0, 10);
+        assert_eq!(b.set_state(state), Status::Ok);
+        assert_eq!(
+            b.step(0.0, H),
+            Status::Error,
+            "{version:?}: not in step mode"
+        );
+        assert_eq!(b.exit_initialization(), Status::Ok);
+        a.free_state(&mut state);
+        assert_eq!(b.get_real("zeta"), (Status::Ok, 50.0));
+        assert_eq!(b.step(0.0, H), Status::Ok);
     }
-    let mut state: fmi2FMUstate = null_mut();
-    get_state(&a, &mut state);
-    let b = start(&master, fig8(1, 1));
-    run(&b, 0, 10);
-    unsafe {
-        assert_eq!(fmi2SetFMUstate(b.0, state), fmi2Status::fmi2OK);
-        assert_eq!(c_do_step(&b), fmi2Status::fmi2Error, "not in step mode");
-        assert_eq!(fmi2ExitInitializationMode(b.0), fmi2Status::fmi2OK);
-        fmi2FreeFMUstate(a.0, &mut state);
-    }
-    assert_eq!(b.get_real("zeta"), (fmi2Status::fmi2OK, 50.0));
-    assert_eq!(b.step(0.0, H), fmi2Status::fmi2OK);
-}
-
-fn c_do_step(c: &Instance) -> fmi2Status {
-    c.step(0.0, H)
 }
 
 #[test]
 fn serialized_state_size_and_timing() {
     // Printed for the record (cargo test -- --nocapture); the medians are in the closing note.
-    let master = Master::new();
-    let c = start(&master, fig8(2, 2));
-    run(&c, 0, 1000);
-    let mut state: fmi2FMUstate = null_mut();
-    let median = |f: &mut dyn FnMut()| {
-        let mut times: Vec<f64> = (0..201)
-            .map(|_| {
-                let t = std::time::Instant::now();
-                f();
-                t.elapsed().as_secs_f64()
-            })
-            .collect();
-        times.sort_by(f64::total_cmp);
-        times[100]
-    };
-    let save = median(&mut || get_state(&c, &mut state));
-    let restore = median(&mut || unsafe {
-        fmi2SetFMUstate(c.0, state);
-    });
-    let bytes = serialize(&c, state);
-    let encode = median(&mut || {
-        serialize(&c, state);
-    });
-    let decode = median(&mut || {
-        deserialize_quiet(&c, &bytes);
-    });
-    println!(
-        "FMI 2.0 state (Houbolt, unsteady): {} bytes serialized; median get {:.2} us, set {:.2} us, \
-         serialize {:.2} us, deserialize {:.2} us",
-        bytes.len(),
-        save * 1e6,
-        restore * 1e6,
-        encode * 1e6,
-        decode * 1e6
-    );
-    assert!(bytes.len() < 4096, "a state is a few hundred bytes");
-    unsafe { fmi2FreeFMUstate(c.0, &mut state) };
-}
-
-fn deserialize_quiet(c: &Instance, bytes: &[u8]) {
-    let mut state: fmi2FMUstate = null_mut();
-    unsafe {
-        assert_eq!(
-            fmi2DeSerializeFMUstate(c.0, bytes.as_ptr().cast(), bytes.len(), &mut state),
-            fmi2Status::fmi2OK
+    for version in VERSIONS {
+        let c = start(version, fig8(2, 2));
+        run(&*c, 0, 1000);
+        let mut state: State = null_mut();
+        let median = |f: &mut dyn FnMut()| {
+            let mut times: Vec<f64> = (0..201)
+                .map(|_| {
+                    let t = std::time::Instant::now();
+                    f();
+                    t.elapsed().as_secs_f64()
+                })
+                .collect();
+            times.sort_by(f64::total_cmp);
+            times[100]
+        };
+        let save = median(&mut || get_state(&*c, &mut state));
+        let restore = median(&mut || {
+            c.set_state(state);
+        });
+        let bytes = serialize(&*c, state);
+        let encode = median(&mut || {
+            serialize(&*c, state);
+        });
+        let decode = median(&mut || {
+            let mut decoded: State = null_mut();
+            assert_eq!(c.deserialize(&bytes, &mut decoded), Status::Ok);
+            c.free_state(&mut decoded);
+        });
+        println!(
+            "{version:?} state (Houbolt, unsteady): {} bytes serialized; median get {:.2} us, \
+             set {:.2} us, serialize {:.2} us, deserialize {:.2} us",
+            bytes.len(),
+            save * 1e6,
+            restore * 1e6,
+            encode * 1e6,
+            decode * 1e6
         );
-        fmi2FreeFMUstate(c.0, &mut state);
+        assert!(bytes.len() < 4096, "a state is a few hundred bytes");
+        c.free_state(&mut state);
     }
 }
