@@ -39,4 +39,6 @@ step "benchmarks build"
 cargo bench --workspace --no-run
 
 step "Python tests (fmpy)"
-AEROELASTIC_FMU="$PWD/target/fmu/2.0/AeroelasticWing.fmu" "$venv/bin/python" -m pytest tests/python -q
+AEROELASTIC_FMU="$PWD/target/fmu/2.0/AeroelasticWing.fmu" \
+  AEROELASTIC_FMU3="$PWD/target/fmu/3.0/AeroelasticWing.fmu" \
+  "$venv/bin/python" -m pytest tests/python -q
