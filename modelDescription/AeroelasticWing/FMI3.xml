@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="AeroelasticWing"
-  instantiationToken="{03f42bca-9b1c-b3ba-221f-410433b24208}"
+  instantiationToken="{2c882ffa-43d7-91db-6904-aa6c29ac0749}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -139,31 +139,31 @@
     <Float64 name="f_y" valueReference="12" description="Undamped frequency of the coupled plunge-dominated mode at V = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Hz"/>
     <Float64 name="V_flutter" valueReference="13" description="Linear flutter speed from an eigenvalue analysis: the smallest V at which a mode's damping crosses zero (static divergence when f_flutter = 0); 0 when the wing is stable up to 300 m/s (the search limit; a warning is logged)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="m/s"/>
     <Float64 name="f_flutter" valueReference="14" description="Frequency of the mode that goes unstable at V_flutter; 0 for static divergence or no instability" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Hz"/>
-    <Float64 name="m_T" valueReference="15" description="Total mass that plunges (carriage + wing), &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="10.3" min="0"/>
-    <Float64 name="m_w" valueReference="16" description="Mass that pitches (the wing), &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="1.662" min="0"/>
-    <Float64 name="I_e" valueReference="17" description="Moment of inertia of the wing about the elastic axis, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" start="0.0174" min="0"/>
-    <Float64 name="r" valueReference="18" description="Distance from the elastic axis to the c.g., positive aft" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0287"/>
-    <Float64 name="b" valueReference="19" description="Semichord, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.1064" min="0"/>
-    <Float64 name="span" valueReference="20" description="Span s (the loads per unit span are multiplied by it), &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.6" min="0"/>
+    <Float64 name="m_T" valueReference="15" description="Total mass that plunges (carriage + wing), &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="10.3" min="0.001" max="10000"/>
+    <Float64 name="m_w" valueReference="16" description="Mass that pitches (the wing), &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="1.662" min="0.001" max="10000"/>
+    <Float64 name="I_e" valueReference="17" description="Moment of inertia of the wing about the elastic axis, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" start="0.0174" min="0.00000001" max="10000"/>
+    <Float64 name="r" valueReference="18" description="Distance from the elastic axis to the c.g., positive aft" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0287" min="-10" max="10"/>
+    <Float64 name="b" valueReference="19" description="Semichord, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.1064" min="0.001" max="10"/>
+    <Float64 name="span" valueReference="20" description="Span s (the loads per unit span are multiplied by it), &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.6" min="0.001" max="100"/>
     <Float64 name="a" valueReference="21" description="Elastic-axis position aft of midchord in semichords, -1 &lt; a &lt; 1" causality="parameter" variability="fixed" initial="exact" start="-0.45" min="-1" max="1"/>
-    <Float64 name="K_y" valueReference="22" description="Linear plunge stiffness, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="2860" min="0"/>
-    <Float64 name="K_alpha" valueReference="23" description="Linear pitch stiffness, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" start="2.57" min="0"/>
-    <Float64 name="xi" valueReference="24" description="Cubic hardening of the plunge spring: K_y (y + xi y^3) (Fig. 8: 0.09)" causality="parameter" variability="fixed" initial="exact" declaredType="1/m2" start="0" min="0"/>
-    <Float64 name="zeta" valueReference="25" description="Cubic hardening of the pitch spring: K_alpha (alpha + zeta alpha^3) (Fig. 8: 50)" causality="parameter" variability="fixed" initial="exact" declaredType="1/rad2" start="0" min="0"/>
-    <Float64 name="C_y" valueReference="26" description="Viscous plunge damping" causality="parameter" variability="fixed" initial="exact" declaredType="kg/s" start="7.3" min="0"/>
-    <Float64 name="C_alpha" valueReference="27" description="Viscous pitch damping" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2/s" start="0.008" min="0"/>
-    <Float64 name="mu_y" valueReference="28" description="Coulomb coefficient of the plunge carriage (force mu_y m_T g)" causality="parameter" variability="fixed" initial="exact" start="0.0125" min="0"/>
-    <Float64 name="mu_alpha" valueReference="29" description="Coulomb coefficient of the pitch bearing (moment mu_alpha m_w g r_b)" causality="parameter" variability="fixed" initial="exact" start="0.0252" min="0"/>
-    <Float64 name="r_b" valueReference="30" description="Reference length of the pitch friction, the bearing radius (not in the seed)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0127" min="0"/>
-    <Float64 name="rho" valueReference="31" description="Air density (not in the seed; ISA sea level)" causality="parameter" variability="fixed" initial="exact" declaredType="kg/m3" start="1.225" min="0"/>
-    <Float64 name="g" valueReference="32" description="Gravitational acceleration (sets the Coulomb friction loads)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" start="9.81" min="0"/>
-    <Float64 name="theta" valueReference="33" description="Static angle of attack" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0"/>
-    <Float64 name="alpha_stall" valueReference="34" description="Edge of linear aerodynamics, &gt; 0: past it the FMU warns once, it does not stop" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0.2618" min="0"/>
-    <Float64 name="y0" valueReference="35" description="Initial plunge displacement" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0254"/>
-    <Float64 name="alpha0" valueReference="36" description="Initial pitch angle" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0.175"/>
-    <Float64 name="y_dot0" valueReference="37" description="Initial plunge rate" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" start="0"/>
-    <Float64 name="alpha_dot0" valueReference="38" description="Initial pitch rate" causality="parameter" variability="fixed" initial="exact" declaredType="rad/s shown in deg/s" start="0"/>
-    <Float64 name="h_internal" valueReference="39" description="Largest internal step; 0 = automatic (1/256 of the shorter free-vibration period at V = 0)" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0" min="0"/>
+    <Float64 name="K_y" valueReference="22" description="Linear plunge stiffness, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="2860" min="0.001" max="100000000"/>
+    <Float64 name="K_alpha" valueReference="23" description="Linear pitch stiffness, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" start="2.57" min="0.000001" max="1000000"/>
+    <Float64 name="xi" valueReference="24" description="Cubic hardening of the plunge spring: K_y (y + xi y^3) (Fig. 8: 0.09)" causality="parameter" variability="fixed" initial="exact" declaredType="1/m2" start="0" min="0" max="100000000"/>
+    <Float64 name="zeta" valueReference="25" description="Cubic hardening of the pitch spring: K_alpha (alpha + zeta alpha^3) (Fig. 8: 50)" causality="parameter" variability="fixed" initial="exact" declaredType="1/rad2" start="0" min="0" max="1000000"/>
+    <Float64 name="C_y" valueReference="26" description="Viscous plunge damping" causality="parameter" variability="fixed" initial="exact" declaredType="kg/s" start="7.3" min="0" max="1000000"/>
+    <Float64 name="C_alpha" valueReference="27" description="Viscous pitch damping" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2/s" start="0.008" min="0" max="10000"/>
+    <Float64 name="mu_y" valueReference="28" description="Coulomb coefficient of the plunge carriage (force mu_y m_T g)" causality="parameter" variability="fixed" initial="exact" start="0.0125" min="0" max="10"/>
+    <Float64 name="mu_alpha" valueReference="29" description="Coulomb coefficient of the pitch bearing (moment mu_alpha m_w g r_b)" causality="parameter" variability="fixed" initial="exact" start="0.0252" min="0" max="10"/>
+    <Float64 name="r_b" valueReference="30" description="Reference length of the pitch friction, the bearing radius (not in the seed)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0127" min="0" max="1"/>
+    <Float64 name="rho" valueReference="31" description="Air density (not in the seed; ISA sea level)" causality="parameter" variability="fixed" initial="exact" declaredType="kg/m3" start="1.225" min="0" max="2000"/>
+    <Float64 name="g" valueReference="32" description="Gravitational acceleration (sets the Coulomb friction loads)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" start="9.81" min="0" max="100"/>
+    <Float64 name="theta" valueReference="33" description="Static angle of attack" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0" min="-1.5707963267948966" max="1.5707963267948966"/>
+    <Float64 name="alpha_stall" valueReference="34" description="Edge of linear aerodynamics, &gt; 0: past it the FMU warns once, it does not stop" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0.2618" min="0.000001" max="3.141592653589793"/>
+    <Float64 name="y0" valueReference="35" description="Initial plunge displacement" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0254" min="-10" max="10"/>
+    <Float64 name="alpha0" valueReference="36" description="Initial pitch angle" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0.175" min="-3.141592653589793" max="3.141592653589793"/>
+    <Float64 name="y_dot0" valueReference="37" description="Initial plunge rate" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" start="0" min="-100" max="100"/>
+    <Float64 name="alpha_dot0" valueReference="38" description="Initial pitch rate" causality="parameter" variability="fixed" initial="exact" declaredType="rad/s shown in deg/s" start="0" min="-1000" max="1000"/>
+    <Float64 name="h_internal" valueReference="39" description="Largest internal step, 0 or at least 1e-6 s; 0 = automatic (1/256 of the shorter free-vibration period at V = 0)" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0" min="0" max="1"/>
     <Enumeration name="solver" valueReference="40" description="Fixed-step integrator: rk4 = 1, houbolt = 2" causality="parameter" variability="fixed" initial="exact" declaredType="Solver" start="1"/>
     <Enumeration name="aero_model" valueReference="41" description="Aerodynamic model: quasi_steady = 1, unsteady = 2" causality="parameter" variability="fixed" initial="exact" declaredType="AeroModel" start="1"/>
     <Boolean name="kinematic_nonlinearity" valueReference="42" description="Keep the paper's cos/sin kinematic terms; false gives the classical linear kinematics" causality="parameter" variability="fixed" initial="exact" start="true"/>

@@ -2,10 +2,10 @@
 
 use super::{
     default_experiment, dependency_positions, enumeration_items, escape, indices, initial_unknowns,
-    log_categories, real_text, root_element, unit_definitions, units,
+    log_categories, real_text, root_element, unit_definitions, units, variable_attributes,
 };
 use crate::model::FmuModel;
-use crate::variables::{self, Causality, Enumeration, Initial, Kind, Variable};
+use crate::variables::{self, Causality, Enumeration, Kind, Variable};
 use std::fmt::Write;
 
 /// The FMI 2.0 co-simulation modelDescription.xml of `M`, exactly as packaged.
@@ -68,20 +68,7 @@ fn model_variables<M: FmuModel>(xml: &mut String) {
 }
 
 fn scalar_variable<M: FmuModel>(xml: &mut String, vr: usize, v: &Variable<M>) {
-    let initial = match v.initial {
-        Some(Initial::Exact) => " initial=\"exact\"",
-        Some(Initial::Calculated) => " initial=\"calculated\"",
-        None => "",
-    };
-    let _ = writeln!(
-        xml,
-        "    <ScalarVariable name=\"{}\" valueReference=\"{vr}\" description=\"{}\" \
-         causality=\"{}\" variability=\"{}\"{initial}>",
-        v.name,
-        escape(v.description),
-        v.causality.as_str(),
-        v.variability.as_str(),
-    );
+    let _ = writeln!(xml, "    <ScalarVariable {}>", variable_attributes(vr, v));
     let _ = writeln!(xml, "      {}", type_element(v));
     xml.push_str("    </ScalarVariable>\n");
 }

@@ -13,10 +13,10 @@
 
 use super::{
     default_experiment, dependency_positions, enumeration_items, escape, indices, initial_unknowns,
-    log_categories, real_text, root_element, unit_definitions, units,
+    log_categories, real_text, root_element, unit_definitions, units, variable_attributes,
 };
 use crate::model::FmuModel;
-use crate::variables::{self, Causality, Initial, Kind, Variable};
+use crate::variables::{self, Causality, Kind, Variable};
 use std::fmt::Write;
 
 /// The FMI 3.0 co-simulation modelDescription.xml of `M`, exactly as packaged.
@@ -150,11 +150,6 @@ fn model_variables<M: FmuModel>(xml: &mut String) {
 }
 
 fn variable<M: FmuModel>(xml: &mut String, vr: usize, v: &Variable<M>) {
-    let initial = match v.initial {
-        Some(Initial::Exact) => " initial=\"exact\"",
-        Some(Initial::Calculated) => " initial=\"calculated\"",
-        None => "",
-    };
     let (element, declared_type, number): (_, _, fn(f64) -> String) = match v.kind {
         Kind::Real => ("Float64", Float64Type::of(v).map(|t| t.name()), real_text),
         Kind::Enumeration(e) => ("Enumeration", Some(e.name.to_owned()), |x| {
@@ -172,12 +167,8 @@ fn variable<M: FmuModel>(xml: &mut String, vr: usize, v: &Variable<M>) {
     }
     let _ = writeln!(
         xml,
-        "    <{element} name=\"{}\" valueReference=\"{vr}\" description=\"{}\" \
-         causality=\"{}\" variability=\"{}\"{initial}{attrs}/>",
-        v.name,
-        escape(v.description),
-        v.causality.as_str(),
-        v.variability.as_str(),
+        "    <{element} {}{attrs}/>",
+        variable_attributes(vr, v)
     );
 }
 

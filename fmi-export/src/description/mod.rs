@@ -89,6 +89,24 @@ pub(crate) fn root_element<M: FmuModel>(xml: &mut String, version: &str, token: 
     );
 }
 
+/// The attributes every variable element of both versions starts with: name, value reference,
+/// description, causality, variability and initial.
+pub(crate) fn variable_attributes<M: FmuModel>(vr: usize, v: &Variable<M>) -> String {
+    let initial = match v.initial {
+        Some(Initial::Exact) => " initial=\"exact\"",
+        Some(Initial::Calculated) => " initial=\"calculated\"",
+        None => "",
+    };
+    format!(
+        "name=\"{}\" valueReference=\"{vr}\" description=\"{}\" causality=\"{}\" \
+         variability=\"{}\"{initial}",
+        v.name,
+        escape(v.description),
+        v.causality.as_str(),
+        v.variability.as_str(),
+    )
+}
+
 /// `<UnitDefinitions>` of `used` (the same in FMI 2.0 and 3.0): each unit with its SI base-unit
 /// exponents and its display unit.
 pub(crate) fn unit_definitions(xml: &mut String, used: &[&units::Unit]) {
