@@ -7,7 +7,7 @@
 //! [`Status`], which each adapter converts into its own status enum.
 
 use crate::ffi::{self, null_argument, slice, slice_mut, text};
-use crate::instance::{Allowed, Instance};
+use crate::instance::{Allowed, Instance, Version};
 use crate::logging::{CallResult, LogSink, Status};
 use crate::model::FmuModel;
 use crate::variables::{self, Kind};
@@ -28,6 +28,8 @@ pub struct Dialect {
     pub state_size: &'static str,
     /// What the instantiation token is called ("GUID", "instantiationToken").
     pub token: &'static str,
+    /// Which standard's semantics the instance follows where they differ.
+    pub version: Version,
     /// Whether the independent variable `time` has a value reference (FMI 3.0 declares it at
     /// [`variables::time_value_reference`]; FMI 2.0 does not declare it).
     pub declares_time: bool,
@@ -100,7 +102,7 @@ pub fn instantiate<M: FmuModel>(
         } = request;
         let given = name.filter(|n| !n.trim().is_empty());
         let shown = given.as_deref().unwrap_or(M::INFO.model_identifier);
-        let instance = Instance::<M>::new(shown, logging_on, sink(shown));
+        let instance = Instance::<M>::new(shown, dialect.version, logging_on, sink(shown));
         let expected = variables::token::<M>();
         let refusal = if given.is_none() {
             Some(format!("{function}: missing instance name"))

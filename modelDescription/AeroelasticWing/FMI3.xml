@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="AeroelasticWing"
-  instantiationToken="{2c882ffa-43d7-91db-6904-aa6c29ac0749}"
+  instantiationToken="{0bff773a-7350-f64c-a5c7-4f234819bedb}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -114,16 +114,22 @@
       <Item name="quasi_steady" value="1" description="Theodorsen's C = 1 (the paper's choice)"/>
       <Item name="unsteady" value="2" description="Wagner's function with R. T. Jones' approximation (two lag states)"/>
     </EnumerationType>
+    <EnumerationType name="NoticePolicy" description="What a notice that leaves the results valid does to the call's status">
+      <Item name="log_only" value="1" description="logged under logStatusWarning; the call returns OK"/>
+      <Item name="warning_status" value="2" description="logged; the call returns Warning"/>
+      <Item name="refuse_past_stall" value="3" description="a step that would end past alpha_stall is refused with Discard"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Life-cycle events: entering and leaving initialization, termination, reset, FMU state save and restore"/>
     <Category name="logStatusWarning" description="Warnings: flight past the stall angle, no flutter below the search limit"/>
+    <Category name="logStatusDiscard" description="Steps not taken (Discard): the instance stays at the last successful time, and the reason says whether retrying can help"/>
     <Category name="logStatusError" description="Errors: illegal calls, bad values, invalid parameters, failed steps"/>
     <Category name="logAll" description="Every message"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="43" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="time" valueReference="44" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="V_inf" valueReference="0" description="Freestream velocity (from a tunnel or flight model), &gt;= 0" causality="input" variability="continuous" declaredType="m/s" start="0" min="0"/>
     <Float64 name="F_ext" valueReference="1" description="External force on the elastic axis along +y (downward)" causality="input" variability="continuous" declaredType="N" start="0"/>
     <Float64 name="M_ext" valueReference="2" description="External moment about the elastic axis, nose-up (e.g. from a control law)" causality="input" variability="continuous" declaredType="N.m" start="0"/>
@@ -158,7 +164,7 @@
     <Float64 name="rho" valueReference="31" description="Air density (not in the seed; ISA sea level)" causality="parameter" variability="fixed" initial="exact" declaredType="kg/m3" start="1.225" min="0" max="2000"/>
     <Float64 name="g" valueReference="32" description="Gravitational acceleration (sets the Coulomb friction loads)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" start="9.81" min="0" max="100"/>
     <Float64 name="theta" valueReference="33" description="Static angle of attack" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0" min="-1.5707963267948966" max="1.5707963267948966"/>
-    <Float64 name="alpha_stall" valueReference="34" description="Edge of linear aerodynamics, &gt; 0: past it the FMU warns once, it does not stop" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0.2618" min="0.000001" max="3.141592653589793"/>
+    <Float64 name="alpha_stall" valueReference="34" description="Edge of linear aerodynamics, &gt; 0: past it the FMU logs a notice once (see notices)" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0.2618" min="0.000001" max="3.141592653589793"/>
     <Float64 name="y0" valueReference="35" description="Initial plunge displacement" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0254" min="-10" max="10"/>
     <Float64 name="alpha0" valueReference="36" description="Initial pitch angle" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0.175" min="-3.141592653589793" max="3.141592653589793"/>
     <Float64 name="y_dot0" valueReference="37" description="Initial plunge rate" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" start="0" min="-100" max="100"/>
@@ -167,6 +173,7 @@
     <Enumeration name="solver" valueReference="40" description="Fixed-step integrator: rk4 = 1, houbolt = 2" causality="parameter" variability="fixed" initial="exact" declaredType="Solver" start="1"/>
     <Enumeration name="aero_model" valueReference="41" description="Aerodynamic model: quasi_steady = 1, unsteady = 2" causality="parameter" variability="fixed" initial="exact" declaredType="AeroModel" start="1"/>
     <Boolean name="kinematic_nonlinearity" valueReference="42" description="Keep the paper's cos/sin kinematic terms; false gives the classical linear kinematics" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Enumeration name="notices" valueReference="43" description="What a notice does that leaves the results valid (stall, no flutter): log_only = 1 logs it and the call returns OK; warning_status = 2 also returns Warning; refuse_past_stall = 3 returns Warning for the flutter notice and refuses (Discard) a step that would end past the stall angle" causality="parameter" variability="fixed" initial="exact" declaredType="NoticePolicy" start="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3" dependencies=""/>

@@ -8,7 +8,7 @@
 use super::types::*;
 use crate::adapter::{self, Arrays, Dialect, Request};
 use crate::ffi::{null_argument, unsupported};
-use crate::instance::{Allowed, Instance};
+use crate::instance::{Allowed, Instance, Version};
 use crate::logging::{CallResult, LogSink, Status};
 use crate::model::FmuModel;
 use crate::variables::Kind;
@@ -24,6 +24,7 @@ const FMI2: Dialect = Dialect {
     state_size: "fmi2SerializedFMUstateSize",
     token: "GUID",
     declares_time: false,
+    version: Version::Fmi2,
 };
 
 /// The generic functions' safety contract, shared by all: `c` is NULL or a component returned
@@ -387,7 +388,9 @@ pub unsafe fn fmi2CancelStep<M: FmuModel>(c: fmi2Component) -> fmi2Status {
     call::<M>(c, F, unsupported(F, "fmi2DoStep never returns fmi2Pending"))
 }
 
-/// Writes a status value after checking the call and the pointer.
+/// Writes a status value after checking the call and the pointer. A status kind the FMU does
+/// not provide is answered with fmi2Discard, as FMI 2.0 section 4.2.3 says ("the slave is not
+/// able to return the required status information").
 unsafe fn status_value<M: FmuModel, T>(
     c: fmi2Component,
     function: &str,
@@ -404,13 +407,20 @@ unsafe fn status_value<M: FmuModel, T>(
                 *value = v;
                 Ok(Status::Ok)
             }
-            Err(message) => Err(instance.fail(&format!("{function}: {message}"))),
+            Err(message) => {
+                instance.log(
+                    Status::Discard,
+                    crate::logging::Category::Discard,
+                    &format!("{function}: {message}"),
+                );
+                Err(Status::Discard)
+            }
         }
     })
 }
 
 fn no_such_status(kind: fmi2StatusKind) -> String {
-    format!("status kind {kind} is not provided (steps are synchronous)")
+    format!("status kind {kind} is not provided (steps are synchronous, never pending)")
 }
 
 /// `fmi2GetStatus`: not provided (steps never pend).
@@ -446,15 +456,16 @@ pub unsafe fn fmi2GetIntegerStatus<M: FmuModel>(
     status_value::<M, _>(c, "fmi2GetIntegerStatus", value, |_| Err(no_such_status(s)))
 }
 
-/// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false (the model never asks to stop).
+/// `fmi2GetBooleanStatus`: `fmi2Terminated` says whether the model asked to end the simulation
+/// when it discarded a step.
 pub unsafe fn fmi2GetBooleanStatus<M: FmuModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    status_value::<M, _>(c, "fmi2GetBooleanStatus", value, |_| {
+    status_value::<M, _>(c, "fmi2GetBooleanStatus", value, |i| {
         if s == FMI2_TERMINATED {
-            Ok(0)
+            Ok(fmi2Boolean::from(i.terminate_requested()))
         } else {
             Err(no_such_status(s))
         }

@@ -15,7 +15,7 @@
 use super::types::*;
 use crate::adapter::{self, Arrays, Dialect, Request};
 use crate::ffi::{null_argument, unsupported};
-use crate::instance::{Allowed, Instance};
+use crate::instance::{Allowed, Instance, Version};
 use crate::logging::{CallResult, LogSink};
 use crate::model::FmuModel;
 use crate::variables::Kind;
@@ -29,6 +29,7 @@ const FMI3: Dialect = Dialect {
     state_size: "fmi3SerializedFMUStateSize",
     token: "instantiationToken",
     declares_time: true,
+    version: Version::Fmi3,
 };
 
 /// Why model-exchange functions are refused.
@@ -416,8 +417,11 @@ pub unsafe fn fmi3DeserializeFMUState<M: FmuModel>(
 // ---- co-simulation -----------------------------------------------------------------------
 
 /// `fmi3DoStep`: integrates exactly the step the importer gives. The out-arguments say that
-/// no event needs handling, the FMU does not ask to stop, it did not return early, and the
-/// time it reached (the end of the step, or the start after a refused step).
+/// no event needs handling, whether the model asks to end the simulation (when it discarded
+/// the step), that it did not return early, and the time it reached: the end of the step, or
+/// its start after a discarded or refused one. After fmi3Discard the instance stays in Step
+/// Mode at that time (FMI 3.0 section 4.2.1), so the importer may retry a shorter step or
+/// restore a state.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn fmi3DoStep<M: FmuModel>(
     c: fmi3Instance,
@@ -443,9 +447,9 @@ pub unsafe fn fmi3DoStep<M: FmuModel>(
             return Err(null_argument(instance, F, "lastSuccessfulTime"));
         }
         let result = instance.do_step(F, currentCommunicationPoint, communicationStepSize);
-        for (flag, _) in flags {
-            *flag = false;
-        }
+        *eventHandlingNeeded = false;
+        *terminateSimulation = instance.terminate_requested();
+        *earlyReturn = false;
         *lastSuccessfulTime = instance.last_successful_time();
         result
     })

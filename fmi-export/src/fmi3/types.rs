@@ -67,6 +67,7 @@ impl From<Status> for fmi3Status {
         match s {
             Status::Ok => fmi3Status::fmi3OK,
             Status::Warning => fmi3Status::fmi3Warning,
+            Status::Discard => fmi3Status::fmi3Discard,
             Status::Error => fmi3Status::fmi3Error,
         }
     }

@@ -526,3 +526,51 @@ fn a_percent_sign_in_a_message_reaches_the_importer_as_it_is() {
     );
     importer.assert_logged("unknown log category \"%s%n\"");
 }
+
+#[test]
+fn a_discarded_step_leaves_the_instance_in_step_mode_at_the_last_successful_time() {
+    let importer = Importer::new();
+    let c = importer.instantiate();
+    assert_eq!(c.set("h_internal", 1e-6), OK);
+    assert_eq!(c.set("alpha0", 0.01), OK);
+    assert_eq!(c.initialize(), OK);
+    assert_eq!(c.step(0.0, 0.5), step_result(OK, 0.5));
+    // Too many substeps: Discard, the model asks for nothing, shorter steps help.
+    let discarded = c.step(0.5, 10.0);
+    assert_eq!(discarded, step_result(fmi3Status::fmi3Discard, 0.5));
+    importer.assert_logged("more than the 1000000 allowed per step");
+    assert_eq!(
+        c.step(0.5, 0.25),
+        step_result(OK, 0.75),
+        "still in Step Mode"
+    );
+}
+
+#[test]
+fn a_diverging_wing_discards_the_step_and_asks_to_terminate() {
+    let importer = Importer::new();
+    let c = importer.instantiate();
+    for (name, value) in [("mu_y", 0.0), ("mu_alpha", 0.0)] {
+        assert_eq!(c.set(name, value), OK);
+    }
+    assert_eq!(c.initialize(), OK);
+    let (_, flutter) = c.get("V_flutter");
+    assert_eq!(c.set("V_inf", 3.0 * flutter), OK);
+    let h = 0.01;
+    let (k, last) = (0..100_000)
+        .map(|k| (k, c.step(f64::from(k) * h, h)))
+        .find(|(_, step)| step.status != OK)
+        .expect("linear springs past flutter diverge");
+    let reached = f64::from(k) * h;
+    assert_eq!(last.status, fmi3Status::fmi3Discard);
+    assert!(last.terminate_simulation, "retrying cannot help");
+    assert!(!last.event_handling_needed && !last.early_return);
+    assert!((last.last_successful_time - reached).abs() < 1e-9);
+    importer.assert_logged("discarded");
+    for name in ["y", "alpha", "lift", "moment"] {
+        let (status, value) = c.get(name);
+        assert_eq!(status, OK);
+        assert!(value.is_finite(), "{name} = {value}");
+    }
+    assert_eq!(unsafe { fmi3Terminate(c.0) }, OK);
+}
