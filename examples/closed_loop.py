@@ -14,8 +14,9 @@ all have stepped. This is what fmpy's ``simulate_ssp`` does, so the other two ma
 1. ``run_ssp``: fmpy's ``simulate_ssp`` on ``examples/closed_loop.ssp`` (FMI 2.0 only: fmpy's
    SSP module instantiates FMU1Slave or FMU2Slave). fmpy 0.3.32 reads the SSD's parameter
    bindings but does not apply them, so they are passed to it as its ``parameter_set``.
-2. ``run_master``: this module's own loop over fmpy's ``FMU2Slave`` / ``FMU3Slave``.
-3. ``run_rust``: ``examples/closed_loop.rs`` (the ``fmi`` crate), through cargo.
+2. ``run_master``: this module's own loop over fmpy's ``FMU2Slave`` / ``FMU3Slave`` (the FMUs
+   of target/fmu/2.0/ or 3.0/).
+3. ``run_rust``: ``examples/closed_loop.rs`` (the ``fmi`` crate, FMI 2.0 or 3.0), through cargo.
 
 Every run returns a dict of numpy arrays: ``time`` (the end of each step, t_1 .. t_N) and each
 output connector ``"component.variable"`` after that step.
@@ -23,7 +24,7 @@ output connector ``"component.variable"`` after that step.
 Usage, from the repository root after ``cargo build-fmu``:
 
     .venv/bin/python examples/closed_loop.py ssp            # writes examples/closed_loop.ssp
-    .venv/bin/python examples/closed_loop.py compare        # the three masters, both laws
+    .venv/bin/python examples/closed_loop.py compare        # the masters, both laws, FMI 2.0 and 3.0
 """
 
 from __future__ import annotations
@@ -334,8 +335,11 @@ def main(argv: list[str] | None = None) -> int:
         peak = float(np.max(np.abs(on["controller.M_cmd"])))
         print(f"{law}: before t_on {pitch_amplitude(on, t_on - 5, t_on):.3f} deg, last 5 s {last:.4f} deg "
               f"({100 * (1 - last / lco):.2f} % less), peak M_cmd {peak:.4f} N.m")
-        print(f"  max |ssp - python| = {max_difference(runs['ssp'], on):.3e}, "
-              f"max |rust - python| = {max_difference(runs['rust'], on):.3e}")
+        runs["python FMI 3.0"] = run_master(3, law=law)
+        runs["rust FMI 3.0"] = run_rust(3, law=law)
+        for name, run in runs.items():
+            if name != "python":
+                print(f"  max |{name} - python FMI 2.0| = {max_difference(run, on):.3e}")
     return 0
 
 

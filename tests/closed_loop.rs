@@ -1,7 +1,8 @@
 //! The closed loop through the three packaged FMUs, run by the Rust master of
 //! `examples/closed_loop.rs` (the `fmi` crate): the controller suppresses the Fig. 8 limit cycle
-//! by at least 90 % with either law, the limit cycle is there with it off, and the tunnel's
-//! and the actuator's first-order lags follow their analytic responses through the FMI API.
+//! by at least 90 % with either law, the limit cycle is there with it off, the FMI 3.0 FMUs give
+//! the FMI 2.0 results, and the tunnel's and the actuator's first-order lags follow their
+//! analytic responses through the FMI API.
 
 #[path = "../examples/closed_loop.rs"]
 #[allow(dead_code)]
@@ -78,6 +79,30 @@ fn controller_fmu_suppresses_the_limit_cycle_with_both_laws() {
             closed.to_degrees()
         );
         assert!(peak <= 0.5 + 1e-12, "beyond the saturation: {peak}");
+    }
+}
+
+#[test]
+fn fmi3_closed_loop_agrees_with_fmi2() {
+    // Both laws, 20 s (the switch-on at 15 s included), the same master on both versions.
+    for law in [1.0, 2.0] {
+        let parameters = fig8_with(&[("controller.law".to_owned(), law)]);
+        let mut fmi2 = load(packaged_fmus(), 2).expect("the FMI 2.0 FMUs load");
+        let mut fmi3 = load(packaged_fmus(), 3).expect("the FMI 3.0 FMUs load");
+        let a = run(&mut fmi2, STEP, 20.0, &parameters).expect("FMI 2.0 run");
+        let b = run(&mut fmi3, STEP, 20.0, &parameters).expect("FMI 3.0 run");
+        assert_eq!(a.times, b.times);
+        let difference = a
+            .rows
+            .iter()
+            .zip(&b.rows)
+            .flat_map(|(x, y)| x.iter().zip(y).map(|(x, y)| (x - y).abs()))
+            .fold(0.0, f64::max);
+        println!("law {law}: max |FMI 3.0 - FMI 2.0| = {difference:e}");
+        assert!(difference <= 1e-9, "law {law}: {difference}");
+        // The run is not trivial: the LCO is there before the switch-on.
+        let alpha = a.column("wing.alpha");
+        assert!(alpha.iter().any(|a| a.abs() > 12f64.to_radians()));
     }
 }
 

@@ -2,7 +2,8 @@
 masters agree, the controller suppresses the limit cycle, the new FMUs pass fmpy's checks and
 the tunnel follows its analytic response through fmpy.
 
-Needs the FMUs of `cargo build-fmu` under target/fmu/2.0/ (and cargo, for the Rust master).
+Needs the FMUs of `cargo build-fmu` under target/fmu/2.0/ and 3.0/ (and cargo, for the Rust
+master). fmpy's SSP module runs FMI 2.0 only; the Python and Rust masters run both versions.
 """
 
 import math
@@ -22,7 +23,9 @@ NEW_FMUS = ["PitchController.fmu", "WindTunnel.fmu"]
 @pytest.fixture(scope="module")
 def system():
     for fmu in NEW_FMUS + ["AeroelasticWing.fmu"]:
-        assert cl.fmu_file(fmu).is_file(), f"{cl.fmu_file(fmu)} is missing: run `cargo build-fmu`"
+        for version in (2, 3):
+            path = cl.fmu_file(fmu, version)
+            assert path.is_file(), f"{path} is missing: run `cargo build-fmu`"
     return cl.read_system()
 
 
@@ -98,17 +101,11 @@ def test_tunnel_steps_follow_the_analytic_first_order_response(system):
     assert worst < 1e-9, worst
 
 
-def fmi3_packaged():
-    return all(cl.fmu_file(f, 3).is_file() for f in NEW_FMUS + ["AeroelasticWing.fmu"])
-
-
-@pytest.mark.skipif(not fmi3_packaged(), reason="cargo build-fmu packages no FMI 3.0 FMUs yet")
 @pytest.mark.parametrize("fmu", NEW_FMUS)
 def test_fmpy_finds_no_problems_in_fmi3(system, fmu):
     assert validate_fmu(str(cl.fmu_file(fmu, 3))) == []
 
 
-@pytest.mark.skipif(not fmi3_packaged(), reason="cargo build-fmu packages no FMI 3.0 FMUs yet")
 @pytest.mark.parametrize("law", list(cl.LAW))
 def test_fmi3_runs_agree_with_fmi2(system, law):
     # The Python and the Rust master on the FMI 3.0 FMUs, against the Python master on FMI 2.0.

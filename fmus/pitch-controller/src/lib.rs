@@ -107,4 +107,4 @@ impl FmuModel for PitchControllerFmu {
     }
 }
 
-fmi_export::export_fmi2!(PitchControllerFmu);
+fmi_export::export_fmu!(PitchControllerFmu);

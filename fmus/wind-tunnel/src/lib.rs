@@ -98,4 +98,4 @@ impl FmuModel for WindTunnelFmu {
     }
 }
 
-fmi_export::export_fmi2!(WindTunnelFmu);
+fmi_export::export_fmu!(WindTunnelFmu);

@@ -1,0 +1,112 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="3.0"
+  modelName="PitchController"
+  instantiationToken="{98db0adb-9a05-74ac-911e-16435d8e17d1}"
+  description="Pitch-moment controller for the aeroelastic wing: linear state feedback or feedback linearisation of the cubic pitch spring, with a saturated first-order actuator"
+  author="AeroelasticWing contributors"
+  version="0.1.0"
+  copyright="AeroelasticWing contributors"
+  license="MIT OR Apache-2.0"
+  generationTool="fmi-export 0.1.0"
+  variableNamingConvention="flat">
+  <CoSimulation
+    modelIdentifier="PitchController"
+    canHandleVariableCommunicationStepSize="true"
+    maxOutputDerivativeOrder="0"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="false"
+    providesAdjointDerivatives="false"
+    providesPerElementDependencies="false"
+    hasEventMode="false"
+    providesIntermediateUpdate="false"
+    mightReturnEarlyFromDoStep="false"
+    canReturnEarlyAfterIntermediateUpdate="false"
+    providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="1/rad2">
+      <BaseUnit rad="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="s" unit="s"/>
+    <Float64Type name="rad shown in deg" unit="rad" displayUnit="deg"/>
+    <Float64Type name="rad/s shown in deg/s" unit="rad/s" displayUnit="deg/s"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="N.m/rad" unit="N.m/rad"/>
+    <Float64Type name="N.m.s/rad" unit="N.m.s/rad"/>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="1/rad2" unit="1/rad2"/>
+    <EnumerationType name="ControlLaw" description="Control law of the pitch moment">
+      <Item name="linear" value="1" description="linear state feedback u = -(K_a alpha + K_ad alpha_dot + K_y y + K_yd y_dot)"/>
+      <Item name="feedback_linearisation" value="2" description="u = K_alpha_wing zeta_wing alpha^3 (cancels the cubic pitch spring) plus the linear law"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Life-cycle events: entering and leaving initialization, termination, reset, FMU state save and restore"/>
+    <Category name="logStatusWarning" description="Warnings: nothing (the controller has no warnings)"/>
+    <Category name="logStatusDiscard" description="Steps not taken (Discard): the instance stays at the last successful time, and the reason says whether retrying can help"/>
+    <Category name="logStatusError" description="Errors: illegal calls, bad values, invalid parameters, failed steps"/>
+    <Category name="logAll" description="Every message"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="18" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="alpha" valueReference="0" description="Measured pitch angle, positive nose-up (the wing's alpha)" causality="input" variability="continuous" declaredType="rad shown in deg" start="0"/>
+    <Float64 name="alpha_dot" valueReference="1" description="Measured pitch rate (the wing's alpha_dot)" causality="input" variability="continuous" declaredType="rad/s shown in deg/s" start="0"/>
+    <Float64 name="y" valueReference="2" description="Measured plunge, positive down (the wing's y)" causality="input" variability="continuous" declaredType="m" start="0"/>
+    <Float64 name="y_dot" valueReference="3" description="Measured plunge rate (the wing's y_dot)" causality="input" variability="continuous" declaredType="m/s" start="0"/>
+    <Float64 name="M_cmd" valueReference="4" description="Actuator moment about the elastic axis, nose-up: connect to the wing's M_ext" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="M_demand" valueReference="5" description="The law's command from the current inputs before saturation and lag; 0 while off" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Enumeration name="law" valueReference="6" description="Control law: linear = 1, feedback_linearisation = 2" causality="parameter" variability="fixed" initial="exact" declaredType="ControlLaw" start="1"/>
+    <Float64 name="K_a" valueReference="7" description="Pitch gain: moment per rad of alpha (&gt; 0 stiffens)" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" start="1"/>
+    <Float64 name="K_ad" valueReference="8" description="Pitch-rate gain: moment per rad/s of alpha_dot (&gt; 0 damps)" causality="parameter" variability="fixed" initial="exact" declaredType="N.m.s/rad" start="0.1"/>
+    <Float64 name="K_y" valueReference="9" description="Plunge gain: moment per m of y (N.m/m)" causality="parameter" variability="fixed" initial="exact" declaredType="N" start="20"/>
+    <Float64 name="K_yd" valueReference="10" description="Plunge-rate gain: moment per m/s of y_dot, in N.s (= N.m.s/m)" causality="parameter" variability="fixed" initial="exact" start="1"/>
+    <Float64 name="K_alpha_wing" valueReference="11" description="The wing's linear pitch stiffness K_alpha, for the cancellation of its cubic term, &gt;= 0" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" start="2.57" min="0"/>
+    <Float64 name="zeta_wing" valueReference="12" description="The wing's cubic pitch hardening zeta, for the cancellation of K_alpha zeta alpha^3, &gt;= 0" causality="parameter" variability="fixed" initial="exact" declaredType="1/rad2" start="50" min="0"/>
+    <Boolean name="enabled" valueReference="13" description="Whether the controller acts at all; false: M_cmd stays 0" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="t_on" valueReference="14" description="Time from the start of the run at which the controller switches on" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0"/>
+    <Float64 name="M_max" valueReference="15" description="Actuator saturation: the command is clipped to [-M_max, M_max], &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="N.m" start="0.5" min="0"/>
+    <Float64 name="tau_actuator" valueReference="16" description="Time constant of the actuator's first-order lag, &gt;= 0 (0: no lag)" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0.01" min="0"/>
+    <Float64 name="h_controller" valueReference="17" description="The controller's internal step: a communication step H is cut into ceil(H / h_controller) equal steps, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0.001" min="0"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="4" dependencies=""/>
+    <Output valueReference="5" dependencies="0 1 2 3"/>
+    <InitialUnknown valueReference="4" dependencies=""/>
+    <InitialUnknown valueReference="5"/>
+  </ModelStructure>
+</fmiModelDescription>
