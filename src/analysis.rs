@@ -1,10 +1,17 @@
-//! Linear stability analysis: frequencies at V = 0, the flutter speed and the V-g diagram.
+//! Linear stability analysis: frequencies at V = 0, flutter, static divergence and the V-g
+//! diagram.
 //!
 //! The equations of SPEC section 2 are linearised about the static equilibrium. Coulomb friction
 //! has no linearisation (its force does not vanish with the motion) and is left out, so the
 //! flutter speed is that of the viscously damped wing; the cubic springs enter through their
 //! tangent stiffness at the equilibrium (K (1 + 3 xi y_e^2) and K (1 + 3 zeta alpha_e^2)).
 //! With unsteady aerodynamics the two lag states join the state vector.
+//!
+//! Flutter and divergence are told apart (SPEC section 4): flutter is a complex pair of
+//! eigenvalues crossing to a positive real part ([`flutter`]), divergence a real eigenvalue
+//! passing through zero, where the static aeroelastic stiffness becomes singular
+//! ([`divergence`]). With the elastic axis aft of the quarter chord the quasi-steady wing
+//! diverges; whichever comes first, the other is still computed ([`stability`]).
 
 use crate::model::aero::{JONES_A, JONES_B};
 use crate::model::{Inputs, Model, PITCH, PLUNGE};
@@ -12,10 +19,17 @@ use crate::params::{AeroModel, Params};
 use nalgebra::{Complex, DMatrix, Matrix2, Vector2};
 use std::f64::consts::PI;
 
-/// Airspeed range searched for the flutter speed (m/s).
+/// Airspeed range searched for the flutter and the divergence speed (m/s).
 pub const FLUTTER_SEARCH_LIMIT: f64 = 300.0;
-/// Coarse airspeed step of the flutter search before bisection (m/s).
+/// Coarse airspeed step of both searches before bisection (m/s).
 const FLUTTER_SEARCH_STEP: f64 = 0.25;
+/// An eigenvalue is oscillatory when its imaginary part exceeds this fraction of its modulus;
+/// below it the pair has merged on the real axis (up to round-off of the eigensolver).
+const OSCILLATORY_SHARE: f64 = 1e-9;
+/// Largest jump of the oscillatory growth rate across a converged flutter bracket, relative to
+/// the critical eigenvalue's modulus, for the bracket to be a crossing and not the birth of an
+/// already unstable complex pair from two real roots.
+const CROSSING_JUMP: f64 = 1e-4;
 
 /// Frequencies of the two coupled modes (Hz).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -26,13 +40,37 @@ pub struct ModalFrequencies {
     pub plunge_hz: f64,
 }
 
-/// The linear flutter point.
+/// The linear flutter point: where an oscillatory mode loses its damping.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Flutter {
-    /// Airspeed at which a mode's damping first crosses zero (V_flutter, m/s).
+    /// Smallest airspeed at which a complex pair of eigenvalues crosses to a positive real
+    /// part (V_flutter, m/s).
     pub speed: f64,
-    /// Frequency of that mode there (f_flutter, Hz); zero means static divergence.
+    /// Frequency of that pair there, Im(lambda) / 2 pi (f_flutter, Hz); always > 0.
     pub frequency_hz: f64,
+}
+
+/// Both linear instabilities of one wing, each searched up to [`FLUTTER_SEARCH_LIMIT`]
+/// independently of the other: the calculated parameters V_flutter, f_flutter and
+/// V_divergence of SPEC section 4 (0 in the FMU where a field is `None`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stability {
+    /// Dynamic instability of an oscillatory mode, or `None` when no complex pair crosses.
+    pub flutter: Option<Flutter>,
+    /// Static divergence speed (m/s): a real eigenvalue through zero, or `None` when the
+    /// static aeroelastic stiffness stays regular.
+    pub divergence: Option<f64>,
+}
+
+impl Stability {
+    /// The lower of the two critical speeds (m/s): the edge of the linearly stable envelope.
+    #[must_use]
+    pub fn critical_speed(&self) -> Option<f64> {
+        match (self.flutter.map(|f| f.speed), self.divergence) {
+            (Some(f), Some(d)) => Some(f.min(d)),
+            (f, d) => f.or(d),
+        }
+    }
 }
 
 /// One mode at one airspeed in a V-g diagram.
@@ -241,6 +279,39 @@ impl Linearization {
             .map(|l| l.re)
             .fold(f64::NEG_INFINITY, f64::max)
     }
+
+    /// The least stable oscillatory eigenvalue (a complex pair, Im > 0), or `None` when every
+    /// eigenvalue is real.
+    #[must_use]
+    pub fn least_stable_oscillatory(&self) -> Option<Complex<f64>> {
+        self.eigenvalues()
+            .into_iter()
+            .filter(|l| l.im > OSCILLATORY_SHARE * l.norm())
+            .max_by(|x, y| x.re.total_cmp(&y.re))
+    }
+
+    /// The stiffness the wing shows to a static displacement, K_s: q' = 0 and, with unsteady
+    /// aerodynamics, the lag states settled where z_i' = 0.
+    ///
+    /// Settled lag states sit at z_i = w / B_i with w = V (alpha + theta) the static downwash,
+    /// so their loads sum to (A_1 + A_2) of the circulatory lift and with the direct part
+    /// phi(0) = 1 - A_1 - A_2 restore Wagner's final value phi(inf) = 1: the static stiffness of
+    /// the unsteady model equals the quasi-steady one (C(0) = 1), and so does its divergence
+    /// speed. A real eigenvalue of the state matrix is zero exactly where det K_s = 0.
+    #[must_use]
+    pub fn static_stiffness(&self) -> Matrix2<f64> {
+        match self.aero_model {
+            AeroModel::QuasiSteady => self.stiffness,
+            AeroModel::Unsteady => {
+                // z = D q at rest, D's rows downwash_q^T / B_i; M q'' + C q' + K q = lag_loads z.
+                let settled = Matrix2::from_rows(&[
+                    self.downwash_q.transpose() / JONES_B[0],
+                    self.downwash_q.transpose() / JONES_B[1],
+                ]);
+                self.stiffness - self.lag_loads * settled
+            }
+        }
+    }
 }
 
 /// Undamped frequencies of the coupled modes at V = 0 (f_alpha and f_y of SPEC section 4).
@@ -293,27 +364,48 @@ pub fn automatic_step(params: &Params) -> f64 {
     1.0 / (f.pitch_hz.max(f.plunge_hz) * crate::solver::STEPS_PER_PERIOD)
 }
 
-/// The linear flutter point: the smallest airspeed above zero where an eigenvalue's real part
-/// crosses zero, located by bisection to 1e-6 relative. `None` when the wing is stable up to
-/// [`FLUTTER_SEARCH_LIMIT`] or is already unstable at rest.
+/// The growth rate (1/s) of the least stable oscillatory mode at `airspeed`; minus infinity
+/// when every eigenvalue is real.
+fn oscillatory_growth(params: &Params, airspeed: f64) -> f64 {
+    Linearization::new(params, airspeed)
+        .least_stable_oscillatory()
+        .map_or(f64::NEG_INFINITY, |l| l.re)
+}
+
+/// The linear flutter point: the smallest airspeed above zero where a complex pair of
+/// eigenvalues crosses to a positive real part, located by bisection to 1e-7 relative.
+///
+/// Real eigenvalues are ignored, so static divergence (a real eigenvalue through zero, see
+/// [`divergence`]) is never reported as flutter, and flutter past the divergence speed is still
+/// found (the linearisation is then about the unstable equilibrium at the origin when theta = 0).
+/// `None` when no oscillatory mode crosses up to [`FLUTTER_SEARCH_LIMIT`], or when one is
+/// already unstable at rest.
 #[must_use]
 pub fn flutter(params: &Params) -> Option<Flutter> {
-    let growth = |v: f64| Linearization::new(params, v).max_growth_rate();
+    let growth = |v: f64| oscillatory_growth(params, v);
     let mut lo = FLUTTER_SEARCH_STEP;
-    if growth(lo) >= 0.0 {
+    let mut growth_lo = growth(lo);
+    if growth_lo >= 0.0 {
         return None;
     }
-    let mut hi = lo;
-    loop {
-        hi += FLUTTER_SEARCH_STEP;
-        if hi > FLUTTER_SEARCH_LIMIT {
-            return None;
+    while lo < FLUTTER_SEARCH_LIMIT {
+        let hi = (lo + FLUTTER_SEARCH_STEP).min(FLUTTER_SEARCH_LIMIT);
+        let growth_hi = growth(hi);
+        if growth_lo < 0.0 && growth_hi >= 0.0 {
+            if let Some(point) = bisect_flutter(params, lo, hi) {
+                return Some(point);
+            }
         }
-        if growth(hi) >= 0.0 {
-            break;
-        }
-        lo = hi;
+        (lo, growth_lo) = (hi, growth_hi);
     }
+    None
+}
+
+/// Bisects a bracket where the oscillatory growth rate goes from negative to non-negative; the
+/// flutter point when it is a continuous crossing, `None` when it is a jump (a complex pair
+/// born with positive real part from two real roots, which is not a loss of damping).
+fn bisect_flutter(params: &Params, mut lo: f64, mut hi: f64) -> Option<Flutter> {
+    let growth = |v: f64| oscillatory_growth(params, v);
     while hi - lo > 1e-7 * hi {
         let mid = 0.5 * (lo + hi);
         if growth(mid) >= 0.0 {
@@ -323,15 +415,75 @@ pub fn flutter(params: &Params) -> Option<Flutter> {
         }
     }
     let speed = 0.5 * (lo + hi);
-    let critical = Linearization::new(params, speed)
-        .eigenvalues()
-        .into_iter()
-        .max_by(|x, y| x.re.total_cmp(&y.re))
-        .expect("the state matrix has eigenvalues");
-    Some(Flutter {
+    let critical = Linearization::new(params, speed).least_stable_oscillatory()?;
+    let jump = growth(hi) - growth(lo);
+    (jump.is_finite() && jump <= CROSSING_JUMP * critical.norm()).then(|| Flutter {
         speed,
-        frequency_hz: critical.im.abs() / (2.0 * PI),
+        frequency_hz: critical.im / (2.0 * PI),
     })
+}
+
+/// The static divergence speed (m/s): the smallest airspeed above zero where the determinant of
+/// the static aeroelastic stiffness ([`Linearization::static_stiffness`]) changes sign, i.e. a
+/// real eigenvalue passes through zero; located by bisection to the last bits of a double.
+///
+/// For both aerodynamic models (their static stiffness is the same). `None` when the stiffness
+/// stays regular up to [`FLUTTER_SEARCH_LIMIT`] (for example with the elastic axis at or ahead
+/// of the quarter chord, where lift does not twist the wing nose-up).
+#[must_use]
+pub fn divergence(params: &Params) -> Option<f64> {
+    let det = |v: f64| {
+        Linearization::new(params, v)
+            .static_stiffness()
+            .determinant()
+    };
+    let mut lo = 0.0;
+    if det(lo) <= 0.0 {
+        return None;
+    }
+    let hi = loop {
+        let hi = (lo + FLUTTER_SEARCH_STEP).min(FLUTTER_SEARCH_LIMIT);
+        if det(hi) <= 0.0 {
+            break hi;
+        }
+        if hi >= FLUTTER_SEARCH_LIMIT {
+            return None;
+        }
+        lo = hi;
+    };
+    let mut hi = hi;
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if det(mid) <= 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Some(0.5 * (lo + hi))
+}
+
+/// Flutter and divergence of one wing: what the FMU reports as its calculated parameters
+/// V_flutter, f_flutter and V_divergence (SPEC section 4).
+///
+/// ```
+/// use aeroelastic_wing::{analysis, Params};
+/// // The seed's wing, elastic axis at 27.5 % chord: it flutters near 13.6 m/s and, being aft of
+/// // the quarter chord, would diverge statically near 31.4 m/s.
+/// let s = analysis::stability(&Params::default());
+/// let (flutter, divergence) = (s.flutter.unwrap(), s.divergence.unwrap());
+/// assert!(flutter.speed < divergence && flutter.frequency_hz > 2.0);
+/// assert_eq!(s.critical_speed(), Some(flutter.speed));
+/// ```
+#[must_use]
+pub fn stability(params: &Params) -> Stability {
+    Stability {
+        flutter: flutter(params),
+        divergence: divergence(params),
+    }
 }
 
 /// Damping ratio and frequency of both modes at each airspeed (a V-g diagram), each mode

@@ -5,18 +5,7 @@
 mod common;
 
 use aeroelastic_wing::{analysis, Inputs, Params, Wing};
-
-/// The wing with its elastic axis at `x_ea` (fraction of chord) and the c.g. kept at 41 % chord:
-/// r = (x_cg - x_ea) 2b, I_e = I_cg + m_w r^2 with I_cg = 0.0160 kg m^2 (seed "Experiment").
-fn elastic_axis_at(x_ea: f64, base: Params) -> Params {
-    let r = (0.41 - x_ea) * 2.0 * base.semichord;
-    Params {
-        elastic_axis: 2.0 * x_ea - 1.0,
-        cg_offset: r,
-        pitch_inertia: 0.0160 + base.pitch_mass * r * r,
-        ..base
-    }
-}
+use common::elastic_axis_at;
 
 fn limit_cycle(params: Params, airspeed: f64) -> (f64, f64) {
     let mut wing = Wing::new(params).unwrap();
@@ -87,11 +76,9 @@ fn seed_cases_side_by_side() {
 
     let ea30 = elastic_axis_at(0.30, p);
     let f30 = analysis::natural_frequencies(&ea30);
-    let flutter30 = analysis::flutter(&ea30).unwrap();
-    let lco30 = limit_cycle(
-        elastic_axis_at(0.30, common::fig8()),
-        1.03 * flutter30.speed,
-    );
+    let stability30 = analysis::stability(&ea30);
+    // The seed's onset speed: our linear model has no flutter there (see the rows below).
+    let lco30 = limit_cycle(elastic_axis_at(0.30, common::fig8()), 16.5);
     row(
         "EA at 30 % chord (text)",
         "1.96 / 2.77 Hz",
@@ -100,13 +87,18 @@ fn seed_cases_side_by_side() {
     row(
         "  flutter / LCO onset",
         "16.5 m/s at 2.55 Hz",
-        format!(
-            "{:.2} m/s at {:.3} Hz",
-            flutter30.speed, flutter30.frequency_hz
-        ),
+        match stability30.flutter {
+            Some(f) => format!("flutter {:.2} m/s at {:.3} Hz", f.speed, f.frequency_hz),
+            None => "no linear flutter".to_owned(),
+        },
     );
     row(
-        "  LCO (zeta = 50, 1.03 x that speed)",
+        "  static divergence",
+        "(not reported)",
+        format!("{:.2} m/s", stability30.divergence.unwrap_or(0.0)),
+    );
+    row(
+        "  LCO (zeta = 50, V = 16.5)",
         "~ 3.1 Hz",
         format!("{:.2} deg at {:.3} Hz", lco30.0, lco30.1),
     );
@@ -128,29 +120,35 @@ fn seed_cases_side_by_side() {
         "a stiffer pitch spring must shrink the LCO"
     );
 
-    // Past about 28 % chord the first instability is static divergence (zero frequency), whose
-    // speed falls as the EA moves aft of the quarter chord; flutter itself keeps rising.
-    let points: Vec<(f64, analysis::Flutter)> = [0.24, 0.25, 0.26, 0.27, 0.275, 0.28, 0.29, 0.30]
+    // Aft of the quarter chord the wing also diverges statically; that speed falls as the EA
+    // moves aft while the flutter speed keeps rising, overtakes divergence near 29.8 % chord and
+    // ends a little further aft (the crossing mode's damping then stays just positive).
+    let points: Vec<(f64, analysis::Stability)> = [0.24, 0.25, 0.26, 0.27, 0.275, 0.28, 0.29, 0.30]
         .iter()
-        .map(|&x| (x, analysis::flutter(&elastic_axis_at(x, p)).unwrap()))
+        .map(|&x| (x, analysis::stability(&elastic_axis_at(x, p))))
         .collect();
+    let speed = |v: Option<f64>| v.map_or("-".to_owned(), |v| format!("{v:.1}"));
     row(
         "EA moved toward the c.g. (Fig. 6)",
         "flutter speed rises",
         points
             .iter()
-            .map(|(x, f)| {
-                let kind = if f.frequency_hz > 0.0 { "" } else { " (div.)" };
-                format!("{:.1}%: {:.1}{kind}", x * 100.0, f.speed)
+            .map(|(x, s)| {
+                format!(
+                    "{:.1}%: {} / {}",
+                    x * 100.0,
+                    speed(s.flutter.map(|f| f.speed)),
+                    speed(s.divergence)
+                )
             })
             .collect::<Vec<_>>()
-            .join(", "),
+            .join(", ")
+            + " (flutter / divergence, m/s)",
     );
     let speeds: Vec<(f64, f64)> = points
         .iter()
-        .filter(|(_, f)| f.frequency_hz > 0.0)
-        .map(|(x, f)| (*x, f.speed))
+        .filter_map(|(x, s)| s.flutter.map(|f| (*x, f.speed)))
         .collect();
-    assert!(speeds.len() >= 4, "{speeds:?}");
+    assert!(speeds.len() >= 6, "{speeds:?}");
     assert!(speeds.windows(2).all(|w| w[1].1 > w[0].1), "{speeds:?}");
 }

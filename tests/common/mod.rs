@@ -14,6 +14,18 @@ pub fn fig8() -> Params {
     }
 }
 
+/// The wing with its elastic axis at `x_ea` (fraction of chord) and the c.g. kept at 41 % chord:
+/// r = (x_cg - x_ea) 2b, I_e = I_cg + m_w r^2 with I_cg = 0.0160 kg m^2 (seed "Experiment").
+pub fn elastic_axis_at(x_ea: f64, base: Params) -> Params {
+    let r = (0.41 - x_ea) * 2.0 * base.semichord;
+    Params {
+        elastic_axis: 2.0 * x_ea - 1.0,
+        cg_offset: r,
+        pitch_inertia: 0.0160 + base.pitch_mass * r * r,
+        ..base
+    }
+}
+
 /// Peak pitch amplitude (rad) and frequency (Hz, from upward zero crossings, interpolated)
 /// of the samples after time `after`.
 pub fn pitch_cycle(samples: &[(f64, Outputs)], after: f64) -> (f64, f64) {
