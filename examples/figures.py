@@ -76,29 +76,45 @@ def response(run, title, path, fft_window=(None, None), fft_fmax=6.0):
     _save(fig, path)
 
 
-def ea_sweep(x_ea, v_f, f_f, vg, path, seed_points=None, v_flutter_ref=None):
-    """Fig. 6 analogue (flutter speed / frequency vs elastic axis) with the V-g diagram."""
+def ea_sweep(x_ea, v_f, f_f, vg, path, seed_points=None, v_flutter_ref=None, v_div=None):
+    """Fig. 6 analogue (flutter and divergence speed, flutter frequency vs elastic axis) with the V-g diagram.
+
+    ``v_div`` are the FMU's V_divergence values (0 = none); without them (an FMU that reported
+    divergence as V_flutter with f_flutter = 0) those points are drawn as divergence instead.
+    """
     fig, ax = plt.subplots(2, 2, figsize=(11, 7))
     x_ea = np.asarray(x_ea) * 100
     v_f = np.asarray(v_f, dtype=float)
     f_f = np.asarray(f_f, dtype=float)
     has = (v_f > 0) & (f_f > 0)
-    div = (v_f > 0) & (f_f == 0)
-    ax[0, 0].plot(x_ea[has], v_f[has], "o-", color="C0", label="FMU V_flutter, flutter (f_flutter > 0)")
+    if v_div is not None:
+        v_d = np.asarray(v_div, dtype=float)
+    else:
+        v_d = np.where((v_f > 0) & (f_f == 0), v_f, np.nan)
+    div = np.isfinite(v_d) & (v_d > 0)
+    ax[0, 0].plot(x_ea[has], v_f[has], "o-", color="C0", label="FMU V_flutter (oscillatory mode, f_flutter > 0)")
     if div.any():
-        ax[0, 0].plot(x_ea[div], v_f[div], "v--", color="C2", label="FMU V_flutter with f_flutter = 0 (divergence)")
-    none = ~(v_f > 0)
+        ax[0, 0].plot(x_ea[div], v_d[div], "v--", color="C2", label="FMU V_divergence (static, real eigenvalue)")
+    # the linearly stable region: below the lower of the two speeds where either exists
+    top = np.fmin(np.where(has, v_f, np.nan), np.where(div, v_d, np.nan))
+    ok = np.isfinite(top)
+    if ok.any():
+        ax[0, 0].fill_between(x_ea[ok], 0, top[ok], color="0.85", alpha=0.6, lw=0, label="linearly stable")
+    none = ~has
     if none.any():
-        ax[0, 0].plot(x_ea[none], np.zeros(none.sum()), "x", color="k", label="no instability found (V_flutter = 0)")
+        ax[0, 0].plot(x_ea[none], np.zeros(none.sum()), "x", color="k", label="no flutter found (V_flutter = 0)")
     if seed_points:
         ax[0, 0].plot(*zip(*[(100 * x, v) for x, v, _ in seed_points]), "r*", ms=10,
                       label="seed (Fig. 5 / text)")
         ax[0, 1].plot(*zip(*[(100 * x, f) for x, _, f in seed_points]), "r*", ms=10, label="seed")
     ax[0, 0].axvline(100 * wingfmu.X_CG_OVER_C, color="gray", ls="--", lw=0.8, label="c.g. (41 % chord)")
     ax[0, 0].set_xlabel("elastic axis x_ea / c (% chord)")
-    ax[0, 0].set_ylabel("flutter speed (m/s)")
-    ax[0, 0].set_title("flutter speed vs elastic-axis position")
-    ax[0, 0].legend(fontsize=8, loc="upper left")
+    ax[0, 0].set_ylabel("critical speed (m/s)")
+    finite = np.concatenate([v_f[has], v_d[div]])
+    if finite.size:
+        ax[0, 0].set_ylim(0, min(1.15 * finite.max(), 3 * np.median(finite)))
+    ax[0, 0].set_title("flutter and divergence speed vs elastic-axis position")
+    ax[0, 0].legend(fontsize=7, loc="upper right")
     ax[0, 0].grid(alpha=0.3)
     ax[0, 1].plot(x_ea[has], f_f[has], "s-", color="C1", label="FMU f_flutter (flutter points)")
     ax[0, 1].set_xlabel("elastic axis x_ea / c (% chord)")

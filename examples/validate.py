@@ -63,6 +63,22 @@ def pct(fmu, seed):
     return f"{100 * (fmu - seed) / seed:+.1f} %"
 
 
+def instabilities(lin):
+    """(V_flutter, f_flutter, V_divergence) from the FMU's calculated parameters; 0 = none found.
+
+    Flutter (an oscillatory mode losing its damping) and static divergence (a real eigenvalue
+    through zero) are different instabilities, and only flutter is compared with the seed's
+    flutter speeds.  An FMU built before V_divergence existed reported divergence as V_flutter
+    with f_flutter = 0 and looked no further; its divergence speed is then taken from there, and
+    is unknown (nan) where flutter came first.
+    """
+    if "V_divergence" in lin:
+        return lin["V_flutter"], lin["f_flutter"], lin["V_divergence"]
+    if lin["V_flutter"] > 0 and lin["f_flutter"] == 0:
+        return 0.0, 0.0, lin["V_flutter"]
+    return lin["V_flutter"], lin["f_flutter"], float("nan")
+
+
 def vg_from_fmu(fmu, v_max, n):
     """V-g data estimated from FMU free responses (linear springs, no Coulomb friction, linear kinematics).
 
@@ -261,14 +277,23 @@ def ea_30_percent(c: Suite):
     r30 = fmu.run({**ea30, "zeta": 50.0}, V_inf=16.5, t_end=20.0, dt=0.005)
     a30, f30 = lco_amplitude(r30.t, r30["alpha"]), fft_peaks(r30.t, r30["alpha"], 10.0, None, n=1)[0]
     R["ea30"] = {**l30, "params": ea30, "lco_amp": a30, "lco_f": f30}
+    v_f30, f_f30, v_d30 = instabilities(l30)
+    R["ea30"].update({"flutter": [v_f30, f_f30], "divergence": v_d30})
     ea_note = f"a = -0.40, r = {ea30['r']:.4f} m, I_e = {ea30['I_e']:.5f} kg m2"
     T.add("EA at 30 % chord", "f_alpha, f_y", "1.96, 2.77 Hz (measured)", f"{l30['f_alpha']:.3f}, {l30['f_y']:.3f} Hz",
           f"{pct(l30['f_alpha'], 1.96)}, {pct(l30['f_y'], 2.77)}", ea_note)
-    T.add("EA at 30 % chord", "flutter speed, frequency", "16.5 m/s, 2.55 Hz",
-          f"{l30['V_flutter']:.2f} m/s, {l30['f_flutter']:.3f} Hz",
-          f"{pct(l30['V_flutter'], 16.5)}, {pct(l30['f_flutter'], 2.55)}",
-          ("f_flutter = 0: the FMU's first instability here is static divergence, not flutter; "
-           if l30["f_flutter"] == 0 else "") + NO_RHO_RB)
+    if v_f30 > 0:
+        T.add("EA at 30 % chord", "flutter speed, frequency (FMU V_flutter, f_flutter)", "16.5 m/s, 2.55 Hz",
+              f"{v_f30:.2f} m/s, {f_f30:.3f} Hz", f"{pct(v_f30, 16.5)}, {pct(f_f30, 2.55)}", NO_RHO_RB)
+    else:
+        T.add("EA at 30 % chord", "flutter speed, frequency (FMU V_flutter, f_flutter)", "16.5 m/s, 2.55 Hz",
+              "no linear flutter (V_flutter = 0)", "",
+              "both oscillatory modes stay damped up to the search limit in our linear model; the seed's 16.5 m/s "
+              "is where its wing fluttered / went into an LCO (our LCO at that speed: next rows). " + NO_RHO_RB)
+    T.add("EA at 30 % chord", "static divergence speed (FMU V_divergence)", "(not reported)",
+          f"{v_d30:.2f} m/s" if v_d30 > 0 else ("none" if v_d30 == 0 else "n/a (FMU without V_divergence)"), "",
+          "a real eigenvalue through zero (lift ahead of the EA outgrows K_alpha); a different instability from "
+          "flutter, not compared with the seed's flutter speed")
     T.add("EA at 30 % chord, zeta 50, xi 0, V 16.5", "LCO frequency", "~3.1 Hz", f"{f30:.3f} Hz", pct(f30, 3.1),
           f"zeta of the test cam not given; we use 50 (amplitude {math.degrees(a30):.1f} deg)")
 
@@ -279,30 +304,37 @@ def fig6(c: Suite):
     quick = c.quick
     v_f = R["linear"]["V_flutter"]
     x_ea = np.linspace(0.20, 0.40, 9 if quick else 41)
-    vfs, ffs = [], []
+    vfs, ffs, vds = [], [], []
     for x in x_ea:
-        l = fmu.linear_analysis(wingfmu.ea_params(2 * x - 1))
-        vfs.append(l["V_flutter"])
-        ffs.append(l["f_flutter"])
+        v_fx, f_fx, v_dx = instabilities(fmu.linear_analysis(wingfmu.ea_params(2 * x - 1)))
+        vfs.append(v_fx)
+        ffs.append(f_fx)
+        vds.append(v_dx)
     vg = vg_from_fmu(fmu, 1.3 * v_f, 8 if quick else 27)
     v_cross = zero_crossing(vg["V"], [min(a, b) for a, b in zip(vg["pitch_zeta"], vg["plunge_zeta"])])
-    R["fig6"] = {"x_ea": x_ea.tolist(), "V_flutter": vfs, "f_flutter": ffs, "vg": vg, "vg_zero_crossing": v_cross}
+    R["fig6"] = {"x_ea": x_ea.tolist(), "V_flutter": vfs, "f_flutter": ffs, "V_divergence": vds, "vg": vg,
+                 "vg_zero_crossing": v_cross}
     found = [(x, v) for x, v, f in zip(x_ea, vfs, ffs) if v > 0 and f > 0]
-    div = [(x, v) for x, v, f in zip(x_ea, vfs, ffs) if v > 0 and f == 0]
+    div = [(x, v) for x, v in zip(x_ea, vds) if v > 0]
     trend = (f"{found[0][1]:.2f} m/s at {100 * found[0][0]:.1f} % -> {found[-1][1]:.2f} m/s at "
-             f"{100 * found[-1][0]:.1f} %" if found
+             f"{100 * found[-1][0]:.1f} %; no flutter further aft" if found
              else f"no flutter for the EA in [{100 * x_ea[0]:.1f}, {100 * x_ea[-1]:.1f}] %")
-    T.add("Fig. 6", "flutter speed as the EA moves toward the c.g.", "rises (flutter suppressed)",
-          trend
-          + (f"; from {100 * div[0][0]:.1f} % the first instability is divergence (f_flutter = 0, "
-             f"{div[0][1]:.1f} m/s at {100 * div[0][0]:.1f} %)" if div else ""),
-          "", "seed Fig. 6 points are measurements; ours is the FMU's linear analysis")
+    T.add("Fig. 6", "flutter speed (FMU V_flutter) as the EA moves toward the c.g.", "rises (flutter suppressed)",
+          trend, "", "seed Fig. 6 points are measurements; ours is the FMU's linear analysis")
+    # where divergence becomes the first instability: divergence below flutter, or no flutter at all
+    first_div = next(((x, d) for x, d, v in zip(x_ea, vds, vfs) if d > 0 and (v == 0 or d < v)), None)
+    T.add("Fig. 6", "static divergence speed (FMU V_divergence)", "(not in the seed)",
+          (f"{div[0][1]:.1f} m/s at {100 * div[0][0]:.1f} % -> {div[-1][1]:.1f} m/s at {100 * div[-1][0]:.1f} %"
+           + (f"; the first instability from {100 * first_div[0]:.1f} % chord on" if first_div else ""))
+          if div else "no divergence found in this range", "",
+          "aft of the quarter chord lift twists the wing nose-up; divergence is not flutter"
+          + ("" if fmu.has_divergence else " (FMU without V_divergence: only where it came first)"))
     T.add("Fig. 6 / V-g", "zero damping crossing estimated from FMU runs", f"(FMU V_flutter {v_f:.2f} m/s)",
           f"{v_cross:.2f} m/s", pct(v_cross, v_f) + " vs V_flutter",
           "AR(4) fit of free responses without Coulomb friction, linear kinematics")
     figures.ea_sweep(x_ea, vfs, ffs, vg, figdir / "fig6_ea_sweep_vg.png",
-                     seed_points=[(0.275, 15.0, 2.5), (0.30, 16.5, 2.55)], v_flutter_ref=v_f)
-    figs.append(("Fig. 6 analogue: flutter vs elastic axis, and V-g diagram", "fig6_ea_sweep_vg.png"))
+                     seed_points=[(0.275, 15.0, 2.5), (0.30, 16.5, 2.55)], v_flutter_ref=v_f, v_div=vds)
+    figs.append(("Fig. 6 analogue: flutter and divergence vs elastic axis, and V-g diagram", "fig6_ea_sweep_vg.png"))
 
 
 def trends(c: Suite):
@@ -410,7 +442,8 @@ def write_markdown(md_path, T, figs, R, path):
         "density nor the pitch-friction length r_b, so its numbers need not match ours exactly.",
         "",
         f"FMU calculated parameters (defaults): f_alpha = {lin['f_alpha']:.4f} Hz, f_y = {lin['f_y']:.4f} Hz, "
-        f"V_flutter = {lin['V_flutter']:.4f} m/s, f_flutter = {lin['f_flutter']:.4f} Hz.",
+        f"V_flutter = {lin['V_flutter']:.4f} m/s, f_flutter = {lin['f_flutter']:.4f} Hz"
+        + (f", V_divergence = {lin['V_divergence']:.4f} m/s." if "V_divergence" in lin else "."),
         "",
         T.markdown(),
         "",
@@ -429,8 +462,10 @@ def write_markdown(md_path, T, figs, R, path):
         "crossing is a time-domain check of the FMU's V_flutter. (`cargo run --release --example flutter -- "
         "vg.csv` prints the same diagram from the Rust eigenvalue analysis.)",
         "- Fig. 6: the elastic axis moves with the c.g. fixed at 41 % chord: x_ea/c = (1+a)/2, "
-        "r = (0.41 - x_ea/c) 2b, I_e = 0.0160 + m_w r^2; V_flutter and f_flutter are the FMU's calculated "
-        "parameters after initialization (0 = no flutter found).",
+        "r = (0.41 - x_ea/c) 2b, I_e = 0.0160 + m_w r^2; V_flutter, f_flutter (an oscillatory mode crossing to "
+        "positive real part) and V_divergence (a real eigenvalue through zero) are the FMU's calculated "
+        "parameters after initialization (0 = none up to the search limit). Only flutter is compared with the "
+        "seed's flutter speeds.",
         "- Fig. 11: each grid point is a 15 s run with 5 ms communication steps, classified as above; "
         "`python examples/lco_map.py` runs it on Dask (`--scheduler ADDRESS` for an existing cluster).",
         "",

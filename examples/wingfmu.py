@@ -85,7 +85,9 @@ class Run:
 class WingFMU:
     """One FMU, extracted once, with one reusable co-simulation instance."""
 
-    CALCULATED = ("f_alpha", "f_y", "V_flutter", "f_flutter")
+    #: Calculated parameters read after initialization; V_divergence only where the FMU declares
+    #: it (FMUs built before it existed report divergence as V_flutter with f_flutter = 0).
+    CALCULATED = ("f_alpha", "f_y", "V_flutter", "f_flutter", "V_divergence")
 
     def __init__(self, path: str | os.PathLike | None = None, instance_name: str = "wing"):
         from fmpy import extract, read_model_description
@@ -100,6 +102,8 @@ class WingFMU:
         self.unzipdir = extract(str(self.path))
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.vr = {n: v.valueReference for n, v in self.vars.items()}
+        self.calculated_names = tuple(n for n in self.CALCULATED if n in self.vars)
+        self.has_divergence = "V_divergence" in self.vars
         self.defaults = {  # parameter start values from the XML (Real ones as float)
             n: float(v.start) if v.type == "Real" else v.start
             for n, v in self.vars.items()
@@ -199,10 +203,11 @@ class WingFMU:
         return dict(zip(names, vals))
 
     def calculated(self) -> dict:
-        return self.get(self.CALCULATED)
+        return self.get(self.calculated_names)
 
     def linear_analysis(self, params: dict | None = None) -> dict:
-        """The FMU's calculated parameters (f_alpha, f_y, V_flutter, f_flutter) for ``params``."""
+        """The FMU's calculated parameters (f_alpha, f_y, V_flutter, f_flutter and, where the FMU
+        has it, V_divergence) for ``params``."""
         self.initialize(params)
         return self.calculated()
 
