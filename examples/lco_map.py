@@ -4,6 +4,12 @@
     python examples/lco_map.py --scheduler tcp://host:8786   # the same sweep on an existing cluster
     python examples/lco_map.py --quick               # 8 x 5 grid, short runs
     python examples/lco_map.py --serial              # no Dask, one process (reference)
+    python examples/lco_map.py --t-end 30            # longer runs (the Rust example's default)
+    python examples/lco_map.py --from-csv target/lco_map.csv   # draw the map the Rust sweep wrote
+
+The native sweep (``cargo run --release --example lco_map``) runs the same grid with the same
+classification on all cores and writes it as CSV; ``--from-csv`` draws that file instead of
+running the FMU.
 
 Every grid point is one FMU run (xi = 0.09, zeta = 500 by default, y0 = seed's 0.0254 m,
 alpha0 varied) classified by ``wingfmu.classify`` on pitch: LCO when the pitch amplitude over the
@@ -145,6 +151,23 @@ def run_dask(fmu_path, cfg, params=BASE, scheduler=None, n_workers=None, progres
     return V, a0, labels.astype(str), amps, wall
 
 
+def read_rust_csv(path):
+    """(V, alpha0, labels, amplitudes) of a map written by ``cargo run --example lco_map``."""
+    import csv
+
+    rows = list(csv.DictReader(open(path, newline="")))
+    V = np.array(sorted({float(r["V_inf_m_s"]) for r in rows}))
+    a0 = np.array(sorted({float(r["alpha0_rad"]) for r in rows}))
+    labels = np.empty((len(V), len(a0)), dtype=object)
+    amps = np.zeros((len(V), len(a0)))
+    iv = {v: i for i, v in enumerate(V)}
+    ia = {a: j for j, a in enumerate(a0)}
+    for r in rows:
+        i, j = iv[float(r["V_inf_m_s"])], ia[float(r["alpha0_rad"])]
+        labels[i, j], amps[i, j] = r["label"], float(r["amplitude_rad"])
+    return V, a0, labels.astype(str), amps
+
+
 def boundary(V, a0, labels):
     """Smallest alpha0 (rad) giving an LCO at each V (nan when none)."""
     out = []
@@ -161,33 +184,47 @@ def main(argv=None):
     p.add_argument("--workers", type=int, help="LocalCluster workers (default: all cores)")
     p.add_argument("--serial", action="store_true", help="run without Dask")
     p.add_argument("--quick", action="store_true", help="small grid, short runs (tests)")
+    p.add_argument("--t-end", type=float, help="simulated time of each run (default: 15 s, --quick 12 s)")
+    p.add_argument("--from-csv", help="draw the map written by the Rust example instead of running the FMU")
     p.add_argument("--zeta", type=float, default=BASE["zeta"])
     p.add_argument("--xi", type=float, default=BASE["xi"])
     p.add_argument("--out", default=str(wingfmu.REPO_ROOT / "docs" / "figures" / "fig11_lco_map.png"))
     p.add_argument("--json", help="also write the map as JSON here")
     args = p.parse_args(argv)
 
-    cfg = QUICK if args.quick else FULL
+    cfg = dict(QUICK if args.quick else FULL)
+    if args.t_end:
+        cfg["t_end"] = args.t_end
     params = {"xi": args.xi, "zeta": args.zeta}
     path = wingfmu.fmu_path(args.fmu)
-    with wingfmu.WingFMU(path) as fmu:
-        v_f = fmu.linear_analysis(params)["V_flutter"]
+    if path.is_file():
+        with wingfmu.WingFMU(path) as fmu:
+            v_f = fmu.linear_analysis(params)["V_flutter"]
+    else:
+        v_f = None
+        if not args.from_csv:
+            raise SystemExit(f"FMU not found: {path} (build it with `cargo build-fmu`, or pass --fmu)")
     t0 = time.time()
-    if args.serial:
+    if args.from_csv:
+        V, a0, labels, amps = read_rust_csv(args.from_csv)
+        wall = float("nan")
+    elif args.serial:
         V, a0, labels, amps = run_serial(path, cfg, params)
         wall = time.time() - t0
     else:
         V, a0, labels, amps, wall = run_dask(path, cfg, params, args.scheduler, args.workers)
     n = labels.size
-    print(f"{n} runs ({len(V)} V x {len(a0)} alpha0, t_end {cfg['t_end']} s, step {cfg['dt']} s) "
-          f"in {wall:.1f} s wall; LCO {int((labels == 'lco').sum())}, decay {int((labels == 'decay').sum())}, "
+    how = (f"read from {args.from_csv})" if args.from_csv else
+           f"t_end {cfg['t_end']} s, step {cfg['dt']} s) in {wall:.1f} s wall")
+    print(f"{n} runs ({len(V)} V x {len(a0)} alpha0, {how}; LCO {int((labels == 'lco').sum())}, decay {int((labels == 'decay').sum())}, "
           f"growth {int((labels == 'growth').sum())}")
     import figures
 
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    source = "runs of the Rust sweep" if args.from_csv else "FMU runs"
     figures.lco_map(V, a0, labels, amps, args.out,
                     f"Fig. 11 analogue: LCO map, xi = {args.xi:g}, zeta = {args.zeta:g}, y0 = 0.0254 m "
-                    f"({len(V)} x {len(a0)} FMU runs)", v_flutter=v_f)
+                    f"({len(V)} x {len(a0)} {source})", v_flutter=v_f)
     result = {"V": V.tolist(), "alpha0": a0.tolist(), "labels": labels.tolist(), "amplitude": amps.tolist(),
               "wall_s": wall, "runs": n, "V_flutter": v_f, "boundary": boundary(V, a0, labels),
               "cfg": cfg, "params": params}

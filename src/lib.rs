@@ -5,7 +5,8 @@
 //! springs, viscous and Coulomb damping, kinematic nonlinearities and Theodorsen aerodynamics, with
 //! fixed-step integrators (RK4, Houbolt) and a linear flutter analysis.
 //!
-//! The crate is a plain Rust library ([`Wing`], [`Params`], [`analysis`]) and, built as a
+//! The crate is a plain Rust library ([`Wing`], [`Params`], [`analysis`], parallel parameter
+//! sweeps in [`sweep`]) and, built as a
 //! `cdylib`, the binary of the `AeroelasticWing` FMI co-simulation FMUs.
 //!
 //! ```
@@ -27,6 +28,7 @@ pub mod fmu;
 pub mod model;
 pub mod params;
 pub mod solver;
+pub mod sweep;
 pub mod variables;
 pub mod wing;
 
