@@ -1,6 +1,10 @@
-//! Speed of the integrators: one RK4 step, one Houbolt step, and a 30 s simulation.
+//! Speed of the integrators: one RK4 step, one Houbolt step, a 30 s simulation, and one step of
+//! a naive RK4 loop of the same equations written out plainly here.
 //!
-//! Run with `cargo bench --bench stepping`; the target is one RK4 step in under 150 ns.
+//! Run with `cargo bench --bench stepping`; the targets are one RK4 step in under 150 ns, and no
+//! slower than the naive step (`naive_rk4_step`: libm sin/cos, sign() for Coulomb friction, no
+//! stick/slip events, a fresh 2x2 solve per stage), which is what the library's step does plus
+//! exact friction events.
 
 use aeroelastic_wing::model::friction::contacts_from_velocity;
 use aeroelastic_wing::model::Model;
@@ -44,8 +48,92 @@ fn one_step(c: &mut Criterion, name: &str, solver: Solver) {
     });
 }
 
+/// The equations of SPEC section 2 as a researcher would first write them: state
+/// (y, alpha, y', alpha'), quasi-steady loads, Coulomb friction as sign(velocity).
+struct NaiveWing {
+    p: Params,
+    airspeed: f64,
+}
+
+fn sign(v: f64) -> f64 {
+    if v > 0.0 {
+        1.0
+    } else if v < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+impl NaiveWing {
+    fn rate(&self, x: [f64; 4]) -> [f64; 4] {
+        let p = &self.p;
+        let [y, alpha, y_dot, alpha_dot] = x;
+        let (b, a, v, rho, s) = (
+            p.semichord,
+            p.elastic_axis,
+            self.airspeed,
+            p.air_density,
+            p.span,
+        );
+        let pi = std::f64::consts::PI;
+        let (sin, cos) = (alpha + p.static_angle).sin_cos();
+        let mw_r = p.pitch_mass * p.cg_offset;
+        let m11 = p.plunge_mass + s * pi * rho * b * b;
+        let m12 = mw_r * cos - s * pi * rho * b * b * b * a;
+        let m22 = p.pitch_inertia + s * pi * rho * b.powi(4) * (0.125 + a * a);
+        let w = y_dot + v * (alpha + p.static_angle) + b * (0.5 - a) * alpha_dot;
+        let circulatory = 2.0 * pi * rho * v * b * w;
+        let lift = pi * rho * b * b * v * alpha_dot + circulatory;
+        let moment =
+            -pi * rho * b * b * v * b * (0.5 - a) * alpha_dot + b * (0.5 + a) * circulatory;
+        let f_y = mw_r * sin * alpha_dot * alpha_dot
+            - p.plunge_damping * y_dot
+            - p.plunge_friction * p.plunge_mass * p.gravity * sign(y_dot)
+            - p.plunge_stiffness * (y + p.plunge_hardening * y * y * y)
+            - s * lift;
+        let f_alpha = -p.pitch_damping * alpha_dot
+            - p.pitch_friction * p.pitch_mass * p.gravity * p.bearing_radius * sign(alpha_dot)
+            - p.pitch_stiffness * (alpha + p.pitch_hardening * alpha * alpha * alpha)
+            + s * moment;
+        let det = m11 * m22 - m12 * m12;
+        [
+            y_dot,
+            alpha_dot,
+            (m22 * f_y - m12 * f_alpha) / det,
+            (m11 * f_alpha - m12 * f_y) / det,
+        ]
+    }
+
+    fn step(&self, x: &mut [f64; 4], h: f64) {
+        let add = |x: [f64; 4], k: [f64; 4], f: f64| std::array::from_fn(|i| x[i] + f * k[i]);
+        let k1 = self.rate(*x);
+        let k2 = self.rate(add(*x, k1, 0.5 * h));
+        let k3 = self.rate(add(*x, k2, 0.5 * h));
+        let k4 = self.rate(add(*x, k3, h));
+        *x = std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
+    }
+}
+
+fn naive_step(c: &mut Criterion) {
+    let params = lco_params(Solver::Rk4);
+    let h = Wing::new(params).expect("valid parameters").internal_step();
+    let naive = NaiveWing {
+        p: params,
+        airspeed: 15.0,
+    };
+    let mut x = [params.initial_plunge, params.initial_pitch, 0.0, 0.0];
+    for _ in 0..2000 {
+        naive.step(&mut x, h);
+    }
+    c.bench_function("naive_rk4_step", |b| {
+        b.iter(|| black_box(&naive).step(&mut x, black_box(h)))
+    });
+}
+
 fn benches(c: &mut Criterion) {
     one_step(c, "rk4_step", Solver::Rk4);
+    naive_step(c);
     one_step(c, "houbolt_step", Solver::Houbolt);
     let mut group = c.benchmark_group("simulation");
     group.sample_size(10);

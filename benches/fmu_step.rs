@@ -1,0 +1,103 @@
+//! One internal RK4 substep three ways, on the seed's Fig. 8 case (xi = 0.09, zeta = 50,
+//! V = 15 m/s): the integrator alone, `Wing::advance` over one internal step, and the packaged
+//! FMU's `fmi2DoStep` over its C ABI with the communication step equal to the internal step.
+//!
+//! `cargo build-fmu && cargo bench --bench fmu_step` (the FMU from `AEROELASTIC_FMU` or
+//! `target/fmu/2.0/`). The target is one `fmi2DoStep` substep within 1.3x of the native step.
+
+#[path = "support/fmu_ffi.rs"]
+mod fmu_ffi;
+
+use aeroelastic_wing::fmu::fmi2::fmi2Status;
+use aeroelastic_wing::model::friction::contacts_from_velocity;
+use aeroelastic_wing::model::Model;
+use aeroelastic_wing::solver::Integrator;
+use aeroelastic_wing::{Inputs, Params, Solver, Wing};
+use criterion::{criterion_group, criterion_main, Criterion};
+use std::hint::black_box;
+use std::path::PathBuf;
+
+const AIRSPEED: f64 = 15.0;
+const WARM_UP_STEPS: usize = 2000;
+
+fn fig8() -> Params {
+    Params {
+        plunge_hardening: 0.09,
+        pitch_hardening: 50.0,
+        ..Params::default()
+    }
+}
+
+fn benches(c: &mut Criterion) {
+    let params = fig8();
+    let inputs = Inputs::with_airspeed(AIRSPEED);
+    let mut group = c.benchmark_group("substep");
+
+    let mut wing = Wing::new(params).expect("valid parameters");
+    let h = wing.internal_step();
+    let model = Model::new(&params);
+    let mut integrator = Integrator::new(Solver::Rk4);
+    let mut state = *wing.state();
+    let mut contacts = contacts_from_velocity(&state.velocity);
+    for _ in 0..WARM_UP_STEPS {
+        integrator.step(&model, &mut state, &mut contacts, &inputs, h);
+    }
+    group.bench_function("rk4_step_native", |b| {
+        b.iter(|| {
+            integrator.step(
+                &model,
+                &mut state,
+                &mut contacts,
+                black_box(&inputs),
+                black_box(h),
+            )
+        })
+    });
+
+    for _ in 0..WARM_UP_STEPS {
+        wing.advance(h, inputs).expect("finite");
+    }
+    group.bench_function("wing_advance_one_substep", |b| {
+        b.iter(|| wing.advance(black_box(h), black_box(inputs)))
+    });
+
+    let path = fmu_ffi::default_fmu();
+    if path.is_file() {
+        let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/bench-fmu");
+        let fmu = fmu_ffi::LoadedFmu::load(&path, &dir).expect("the FMU loads");
+        let mut instance = fmu.instantiate().expect("the FMU instantiates");
+        instance
+            .initialize(&[
+                ("xi", params.plunge_hardening),
+                ("zeta", params.pitch_hardening),
+                ("V_inf", AIRSPEED),
+            ])
+            .expect("the FMU initializes");
+        let mut time = 0.0;
+        for _ in 0..WARM_UP_STEPS {
+            // fmi2Warning: the once-only stall warning of the transient.
+            let status = instance.do_step(time, h);
+            assert!(matches!(
+                status,
+                fmi2Status::fmi2OK | fmi2Status::fmi2Warning
+            ));
+            time += h;
+        }
+        group.bench_function("fmi2DoStep_one_substep", |b| {
+            b.iter(|| {
+                let status = instance.do_step(black_box(time), black_box(h));
+                time += h;
+                status
+            })
+        });
+    } else {
+        eprintln!(
+            "fmu_step: no FMU at {} (run `cargo build-fmu`); fmi2DoStep not measured",
+            path.display()
+        );
+    }
+    group.finish();
+}
+
+criterion_group!(substeps, benches);
+criterion_main!(substeps);
