@@ -8,7 +8,8 @@ Case: the seed's Fig. 8 wing (xi = 0.09, zeta = 50, V = 15 m/s, y0 = 0.0254 m, a
 rad), simulated for --t-end seconds (30) with the communication step equal to the internal step
 h = 1/256 of the shorter period at V = 0 (one RK4 substep per call):
 
-1. the library, ``Wing::advance(h)`` in a loop (examples/bench_case.rs);
+1. the library, ``Wing::advance(h)`` in a loop (examples/bench_case.rs), and ``Wing::advance(16 h)``
+   (outputs every 16 steps: the samples the accuracy is measured on, which scipy is asked for);
 2. the packaged FMU's binary over its C ABI, ``fmi2DoStep`` + ``fmi2GetReal`` per step, loaded
    with libloading (examples/bench_case.rs, benches/support/fmu_ffi.rs);
 3. the FMU in fmpy's ``FMU2Slave`` loop (examples/wingfmu.py) and in ``fmpy.simulate_fmu``;
@@ -195,6 +196,8 @@ def main(argv=None):
                       "--samples", work / "fmu.csv")
     h, n = lib["h"], lib["steps"]
     R["library"], R["fmu_c_abi"] = lib, cabi
+    R["library_every_16"] = bench_case("library", "--t-end", args.t_end, "--repeat", repeat_native,
+                                       "--interval", 16)
     R["fmu_c_abi_same_trajectory"] = (work / "lib.csv").read_bytes() == (work / "fmu.csv").read_bytes()
 
     # 3. fmpy
@@ -253,6 +256,7 @@ def main(argv=None):
             "naive_rk4_step": criterion_median("naive_rk4_step"),
             "substep_rk4_native": criterion_median("substep", "rk4_step_native"),
             "substep_wing_advance": criterion_median("substep", "wing_advance_one_substep"),
+            "substep_wing_integrate": criterion_median("substep", "wing_integrate_one_substep"),
             "substep_fmi2DoStep": criterion_median("substep", "fmi2DoStep_one_substep"),
             "map_rayon_800x30s": criterion_median("fig11_map", "rayon_800x30s"),
             "map_serial_800x30s": criterion_median("fig11_map", "serial_800x30s"),
@@ -268,8 +272,10 @@ def main(argv=None):
 
 def report(R, h, n):
     lib = R["library"]["median_s"]
+    lib16 = R["library_every_16"]["median_s"] * n / R["library_every_16"]["steps"]
     rows = [
         ("library: Wing::advance(h) loop", lib),
+        ("library: Wing::advance(16 h) loop (outputs as sampled for scipy)", lib16),
         ("FMU over the C ABI: fmi2DoStep + fmi2GetReal (libloading)", R["fmu_c_abi"]["median_s"]),
         ("FMU in fmpy's FMU2Slave loop (doStep + getReal)", R["fmpy_loop"]["median_s"]),
         ("FMU in fmpy.simulate_fmu", R["fmpy_simulate"]["median_s"]),
@@ -304,12 +310,14 @@ def report(R, h, n):
     best = min(R["scipy"].values(), key=lambda s: s["wall_s"]) if R["scipy"] else None
     print("\ntargets")
     if best:
-        print(f"  library >= 1000x faster than scipy at equal accuracy: {best['wall_s'] / lib:.0f}x")
+        print(f"  library >= 1000x faster than scipy at equal accuracy: {best['wall_s'] / lib16:.0f}x with outputs at "
+              f"the same 16-step samples ({best['wall_s'] / lib:.0f}x with outputs at every step)")
     c = R.get("criterion")
     if c:
         print(f"  one fmi2DoStep substep within 1.3x of a native RK4 step: {fmt_time(c['substep_fmi2DoStep'])} / "
               f"{fmt_time(c['substep_rk4_native'])} = {c['substep_fmi2DoStep'] / c['substep_rk4_native']:.2f}x "
-              f"(Wing::advance over one substep {fmt_time(c['substep_wing_advance'])})")
+              f"(Wing::advance over one substep {fmt_time(c['substep_wing_advance'])}, Wing::integrate "
+              f"{fmt_time(c['substep_wing_integrate'])})")
         print(f"  one RK4 step no slower than the naive loop: {fmt_time(c['rk4_step'])} / {fmt_time(c['naive_rk4_step'])}"
               f" = {c['rk4_step'] / c['naive_rk4_step']:.2f}x")
         print(f"  800-run map with rayon < 2 s: {c['map_rayon_800x30s']:.3f} s (serial {c['map_serial_800x30s']:.3f} s)")

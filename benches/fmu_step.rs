@@ -1,6 +1,7 @@
-//! One internal RK4 substep three ways, on the seed's Fig. 8 case (xi = 0.09, zeta = 50,
-//! V = 15 m/s): the integrator alone, `Wing::advance` over one internal step, and the packaged
-//! FMU's `fmi2DoStep` over its C ABI with the communication step equal to the internal step.
+//! One internal RK4 substep four ways, on the seed's Fig. 8 case (xi = 0.09, zeta = 50,
+//! V = 15 m/s): the integrator alone, `Wing::advance` (which also computes the outputs) and
+//! `Wing::integrate` (which does not) over one internal step, and the packaged FMU's
+//! `fmi2DoStep` over its C ABI with the communication step equal to the internal step.
 //!
 //! `cargo build-fmu && cargo bench --bench fmu_step` (the FMU from `AEROELASTIC_FMU` or
 //! `target/fmu/2.0/`). The target is one `fmi2DoStep` substep within 1.3x of the native step.
@@ -59,6 +60,10 @@ fn benches(c: &mut Criterion) {
     }
     group.bench_function("wing_advance_one_substep", |b| {
         b.iter(|| wing.advance(black_box(h), black_box(inputs)))
+    });
+    // What fmi2DoStep needs: it answers fmi2GetReal later, from the state.
+    group.bench_function("wing_integrate_one_substep", |b| {
+        b.iter(|| wing.integrate(black_box(h), black_box(inputs)))
     });
 
     let path = fmu_ffi::default_fmu();

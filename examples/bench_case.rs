@@ -7,6 +7,8 @@
 //! cargo run --release --example bench_case -- library [--t-end 30] [--repeat 21]
 //! cargo run --release --example bench_case -- fmu [--fmu PATH] [--t-end 30] [--repeat 21]
 //! options: --substeps N    internal steps per communication step (a finer reference run)
+//!          --interval K    library only: communication step of K internal steps (outputs
+//!                          every K steps; the run is cut to a whole number of them)
 //!          --samples PATH  also write t, y, alpha every --every K steps (default 16) as CSV
 //! ```
 //!
@@ -31,6 +33,7 @@ struct Options {
     t_end: f64,
     repeat: usize,
     substeps: usize,
+    interval: usize,
     samples: Option<PathBuf>,
     every: usize,
 }
@@ -48,6 +51,7 @@ fn options() -> Result<Options, Box<dyn Error>> {
         t_end: 30.0,
         repeat: 21,
         substeps: 1,
+        interval: 1,
         samples: None,
         every: 16,
     };
@@ -58,13 +62,19 @@ fn options() -> Result<Options, Box<dyn Error>> {
             "--t-end" => o.t_end = value()?.parse()?,
             "--repeat" => o.repeat = value()?.parse()?,
             "--substeps" => o.substeps = value()?.parse()?,
+            "--interval" => o.interval = value()?.parse()?,
             "--samples" => o.samples = Some(PathBuf::from(value()?)),
             "--every" => o.every = value()?.parse()?,
             other => return Err(format!("unknown argument {other}").into()),
         }
     }
-    if o.repeat == 0 || o.substeps == 0 || o.every == 0 {
-        return Err("--repeat, --substeps and --every must be >= 1".into());
+    if o.repeat == 0 || o.substeps == 0 || o.every == 0 || o.interval == 0 {
+        return Err("--repeat, --substeps, --interval and --every must be >= 1".into());
+    }
+    if o.via_fmu && o.interval != 1 {
+        return Err(
+            "--interval is for the library: the FMU runs one internal step per call".into(),
+        );
     }
     Ok(o)
 }
@@ -84,16 +94,25 @@ struct Run {
     samples: Vec<[f64; 3]>,
 }
 
-fn run_library(params: Params, h: f64, steps: usize, every: usize) -> Result<Run, Box<dyn Error>> {
+/// `steps` internal steps of `h` in communication steps of `interval` internal steps.
+fn run_library(
+    params: Params,
+    h: f64,
+    steps: usize,
+    interval: usize,
+    every: usize,
+) -> Result<Run, Box<dyn Error>> {
     let mut wing = Wing::new(params)?;
     let inputs = Inputs::with_airspeed(AIRSPEED);
     let mut samples = Vec::with_capacity(steps / every + 2);
     let mut last = [wing.state().plunge(), wing.state().pitch()];
     samples.push([0.0, last[0], last[1]]);
-    for k in 1..=steps {
-        let out = wing.advance(h, inputs)?;
+    let communication_step = interval as f64 * h;
+    for call in 1..=steps / interval {
+        let out = wing.advance(communication_step, inputs)?;
         last = [out.plunge, out.pitch];
-        if k % every == 0 {
+        let k = call * interval;
+        if k.is_multiple_of(every) {
             samples.push([k as f64 * h, last[0], last[1]]);
         }
     }
@@ -122,7 +141,7 @@ fn run_fmu(
         }
         time += h;
         instance.get_real(&outputs, &mut last);
-        if k % every == 0 {
+        if k.is_multiple_of(every) {
             samples.push([k as f64 * h, last[0], last[1]]);
         }
     }
@@ -149,7 +168,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         internal_step: h / o.substeps as f64,
         ..base
     };
-    let steps = (o.t_end / h).round() as usize;
+    let steps = (o.t_end / h).round() as usize / o.interval * o.interval;
     let every = o.every;
     let mut times = Vec::with_capacity(o.repeat);
     let mut result = None;
@@ -172,7 +191,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     } else {
         for _ in 0..o.repeat {
             let started = Instant::now();
-            let run = run_library(params, h, steps, every)?;
+            let run = run_library(params, h, steps, o.interval, every)?;
             times.push(started.elapsed().as_secs_f64());
             result = Some(run);
         }
@@ -189,10 +208,11 @@ fn main() -> Result<(), Box<dyn Error>> {
     let total = median(times);
     let substeps = steps * o.substeps;
     println!(
-        "{{\"via\":\"{}\",\"t_end\":{},\"h\":{h:e},\"steps\":{steps},\"substeps\":{substeps},\"repeat\":{},\
+        "{{\"via\":\"{}\",\"t_end\":{},\"h\":{h:e},\"steps\":{steps},\"substeps\":{substeps},\"interval\":{},\"repeat\":{},\
          \"median_s\":{total:e},\"min_s\":{best:e},\"ns_per_step\":{:.3},\"final_y\":{:e},\"final_alpha\":{:e}}}",
         if o.via_fmu { "fmu" } else { "library" },
         o.t_end,
+        o.interval,
         o.repeat,
         total / substeps as f64 * 1e9,
         run.last[0],

@@ -8,7 +8,7 @@
 //!
 //! The classification is that of `examples/wingfmu.py` (`classify`), which labels the fmpy +
 //! Dask map of `examples/lco_map.py`, applied to the same samples (a communication step of the
-//! FMU is one [`Wing::advance`]), so both maps can be compared point by point. With A the pitch
+//! FMU is one [`Wing::integrate`]), so both maps can be compared point by point. With A the pitch
 //! amplitude (half peak-to-peak) over the last `window` seconds and A_prev over the window
 //! before:
 //!
@@ -473,8 +473,9 @@ fn run_validated(case: &Case, config: &RunConfig, samples: &mut Vec<f64>) -> Run
     };
     record(0, wing.state().pitch(), samples);
     for k in 1..=steps {
-        match wing.advance(dt, case.inputs) {
-            Ok(out) => record(k, out.pitch, samples),
+        // Only the pitch is sampled: the outputs (accelerations, loads) are not needed.
+        match wing.integrate(dt, case.inputs) {
+            Ok(()) => record(k, wing.state().pitch(), samples),
             Err(_) => return diverged,
         }
     }

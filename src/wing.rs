@@ -167,26 +167,39 @@ impl Wing {
     /// # Errors
     /// A bad interval or input, or a diverged solution (the wing then stays where it was).
     pub fn advance(&mut self, interval: f64, inputs: Inputs) -> Result<Outputs, StepError> {
+        self.integrate(interval, inputs)?;
+        Ok(self.outputs(&inputs))
+    }
+
+    /// [`Wing::advance`] without computing the outputs at the end: the accelerations and loads
+    /// cost one more evaluation of the equations, which a caller that reads them later (an FMU
+    /// answering fmi2GetReal) or not at all need not pay on every step.
+    ///
+    /// Allocates nothing.
+    ///
+    /// # Errors
+    /// As [`Wing::advance`].
+    pub fn integrate(&mut self, interval: f64, inputs: Inputs) -> Result<(), StepError> {
         check_inputs(&inputs)?;
         if !(interval.is_finite() && interval > 0.0) {
             return Err(StepError::BadInterval(interval));
         }
-        let before = self.clone();
+        // Only these change while stepping; the model (half the wing's bytes) stays as it is.
+        let before = (self.state, self.contacts, self.integrator);
         let (n, h) = solver::substeps(interval, self.max_step);
         for _ in 0..n {
             self.integrator
                 .step(&self.model, &mut self.state, &mut self.contacts, &inputs, h);
         }
         if !self.state.is_finite() {
-            let to = self.time + interval;
-            *self = before;
+            (self.state, self.contacts, self.integrator) = before;
             return Err(StepError::Diverged {
                 from: self.time,
-                to,
+                to: self.time + interval,
             });
         }
         self.time += interval;
-        Ok(self.outputs(&inputs))
+        Ok(())
     }
 
     /// The outputs at the current state under `inputs` (accelerations and loads depend on the
@@ -324,6 +337,27 @@ mod tests {
             wing, last_good,
             "a failed step must leave the wing where it was"
         );
+    }
+
+    #[test]
+    fn integrate_then_outputs_is_advance() {
+        let params = Params {
+            pitch_hardening: 50.0,
+            plunge_hardening: 0.09,
+            ..Params::default()
+        };
+        let inputs = Inputs::with_airspeed(15.0);
+        let (mut a, mut b) = (Wing::new(params).unwrap(), Wing::new(params).unwrap());
+        for _ in 0..500 {
+            let out = a.advance(0.005, inputs).unwrap();
+            b.integrate(0.005, inputs).unwrap();
+            assert_eq!(b.outputs(&inputs), out);
+        }
+        assert_eq!(a, b);
+        assert!(matches!(
+            b.integrate(0.0, inputs),
+            Err(StepError::BadInterval(_))
+        ));
     }
 
     #[test]
