@@ -95,6 +95,33 @@ def fmpy_simulate(path, h, n, repeat):
     return timed(once, repeat)
 
 
+ATTEMPT_LIMIT_S = 60.0
+
+
+def _attempt(t_end, t_eval, ref_alpha, rtol, method, queue):
+    t0 = time.perf_counter()
+    r = scipy_wing.simulate(t_end, t_eval=t_eval, rtol=rtol, atol=1e-3 * rtol, method=method)
+    wall = time.perf_counter() - t0
+    err = float(np.abs(r.y[1] - ref_alpha).max()) if r.success else float("inf")
+    queue.put((err, int(r.nfev), wall))
+
+
+def _attempt_in_child(t_end, t_eval, ref_alpha, rtol, method):
+    """One solve_ivp run in a child process, given up after ATTEMPT_LIMIT_S (LSODA can crawl in
+    its stiff mode on the sign() discontinuities); (error, evaluations, wall time)."""
+    import multiprocessing as mp
+
+    queue = mp.Queue()
+    child = mp.Process(target=_attempt, args=(t_end, t_eval, ref_alpha, rtol, method, queue))
+    child.start()
+    child.join(ATTEMPT_LIMIT_S)
+    if child.is_alive():
+        child.kill()
+        child.join()
+        return float("inf"), -1, float("inf")
+    return queue.get()
+
+
 def scipy_scan(t_end, t_eval, ref_alpha, target, methods, repeat):
     """For each method, the loosest rtol (atol = 1e-3 rtol) whose largest pitch error against the
     reference is <= target: whole decades from 1e-5 down, then quarter decades between the last
@@ -102,12 +129,9 @@ def scipy_scan(t_end, t_eval, ref_alpha, target, methods, repeat):
     time (each run with output at the reference's sample times, as the accuracy needs)."""
 
     def attempt(rtol, method):
-        t0 = time.perf_counter()
-        r = scipy_wing.simulate(t_end, t_eval=t_eval, rtol=rtol, atol=1e-3 * rtol, method=method)
-        wall = time.perf_counter() - t0
-        err = float(np.abs(r.y[1] - ref_alpha).max()) if r.success else float("inf")
-        say(f"  {method} rtol {rtol:.2e}: error {err:.2e} rad, {r.nfev} evaluations, {wall:.2f} s")
-        return err, int(r.nfev), wall
+        err, nfev, wall = _attempt_in_child(t_end, t_eval, ref_alpha, rtol, method)
+        say(f"  {method} rtol {rtol:.2e}: error {err:.2e} rad, {nfev} evaluations, {wall:.2f} s")
+        return err, nfev, wall
 
     found = {}
     for method in methods:
