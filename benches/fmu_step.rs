@@ -8,6 +8,8 @@
 
 #[path = "support/fmu_ffi.rs"]
 mod fmu_ffi;
+#[path = "support/paired.rs"]
+mod paired;
 
 use aeroelastic_wing::fmu::fmi2::fmi2Status;
 use aeroelastic_wing::model::friction::contacts_from_velocity;
@@ -95,6 +97,49 @@ fn benches(c: &mut Criterion) {
                 status
             })
         });
+        let mut failed = 0_usize;
+        let (ratio, native, fmu) = paired::paired_ratio(
+            || {
+                integrator.step(
+                    &model,
+                    &mut state,
+                    &mut contacts,
+                    black_box(&inputs),
+                    black_box(h),
+                )
+            },
+            || {
+                if instance.do_step(black_box(time), black_box(h)) != fmi2Status::fmi2OK {
+                    failed += 1;
+                }
+                time += h;
+            },
+            201,
+            20_000,
+        );
+        assert_eq!(failed, 0, "fmi2DoStep failed while timed");
+        println!(
+            "paired blocks: fmi2DoStep / rk4 step = {ratio:.3} (fastest blocks {fmu:.1} ns / {native:.1} ns)"
+        );
+        let (ratio, native, integrate) = paired::paired_ratio(
+            || {
+                integrator.step(
+                    &model,
+                    &mut state,
+                    &mut contacts,
+                    black_box(&inputs),
+                    black_box(h),
+                )
+            },
+            || {
+                black_box(wing.integrate(black_box(h), black_box(inputs))).ok();
+            },
+            201,
+            20_000,
+        );
+        println!(
+            "paired blocks: Wing::integrate / rk4 step = {ratio:.3} (fastest blocks {integrate:.1} ns / {native:.1} ns)"
+        );
     } else {
         eprintln!(
             "fmu_step: no FMU at {} (run `cargo build-fmu`); fmi2DoStep not measured",

@@ -13,6 +13,9 @@ use aeroelastic_wing::{Inputs, Params, Solver, Wing};
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 
+#[path = "support/paired.rs"]
+mod paired;
+
 fn lco_params(solver: Solver) -> Params {
     Params {
         plunge_hardening: 0.09,
@@ -129,6 +132,33 @@ fn naive_step(c: &mut Criterion) {
     c.bench_function("naive_rk4_step", |b| {
         b.iter(|| black_box(&naive).step(&mut x, black_box(h)))
     });
+    // The library's step on the same trajectory, in blocks alternating with the naive one.
+    let wing = Wing::new(params).expect("valid parameters");
+    let model = Model::new(&params);
+    let inputs = Inputs::with_airspeed(15.0);
+    let mut integrator = Integrator::new(Solver::Rk4);
+    let mut state = *wing.state();
+    let mut contacts = contacts_from_velocity(&state.velocity);
+    for _ in 0..2000 {
+        integrator.step(&model, &mut state, &mut contacts, &inputs, h);
+    }
+    let (ratio, naive_ns, rk4_ns) = paired::paired_ratio(
+        || black_box(&naive).step(&mut x, black_box(h)),
+        || {
+            integrator.step(
+                &model,
+                &mut state,
+                &mut contacts,
+                black_box(&inputs),
+                black_box(h),
+            )
+        },
+        201,
+        20_000,
+    );
+    println!(
+        "paired blocks: rk4 step / naive step = {ratio:.3} (fastest blocks {rk4_ns:.1} ns / {naive_ns:.1} ns)"
+    );
 }
 
 fn benches(c: &mut Criterion) {
