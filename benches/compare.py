@@ -24,7 +24,8 @@ h = 1/256 of the shorter period at V = 0 (one RK4 substep per call):
    and whether their outcomes agree run for run;
 6. criterion medians (unless --skip-criterion): one RK4 step, the naive loop of the same
    equations (benches/stepping.rs), one fmi2DoStep substep (benches/fmu_step.rs), and the sweep
-   benchmark with its cost in runs and in simulated time (benches/sweep.rs).
+   benchmark with its cost in runs and in simulated time (benches/sweep.rs); with the ratios of
+   alternating blocks those benches print (robust when the machine is shared).
 
 Prints a table with ratios and the issue's targets, and writes everything to target/compare.json.
 """
@@ -272,9 +273,10 @@ def main(argv=None):
     # 6. criterion
     if not args.skip_criterion:
         env = {**os.environ, "AEROELASTIC_FMU": str(fmu)}
-        sh(["cargo", "bench", "--bench", "stepping", "--", "rk4_step|naive_rk4_step"], env=env)
-        sh(["cargo", "bench", "--bench", "fmu_step"], env=env)
+        printed = sh(["cargo", "bench", "--bench", "stepping", "--", "rk4_step|naive_rk4_step"], env=env)
+        printed += sh(["cargo", "bench", "--bench", "fmu_step"], env=env)
         sh(["cargo", "bench", "--bench", "sweep"], env=env)
+        R["paired"] = [line.strip() for line in printed.splitlines() if line.startswith("paired blocks")]
         R["criterion"] = {
             "rk4_step": criterion_median("rk4_step"),
             "naive_rk4_step": criterion_median("naive_rk4_step"),
@@ -344,6 +346,8 @@ def report(R, h, n):
               f"{fmt_time(c['substep_wing_integrate'])})")
         print(f"  one RK4 step no slower than the naive loop: {fmt_time(c['rk4_step'])} / {fmt_time(c['naive_rk4_step'])}"
               f" = {c['rk4_step'] / c['naive_rk4_step']:.2f}x")
+        for line in R.get("paired", []):
+            print(f"  {line}")
         print(f"  800-run map with rayon < 2 s: {c['map_rayon_800x30s']:.3f} s (serial {c['map_serial_800x30s']:.3f} s)")
         runs = c["cost_in_runs"]
         print("  cost per run at 200 / 400 / 800 runs: " + " / ".join(f"{fmt_time(runs[k] / int(k))}" for k in runs))
