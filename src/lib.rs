@@ -5,7 +5,8 @@
 //! springs, viscous and Coulomb damping, kinematic nonlinearities and Theodorsen aerodynamics, with
 //! fixed-step integrators (RK4, Houbolt) and a linear flutter analysis.
 //!
-//! The crate is a plain Rust library ([`Wing`], [`Params`], [`analysis`]) with no FMI in it
+//! The crate is a plain Rust library ([`Wing`], [`Params`], [`analysis`], limit-cycle
+//! continuation in [`continuation`], parallel parameter sweeps in [`sweep`]) with no FMI in it
 //! and no C symbols; the `AeroelasticWing` FMUs are built from it by the `aeroelastic-wing-fmu`
 //! crate (`fmus/wing`) on the `fmi-export` layer.
 //!
@@ -27,6 +28,7 @@ pub mod continuation;
 pub mod model;
 pub mod params;
 pub mod solver;
+pub mod sweep;
 pub mod wing;
 
 pub use model::{Inputs, State};
