@@ -119,9 +119,12 @@ def run_dask(fmu_path, cfg, params=BASE, scheduler=None, n_workers=None, progres
                                processes=True, dashboard_address=None)
         client = Client(cluster)
     try:
-        client.upload_file(str(Path(wingfmu.__file__)))
-        client.upload_file(str(Path(__file__)))
-        import lco_map as this  # the uploaded module, so workers unpickle the same function
+        # load=False: the scheduler of a LocalCluster runs in this process, and loading would
+        # swap this process's modules for copies in its scratch directory, which is deleted with
+        # the cluster (a second sweep in the same process then cannot find them).
+        client.upload_file(str(Path(wingfmu.__file__)), load=False)
+        client.upload_file(str(Path(__file__)), load=False)
+        import lco_map as this  # by module name, so workers unpickle it from the uploaded file
 
         t_start = time.time()
         fut_bytes = client.scatter(data, broadcast=True)
