@@ -11,12 +11,12 @@ mod fmu_ffi;
 #[path = "support/paired.rs"]
 mod paired;
 
-use fmi_export::fmi2::fmi2Status;
 use aeroelastic_wing::model::friction::contacts_from_velocity;
 use aeroelastic_wing::model::Model;
 use aeroelastic_wing::solver::Integrator;
 use aeroelastic_wing::{Inputs, Params, Solver, Wing};
 use criterion::{criterion_group, criterion_main, Criterion};
+use fmi_export::fmi2::fmi2Status;
 use std::hint::black_box;
 use std::path::PathBuf;
 

@@ -18,8 +18,8 @@
 #[path = "../benches/support/fmu_ffi.rs"]
 mod fmu_ffi;
 
-use fmi_export::fmi2::fmi2Status;
 use aeroelastic_wing::{analysis, Inputs, Params, Wing};
+use fmi_export::fmi2::fmi2Status;
 use std::error::Error;
 use std::fmt::Write as _;
 use std::path::PathBuf;

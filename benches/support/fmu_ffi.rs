@@ -6,11 +6,11 @@
 //! those of `fmi2FunctionTypes.h`, with pointers that live as long as the calls.
 #![allow(dead_code)]
 
+use aeroelastic_wing_fmu::WingFmu;
 use fmi_export::fmi2::{
     fmi2CallbackFunctions, fmi2Component, fmi2Status, fmi2String, fmi2ValueReference,
     FMI2_CO_SIMULATION,
 };
-use aeroelastic_wing_fmu::WingFmu;
 use fmi_export::variables;
 
 /// The FMU's model identifier: its archive's and binary's name.

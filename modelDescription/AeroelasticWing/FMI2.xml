@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AeroelasticWing"
-  guid="{0bff773a-7350-f64c-a5c7-4f234819bedb}"
+  guid="{d2f9674b-0e37-5cb4-3b3f-e6ac0c7d7952}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -164,11 +164,11 @@
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="V_flutter" valueReference="13" description="Linear flutter speed from an eigenvalue analysis: the smallest V at which a mode's damping crosses zero (static divergence when f_flutter = 0); 0 when the wing is stable up to 300 m/s (the search limit; a warning is logged)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="V_flutter" valueReference="13" description="Linear flutter speed from an eigenvalue analysis: the smallest V at which an oscillatory mode (complex pair) crosses to positive real part; 0 when none does up to 300 m/s (the search limit; a notice is logged)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="f_flutter" valueReference="14" description="Frequency of the mode that goes unstable at V_flutter; 0 for static divergence or no instability" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="f_flutter" valueReference="14" description="Frequency of the oscillatory mode that goes unstable at V_flutter (&gt; 0); 0 when there is no flutter" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 16 -->
@@ -287,6 +287,10 @@
     <ScalarVariable name="notices" valueReference="43" description="What a notice does that leaves the results valid (stall, no flutter): log_only = 1 logs it and the call returns OK; warning_status = 2 also returns Warning; refuse_past_stall = 3 returns Warning for the flutter notice and refuses (Discard) a step that would end past the stall angle" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="NoticePolicy" start="1"/>
     </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="V_divergence" valueReference="44" description="Static divergence speed from an eigenvalue analysis: the smallest V at which a real eigenvalue crosses zero (det of the aeroelastic stiffness = 0); 0 when none does up to 300 m/s (the search limit)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -312,6 +316,7 @@
       <Unknown index="13"/>
       <Unknown index="14"/>
       <Unknown index="15"/>
+      <Unknown index="45"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="AeroelasticWing"
-  instantiationToken="{0bff773a-7350-f64c-a5c7-4f234819bedb}"
+  instantiationToken="{d2f9674b-0e37-5cb4-3b3f-e6ac0c7d7952}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -129,7 +129,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="44" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="time" valueReference="45" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="V_inf" valueReference="0" description="Freestream velocity (from a tunnel or flight model), &gt;= 0" causality="input" variability="continuous" declaredType="m/s" start="0" min="0"/>
     <Float64 name="F_ext" valueReference="1" description="External force on the elastic axis along +y (downward)" causality="input" variability="continuous" declaredType="N" start="0"/>
     <Float64 name="M_ext" valueReference="2" description="External moment about the elastic axis, nose-up (e.g. from a control law)" causality="input" variability="continuous" declaredType="N.m" start="0"/>
@@ -143,8 +143,8 @@
     <Float64 name="moment" valueReference="10" description="Total aerodynamic moment about the elastic axis, positive nose-up" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
     <Float64 name="f_alpha" valueReference="11" description="Undamped frequency of the coupled pitch-dominated mode at V = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Hz"/>
     <Float64 name="f_y" valueReference="12" description="Undamped frequency of the coupled plunge-dominated mode at V = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Hz"/>
-    <Float64 name="V_flutter" valueReference="13" description="Linear flutter speed from an eigenvalue analysis: the smallest V at which a mode's damping crosses zero (static divergence when f_flutter = 0); 0 when the wing is stable up to 300 m/s (the search limit; a warning is logged)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="m/s"/>
-    <Float64 name="f_flutter" valueReference="14" description="Frequency of the mode that goes unstable at V_flutter; 0 for static divergence or no instability" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Hz"/>
+    <Float64 name="V_flutter" valueReference="13" description="Linear flutter speed from an eigenvalue analysis: the smallest V at which an oscillatory mode (complex pair) crosses to positive real part; 0 when none does up to 300 m/s (the search limit; a notice is logged)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="m/s"/>
+    <Float64 name="f_flutter" valueReference="14" description="Frequency of the oscillatory mode that goes unstable at V_flutter (&gt; 0); 0 when there is no flutter" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Hz"/>
     <Float64 name="m_T" valueReference="15" description="Total mass that plunges (carriage + wing), &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="10.3" min="0.001" max="10000"/>
     <Float64 name="m_w" valueReference="16" description="Mass that pitches (the wing), &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="1.662" min="0.001" max="10000"/>
     <Float64 name="I_e" valueReference="17" description="Moment of inertia of the wing about the elastic axis, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" start="0.0174" min="0.00000001" max="10000"/>
@@ -174,6 +174,7 @@
     <Enumeration name="aero_model" valueReference="41" description="Aerodynamic model: quasi_steady = 1, unsteady = 2" causality="parameter" variability="fixed" initial="exact" declaredType="AeroModel" start="1"/>
     <Boolean name="kinematic_nonlinearity" valueReference="42" description="Keep the paper's cos/sin kinematic terms; false gives the classical linear kinematics" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Enumeration name="notices" valueReference="43" description="What a notice does that leaves the results valid (stall, no flutter): log_only = 1 logs it and the call returns OK; warning_status = 2 also returns Warning; refuse_past_stall = 3 returns Warning for the flutter notice and refuses (Discard) a step that would end past the stall angle" causality="parameter" variability="fixed" initial="exact" declaredType="NoticePolicy" start="1"/>
+    <Float64 name="V_divergence" valueReference="44" description="Static divergence speed from an eigenvalue analysis: the smallest V at which a real eigenvalue crosses zero (det of the aeroelastic stiffness = 0); 0 when none does up to 300 m/s (the search limit)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="m/s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3" dependencies=""/>
@@ -196,5 +197,6 @@
     <InitialUnknown valueReference="12"/>
     <InitialUnknown valueReference="13"/>
     <InitialUnknown valueReference="14"/>
+    <InitialUnknown valueReference="44"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -42,6 +42,7 @@ def test_every_variable_of_the_spec_is_declared(fmu):
         "kinematic_nonlinearity",
         # Not in the SPEC: the FMU's own choice of what a notice does to a call's status.
         "notices",
+        "V_divergence",
     }
     assert names == expected
 

@@ -68,6 +68,8 @@ pub struct Calculated {
     pub v_flutter: f64,
     /// Linear flutter frequency (Hz); 0 when there is no flutter.
     pub f_flutter: f64,
+    /// Static divergence speed (m/s); 0 when there is none below the search limit.
+    pub v_divergence: f64,
 }
 
 type Var = Variable<WingFmu>;
@@ -200,7 +202,7 @@ const fn boolean(v: Var) -> Var {
 }
 
 /// Number of variables in the table.
-pub const COUNT: usize = 44;
+pub const COUNT: usize = 45;
 
 /// The table: inputs, outputs, calculated parameters, then parameters in the order of SPEC
 /// section 3. The value reference of each is its index.
@@ -227,7 +229,7 @@ pub static VARIABLES: [Var; COUNT] = [
     calculated("f_y", "Hz", "Undamped frequency of the coupled plunge-dominated mode at V = 0",
         |m| m.calculated().f_y),
     calculated("V_flutter", "m/s", FLUTTER_SPEED_DESCRIPTION, |m| m.calculated().v_flutter),
-    calculated("f_flutter", "Hz", "Frequency of the mode that goes unstable at V_flutter; 0 for static divergence or no instability",
+    calculated("f_flutter", "Hz", "Frequency of the oscillatory mode that goes unstable at V_flutter (> 0); 0 when there is no flutter",
         |m| m.calculated().f_flutter),
     limited(parameter("m_T", Some("kg"), "Total mass that plunges (carriage + wing), > 0",
         |p| p.wing.plunge_mass, |p, v| p.wing.plunge_mass = v), limits::MASS),
@@ -292,23 +294,32 @@ pub static VARIABLES: [Var; COUNT] = [
     enumeration(parameter("notices", None,
         "What a notice does that leaves the results valid (stall, no flutter): log_only = 1 logs it and the call returns OK; warning_status = 2 also returns Warning; refuse_past_stall = 3 returns Warning for the flutter notice and refuses (Discard) a step that would end past the stall angle",
         notice_value, set_notice), &NOTICE_TYPE),
+    // Last, so that the value references of the variables before it did not change when it came.
+    calculated("V_divergence", "m/s", DIVERGENCE_SPEED_DESCRIPTION, |m| m.calculated().v_divergence),
 ];
 
 /// Description of `V_flutter`, which also says what 0 means.
 const FLUTTER_SPEED_DESCRIPTION: &str = "Linear flutter speed from an eigenvalue analysis: \
-    the smallest V at which a mode's damping crosses zero (static divergence when f_flutter = 0); \
-    0 when the wing is stable up to 300 m/s (the search limit; a warning is logged)";
+    the smallest V at which an oscillatory mode (complex pair) crosses to positive real part; \
+    0 when none does up to 300 m/s (the search limit; a notice is logged)";
+
+/// Description of `V_divergence`, which also says what 0 means.
+const DIVERGENCE_SPEED_DESCRIPTION: &str = "Static divergence speed from an eigenvalue analysis: \
+    the smallest V at which a real eigenvalue crosses zero (det of the aeroelastic stiffness = 0); \
+    0 when none does up to 300 m/s (the search limit)";
 
 /// The calculated parameters of `params`, and whether the wing flutters below the search limit.
 #[must_use]
 pub fn calculated_parameters(params: &Params) -> (Calculated, bool) {
     let modes = aeroelastic_wing::analysis::natural_frequencies(params);
-    let flutter = aeroelastic_wing::analysis::flutter(params);
+    let stability = aeroelastic_wing::analysis::stability(params);
+    let flutter = stability.flutter;
     let calculated = Calculated {
         f_alpha: modes.pitch_hz,
         f_y: modes.plunge_hz,
         v_flutter: flutter.map_or(0.0, |f| f.speed),
         f_flutter: flutter.map_or(0.0, |f| f.frequency_hz),
+        v_divergence: stability.divergence.unwrap_or(0.0),
     };
     (calculated, flutter.is_some())
 }
