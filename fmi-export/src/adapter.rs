@@ -7,12 +7,12 @@
 //! [`Status`], which each adapter converts into its own status enum.
 
 use crate::ffi::{self, null_argument, slice, slice_mut, text};
-use crate::instance::{Allowed, Instance, Version};
+use crate::instance::{Instance, Version};
 use crate::logging::{CallResult, LogSink, Status};
 use crate::model::FmuModel;
+use crate::state_machine::Function;
 use crate::variables::{self, Kind};
 use std::ffi::{c_char, c_void, CStr};
-use std::panic::catch_unwind;
 
 /// The names one FMI version gives to the arguments and functions the shared logic mentions in
 /// its messages.
@@ -35,13 +35,14 @@ pub struct Dialect {
     pub declares_time: bool,
 }
 
-/// Runs `call` on the instance behind `c` (see [`ffi::with_instance`]).
+/// Runs `call` on the instance behind `c` after the state-machine check (see
+/// [`ffi::with_instance`]).
 ///
 /// # Safety
 /// `c` is NULL or a handle made by [`instantiate`] for the same `M`, not yet freed.
 pub unsafe fn call<M: FmuModel>(
     c: *mut c_void,
-    function: &str,
+    function: Function,
     call: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> Status {
     ffi::with_instance(c, function, call)
@@ -88,13 +89,13 @@ impl Request {
 /// version itself refuses, such as an interface type this FMU does not implement) or a token
 /// that is not this binary's. `sink` makes the instance's log sink for the name it logs under.
 pub fn instantiate<M: FmuModel>(
-    function: &str,
+    function: Function,
     dialect: &Dialect,
     request: Request,
     sink: impl FnOnce(&str) -> LogSink,
     refusal: Option<String>,
 ) -> *mut c_void {
-    catch_unwind(std::panic::AssertUnwindSafe(|| {
+    ffi::guarded(|| {
         let Request {
             name,
             token,
@@ -125,7 +126,7 @@ pub fn instantiate<M: FmuModel>(
             }
             None => ffi::into_handle(instance),
         }
-    }))
+    })
     .unwrap_or(std::ptr::null_mut())
 }
 
@@ -135,7 +136,7 @@ pub fn instantiate<M: FmuModel>(
 /// As [`call`]; `categories` is NULL or holds `n` pointers, each NULL or a C string.
 pub unsafe fn set_debug_logging<M: FmuModel>(
     c: *mut c_void,
-    function: &str,
+    function: Function,
     logging_on: bool,
     n: usize,
     categories: *const *const c_char,
@@ -151,7 +152,11 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
                 None => return Err(null_argument(instance, function, "categories[i]")),
             }
         }
-        instance.set_debug_logging(function, logging_on, names.iter().map(|n| n.as_ref()))
+        instance.set_debug_logging(
+            function.name(),
+            logging_on,
+            names.iter().map(|n| n.as_ref()),
+        )
     })
 }
 
@@ -190,7 +195,7 @@ impl<V> Arrays<V> {
 /// `arrays.vr` is NULL or holds `arrays.nvr` elements.
 unsafe fn value_references<'a, M: FmuModel, V>(
     instance: &Instance<M>,
-    function: &str,
+    function: Function,
     dialect: &Dialect,
     arrays: &Arrays<V>,
 ) -> Result<&'a [u32], Status> {
@@ -214,7 +219,7 @@ unsafe fn value_references<'a, M: FmuModel, V>(
 /// As [`call`]; the arrays are NULL or hold their stated number of elements.
 pub unsafe fn get_values<M: FmuModel, T>(
     c: *mut c_void,
-    function: &str,
+    function: Function,
     dialect: &Dialect,
     kind: Kind,
     arrays: Arrays<*mut T>,
@@ -227,7 +232,7 @@ pub unsafe fn get_values<M: FmuModel, T>(
         };
         let mut store = |i: usize, x: f64| values[i] = convert(x);
         match time_position::<M>(dialect, vrs) {
-            None => instance.get(function, kind, vrs, store),
+            None => instance.get(function.name(), kind, vrs, store),
             Some(_) => get_with_time(instance, function, kind, vrs, &mut store),
         }
     })
@@ -239,7 +244,7 @@ pub unsafe fn get_values<M: FmuModel, T>(
 /// As [`get_values`].
 pub unsafe fn set_values<M: FmuModel, T: Copy>(
     c: *mut c_void,
-    function: &str,
+    function: Function,
     dialect: &Dialect,
     kind: Kind,
     arrays: Arrays<*const T>,
@@ -252,7 +257,9 @@ pub unsafe fn set_values<M: FmuModel, T: Copy>(
         };
         // The values before a refused one are set; time, the independent variable, is refused.
         let settable = time_position::<M>(dialect, vrs).unwrap_or(vrs.len());
-        instance.set(function, kind, &vrs[..settable], |i| convert(values[i]))?;
+        instance.set(function.name(), kind, &vrs[..settable], |i| {
+            convert(values[i])
+        })?;
         match vrs.get(settable) {
             None => Ok(Status::Ok),
             Some(&vr) => Err(instance.fail(&format!(
@@ -278,12 +285,11 @@ fn time_position<M: FmuModel>(dialect: &Dialect, vrs: &[u32]) -> Option<usize> {
 /// occurrences go to [`Instance::get`], the time itself comes from the instance.
 fn get_with_time<M: FmuModel>(
     instance: &mut Instance<M>,
-    function: &str,
+    function: Function,
     kind: Kind,
     vrs: &[u32],
     store: &mut impl FnMut(usize, f64),
 ) -> CallResult {
-    instance.allow(function, Allowed::READABLE)?;
     let time = variables::time_value_reference::<M>();
     if kind != Kind::Real {
         return Err(instance.fail(&format!(
@@ -294,12 +300,16 @@ fn get_with_time<M: FmuModel>(
     let mut start = 0;
     for (i, &vr) in vrs.iter().enumerate() {
         if vr == time {
-            instance.get(function, kind, &vrs[start..i], |j, x| store(start + j, x))?;
+            instance.get(function.name(), kind, &vrs[start..i], |j, x| {
+                store(start + j, x)
+            })?;
             store(i, instance.time());
             start = i + 1;
         }
     }
-    instance.get(function, kind, &vrs[start..], |j, x| store(start + j, x))
+    instance.get(function.name(), kind, &vrs[start..], |j, x| {
+        store(start + j, x)
+    })
 }
 
 /// A get or set of a type the layer has no variables of: refused for the first value
@@ -310,14 +320,12 @@ fn get_with_time<M: FmuModel>(
 /// As [`call`]; `vr` is NULL or holds `nvr` elements.
 pub unsafe fn no_variables_of_type<M: FmuModel>(
     c: *mut c_void,
-    function: &str,
+    function: Function,
     dialect: &Dialect,
-    allowed: Allowed,
     (vr, nvr): (*const u32, usize),
     type_name: &str,
 ) -> Status {
     call::<M>(c, function, |instance| {
-        instance.allow(function, allowed)?;
         let Some(vrs) = slice(vr, nvr) else {
             return Err(null_argument(instance, function, dialect.value_references));
         };
@@ -340,7 +348,7 @@ pub unsafe fn no_variables_of_type<M: FmuModel>(
 /// As [`call`]; `s` is NULL or points to NULL or to a state of this FMU.
 pub unsafe fn get_state<M: FmuModel>(
     c: *mut c_void,
-    function: &str,
+    function: Function,
     dialect: &Dialect,
     s: *mut *mut c_void,
 ) -> Status {
@@ -359,7 +367,7 @@ pub unsafe fn get_state<M: FmuModel>(
 /// The saved state behind `s`, or a logged refusal.
 unsafe fn saved<'a, M: FmuModel>(
     instance: &Instance<M>,
-    function: &str,
+    function: Function,
     dialect: &Dialect,
     s: *mut c_void,
 ) -> Result<&'a mut ffi::StateBox<M>, Status> {
@@ -377,7 +385,7 @@ unsafe fn saved<'a, M: FmuModel>(
 /// As [`get_state`], `s` itself.
 pub unsafe fn set_state<M: FmuModel>(
     c: *mut c_void,
-    function: &str,
+    function: Function,
     dialect: &Dialect,
     s: *mut c_void,
 ) -> Status {
@@ -393,7 +401,7 @@ pub unsafe fn set_state<M: FmuModel>(
 /// As [`get_state`].
 pub unsafe fn free_state<M: FmuModel>(
     c: *mut c_void,
-    function: &str,
+    function: Function,
     dialect: &Dialect,
     s: *mut *mut c_void,
 ) -> Status {
@@ -421,7 +429,7 @@ pub unsafe fn free_state<M: FmuModel>(
 /// As [`set_state`]; `size` is NULL or writable.
 pub unsafe fn serialized_size<M: FmuModel>(
     c: *mut c_void,
-    function: &str,
+    function: Function,
     dialect: &Dialect,
     s: *mut c_void,
     size: *mut usize,
@@ -442,7 +450,7 @@ pub unsafe fn serialized_size<M: FmuModel>(
 /// As [`set_state`]; `bytes` is NULL or holds `size` writable bytes.
 pub unsafe fn serialize<M: FmuModel>(
     c: *mut c_void,
-    function: &str,
+    function: Function,
     dialect: &Dialect,
     s: *mut c_void,
     (bytes, size): (*mut u8, usize),
@@ -472,7 +480,7 @@ pub unsafe fn serialize<M: FmuModel>(
 /// As [`get_state`]; `bytes` is NULL or holds `size` bytes.
 pub unsafe fn deserialize<M: FmuModel>(
     c: *mut c_void,
-    function: &str,
+    function: Function,
     dialect: &Dialect,
     (bytes, size): (*const u8, usize),
     s: *mut *mut c_void,
@@ -484,7 +492,7 @@ pub unsafe fn deserialize<M: FmuModel>(
         let Some(record) = slice(bytes, size) else {
             return Err(null_argument(instance, function, "serializedState"));
         };
-        let snapshot = instance.deserialize(function, record)?;
+        let snapshot = instance.deserialize(function.name(), record)?;
         match ffi::state_of::<M>(*s) {
             Some(existing) => existing.snapshot = snapshot,
             None => *s = ffi::state_handle(snapshot),

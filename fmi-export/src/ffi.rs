@@ -1,9 +1,10 @@
 //! What both C adapters need: reading C strings and arrays, and running a call on an instance
-//! with panics caught. With the adapters, the only `unsafe` code of the project.
+//! after the state-machine check, with panics caught. With the adapters, the only `unsafe` code of the project.
 
 use crate::instance::Instance;
 use crate::logging::{CallResult, Status};
 use crate::model::FmuModel;
+use crate::state_machine::Function;
 use std::borrow::Cow;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -63,31 +64,47 @@ pub fn panic_text(payload: &(dyn std::any::Any + Send)) -> &str {
         .unwrap_or("unknown panic")
 }
 
-/// Runs `call` on the instance behind `c`, turning a NULL instance into an error and a panic
-/// into an error with a logged message (the instance is then in the Error state).
+/// Runs `call` as a call from the master: a panic is caught and returned as its message.
+pub fn guarded<T>(call: impl FnOnce() -> T) -> Result<T, String> {
+    catch_unwind(AssertUnwindSafe(call)).map_err(|payload| panic_text(&*payload).to_owned())
+}
+
+/// Runs `call` on the instance behind `c` if the standard allows `function` in the instance's
+/// state ([`Instance::check_call`], "Illegal call sequence" otherwise), turning a NULL instance
+/// into an error and a panic into an error with a logged message (the instance is then in
+/// the Error state).
 ///
 /// # Safety
 /// `c` is NULL or a pointer made by [`into_handle`] for the same `M`, not yet freed.
+#[inline]
 pub unsafe fn with_instance<M: FmuModel>(
     c: *mut c_void,
-    function: &str,
+    function: Function,
     call: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> Status {
     if c.is_null() {
         return Status::Error;
     }
     let instance = &mut *c.cast::<Instance<M>>();
-    match catch_unwind(AssertUnwindSafe(|| call(&mut *instance))) {
+    if let Err(status) = instance.check_call(function) {
+        return status;
+    }
+    match guarded(|| call(&mut *instance)) {
         Ok(Ok(status) | Err(status)) => status,
-        Err(payload) => {
+        Err(report) => {
             instance.poison();
-            instance.fail(&format!(
-                "{function}: internal error: {}",
-                panic_text(&*payload)
-            ));
-            Status::Error
+            instance.fail(&format!("{function}: internal error: {report}"))
         }
     }
+}
+
+/// The instance behind `c`, for reading after a call (NULL: `None`).
+///
+/// # Safety
+/// As [`with_instance`].
+#[must_use]
+pub unsafe fn instance_of<'a, M: FmuModel>(c: *mut c_void) -> Option<&'a Instance<M>> {
+    (!c.is_null()).then(|| &*c.cast::<Instance<M>>())
 }
 
 /// The handle a master holds for `instance`.
@@ -103,14 +120,14 @@ pub fn into_handle<M: FmuModel>(instance: Instance<M>) -> *mut c_void {
 pub unsafe fn free_handle<M: FmuModel>(c: *mut c_void) {
     if !c.is_null() {
         let instance = Box::from_raw(c.cast::<Instance<M>>());
-        let _ = catch_unwind(AssertUnwindSafe(|| drop(instance)));
+        let _ = guarded(|| drop(instance));
     }
 }
 
 /// Logs that `argument` of `function` is NULL and returns the error status.
 pub fn null_argument<M: FmuModel>(
     instance: &Instance<M>,
-    function: &str,
+    function: Function,
     argument: &str,
 ) -> Status {
     instance.fail(&format!("{function}: argument {argument} is NULL"))
@@ -118,7 +135,7 @@ pub fn null_argument<M: FmuModel>(
 
 /// A call that always refuses with "`function`: not supported: `why`".
 pub fn unsupported<M: FmuModel>(
-    function: &'static str,
+    function: Function,
     why: &'static str,
 ) -> impl FnOnce(&mut Instance<M>) -> CallResult {
     move |instance| Err(instance.fail(&format!("{function}: not supported: {why}")))

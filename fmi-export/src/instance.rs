@@ -5,11 +5,15 @@
 use crate::fmu_state;
 use crate::logging::{CallResult, Category, LogFilter, LogSink, Status};
 use crate::model::{FmuModel, Notice, StepFailure};
+use crate::state_machine::Function;
 use crate::variables::{self, Binding, Causality, Kind, Variable};
 use serde::{Deserialize, Serialize};
 
 /// The life-cycle states of a co-simulation instance (FMI 2.0 section 4.2.4, FMI 3.0 section
-/// 4.2), the ones this layer implements.
+/// 4.2), the ones this layer implements; [`crate::state_machine`] maps them onto each
+/// standard's states and says which function is allowed in which.
+///
+/// The declaration order is the order of the serialized FMU state and of the table columns.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum LifeState {
     /// After instantiation (and reset): parameters and inputs may be set.
@@ -22,51 +26,27 @@ pub enum LifeState {
     /// restoring a state, terminate and reset remain. (In FMI 3.0 the instance stays in
     /// StepMode, as the standard has Discard leave it where it was.)
     StepFailed,
-    /// After terminate: only reading, reset and free.
+    /// After terminate: reading, FMU state, reset and free.
     Terminated,
-    /// After an error: only reading, reset and free.
+    /// After an error: reading (for debugging), FMU state, reset and free.
     Error,
 }
 
 impl LifeState {
-    const fn bit(self) -> u8 {
-        match self {
-            LifeState::Instantiated => 1,
-            LifeState::InitializationMode => 2,
-            LifeState::StepMode => 4,
-            LifeState::Terminated => 8,
-            LifeState::Error => 16,
-            LifeState::StepFailed => 32,
-        }
-    }
-}
+    /// Every state, in the order of the columns of the [`crate::state_machine`] tables.
+    pub const ALL: [LifeState; 6] = [
+        LifeState::Instantiated,
+        LifeState::InitializationMode,
+        LifeState::StepMode,
+        LifeState::StepFailed,
+        LifeState::Terminated,
+        LifeState::Error,
+    ];
 
-/// A set of life-cycle states, in which one API function is allowed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Allowed(u8);
-
-impl Allowed {
-    /// Every state.
-    pub const ANY: Allowed = Allowed(63);
-    /// Only after instantiation.
-    pub const INSTANTIATED: Allowed = Allowed(1);
-    /// Only in initialization mode.
-    pub const INITIALIZATION: Allowed = Allowed(2);
-    /// Only while stepping.
-    pub const STEPPING: Allowed = Allowed(4);
-    /// Where values may be set.
-    pub const SETTABLE: Allowed = Allowed(1 | 2 | 4);
-    /// Where values may be read.
-    pub const READABLE: Allowed = Allowed(2 | 4 | 8 | 16 | 32);
-    /// Where the status of the last step may be asked for (fmi2GetXXXStatus).
-    pub const AFTER_STEP: Allowed = Allowed(4 | 8 | 16 | 32);
-    /// Where the simulation may be terminated.
-    pub const TERMINABLE: Allowed = Allowed(4 | 32);
-
-    /// Whether `state` is in the set.
-    #[must_use]
-    pub fn contains(self, state: LifeState) -> bool {
-        self.0 & state.bit() != 0
+    /// The state's bit in a [`crate::state_machine::Allowed`] set.
+    #[inline]
+    pub(crate) const fn bit(self) -> u8 {
+        1 << self as u8
     }
 }
 
@@ -188,6 +168,9 @@ impl<M: FmuModel> Snapshot<M> {
 }
 
 /// One instance of a model `M`.
+///
+/// Its methods do not check the life-cycle state: the adapters check every call against the
+/// standard's table first ([`Instance::check_call`]); each method says where it belongs.
 pub struct Instance<M: FmuModel> {
     name: String,
     version: Version,
@@ -273,35 +256,44 @@ impl<M: FmuModel> Instance<M> {
 
     // ---- life cycle ----------------------------------------------------------------------
 
-    /// Checks that `function` may be called now; logs "Illegal call sequence" if not.
+    /// The check every exported function makes first ([`crate::ffi::with_instance`]): whether
+    /// `function` may be called in the current state, by the standard's table
+    /// ([`crate::state_machine`]). A refusal is logged as "Illegal call sequence" and changes nothing.
     ///
     /// # Errors
     /// The call is not allowed in the current state.
-    pub fn allow(&self, function: &str, allowed: Allowed) -> Result<(), Status> {
-        if allowed.contains(self.now.state) {
+    #[inline]
+    pub fn check_call(&self, function: Function) -> Result<(), Status> {
+        if function.allowed().contains(self.now.state) {
             Ok(())
         } else {
-            Err(self.fail(&format!(
-                "{function}: Illegal call sequence ({function} is not allowed in state {:?})",
-                self.now.state
-            )))
+            Err(self.illegal_call(function))
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn illegal_call(&self, function: Function) -> Status {
+        self.fail(&format!(
+            "{function}: Illegal call sequence ({function} is not allowed in state {:?})",
+            self.now.state
+        ))
     }
 
     /// The experiment (fmi2SetupExperiment, the arguments of fmi3EnterInitializationMode):
     /// the start time becomes the current communication point; a stop time, when given, is
     /// the last communication point a step may reach.
     ///
+    /// Belongs to the Instantiated state.
+    ///
     /// # Errors
-    /// Called outside the Instantiated state, a non-finite start or stop time, or a stop time
-    /// before the start time.
+    /// A non-finite start or stop time, or a stop time before the start time.
     pub fn setup_experiment(
         &mut self,
         function: &str,
         start_time: f64,
         stop_time: Option<f64>,
     ) -> CallResult {
-        self.allow(function, Allowed::INSTANTIATED)?;
         if !start_time.is_finite() {
             return Err(self.fail(&format!(
                 "{function}: startTime = {start_time} is not finite"
@@ -318,12 +310,8 @@ impl<M: FmuModel> Instance<M> {
         Ok(Status::Ok)
     }
 
-    /// Enter initialization mode.
-    ///
-    /// # Errors
-    /// Called outside the Instantiated state.
-    pub fn enter_initialization_mode(&mut self, function: &str) -> CallResult {
-        self.allow(function, Allowed::INSTANTIATED)?;
+    /// Enter initialization mode (from the Instantiated state).
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
         self.now.state = LifeState::InitializationMode;
         self.log(Status::Ok, Category::Events, "Entered initialization mode");
         Ok(Status::Ok)
@@ -332,11 +320,12 @@ impl<M: FmuModel> Instance<M> {
     /// Exit initialization mode: validates the parameters, puts the model at its initial
     /// conditions and computes the calculated parameters.
     ///
+    /// Belongs to initialization mode.
+    ///
     /// # Errors
-    /// Called outside initialization mode, or parameters that do not describe a valid model
-    /// (the instance is then in the Error state).
+    /// Parameters that do not describe a valid model (the instance is then in the Error
+    /// state).
     pub fn exit_initialization_mode(&mut self, function: &str) -> CallResult {
-        self.allow(function, Allowed::INITIALIZATION)?;
         let notice = match self.rebuild() {
             Ok(notice) => notice,
             Err(message) => {
@@ -375,12 +364,8 @@ impl<M: FmuModel> Instance<M> {
         Ok(notice)
     }
 
-    /// Terminate.
-    ///
-    /// # Errors
-    /// Called outside step mode (or, in FMI 2.0, the stepFailed state).
-    pub fn terminate(&mut self, function: &str) -> CallResult {
-        self.allow(function, Allowed::TERMINABLE)?;
+    /// Terminate (from step mode or, in FMI 2.0, the stepFailed state).
+    pub fn terminate(&mut self) -> CallResult {
         self.now.state = LifeState::Terminated;
         self.log(Status::Ok, Category::Events, "Terminated");
         Ok(Status::Ok)
@@ -400,13 +385,14 @@ impl<M: FmuModel> Instance<M> {
     ///
     /// Allocates nothing unless it has to log.
     ///
+    /// Belongs to step mode.
+    ///
     /// # Errors
-    /// Called outside step mode, a communication point that is not the instance's time, a
-    /// step that is not finite and positive, a step past the stop time, a step the model
+    /// A communication point that is not the instance's time, a step that is not finite and
+    /// positive, a step past the stop time, a step the model
     /// discards (Discard: the instance stays at the last successful time; in FMI 2.0 it is then
     /// in the stepFailed state), or a step the model cannot take (Error state).
     pub fn do_step(&mut self, function: &str, current: f64, step: f64) -> CallResult {
-        self.allow(function, Allowed::STEPPING)?;
         let time = self.now.time;
         let scale = current.abs().max(time.abs()).max(step.abs());
         // Written so that a NaN communication point counts as a mismatch.
@@ -495,8 +481,11 @@ impl<M: FmuModel> Instance<M> {
 
     /// Reads the values of `vrs` of type `kind` (as f64) into `store(i, value)`.
     ///
+    /// Before initialization mode (which FMI 3.0 allows, for start values) only parameters and
+    /// inputs have values.
+    ///
     /// # Errors
-    /// Called before initialization mode, an unknown value reference or one of another type, or
+    /// An unknown value reference or one of another type, a variable without a value yet, or
     /// (in initialization mode) parameters that do not describe a valid model.
     pub fn get(
         &mut self,
@@ -505,7 +494,6 @@ impl<M: FmuModel> Instance<M> {
         vrs: &[u32],
         mut store: impl FnMut(usize, f64),
     ) -> CallResult {
-        self.allow(function, Allowed::READABLE)?;
         if self.now.state == LifeState::InitializationMode && !self.now.fresh {
             // In initialization mode the outputs and calculated parameters follow the
             // parameters as they are set so far.
@@ -522,7 +510,8 @@ impl<M: FmuModel> Instance<M> {
                 (Binding::Calculated(get), Some(model), _) => get(model),
                 _ => {
                     return Err(self.fail(&format!(
-                        "{function}: {} has no value: the model was never initialized",
+                        "{function}: {} has no value yet: the FMU computes it from valid \
+                         parameters, from initialization mode on",
                         v.name
                     )))
                 }
@@ -535,7 +524,7 @@ impl<M: FmuModel> Instance<M> {
     /// Sets the variables `vrs` of type `kind` to `value(i)` (as f64).
     ///
     /// # Errors
-    /// Called after terminate, an unknown value reference or one of another type, a value
+    /// An unknown value reference or one of another type, a value
     /// outside the variable's min/max (or NaN), a parameter after initialization, or a
     /// variable the FMU computes. The values before the refused one are set.
     pub fn set(
@@ -545,7 +534,6 @@ impl<M: FmuModel> Instance<M> {
         vrs: &[u32],
         value: impl Fn(usize) -> f64,
     ) -> CallResult {
-        self.allow(function, Allowed::SETTABLE)?;
         for (i, &vr) in vrs.iter().enumerate() {
             let v = self.variable(function, vr, kind)?;
             self.set_one(function, v, value(i))?;
@@ -569,7 +557,8 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Puts the instance into the Error state after an internal failure (a caught panic), so
-    /// that only reading, reset and free remain allowed.
+    /// that only what the standards allow after an error remains (reading for debugging, FMU
+    /// state, reset, free).
     pub fn poison(&mut self) {
         self.now.state = LifeState::Error;
     }

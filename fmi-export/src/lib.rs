@@ -8,6 +8,8 @@
 //!   modelDescription files and the instantiation token all come;
 //! - [`instance`]: one FMU instance, version-agnostic: the life cycle, the communication-point
 //!   checks, logging, FMU state;
+//! - [`state_machine`]: the standards' tables of which function is allowed in which state,
+//!   checked first by every exported function;
 //! - [`fmu_state`]: the versioned, checksummed byte format of a serialized FMU state;
 //! - [`fmi2`], [`fmi3`]: the C APIs, generic over the model, exported for one model by
 //!   [`export_fmi2!`] and [`export_fmi3!`] (or both at once by [`export_fmu!`]); what they
@@ -28,11 +30,13 @@ pub mod fmu_state;
 pub mod instance;
 pub mod logging;
 pub mod model;
+pub mod state_machine;
 pub mod variables;
 
 pub use instance::{Instance, LifeState, Snapshot};
 pub use logging::{CallResult, Category, Status};
 pub use model::{FmuModel, ModelInfo, Notice, StepFailure, StepReport};
+pub use state_machine::Function;
 pub use variables::{Binding, Dependencies, Enumeration, Kind, Variable};
 
 /// Any enumeration: the kind the integer accessors (fmi2Get/SetInteger, fmi3Get/SetInt64) ask

@@ -4,8 +4,8 @@
 use fmi_export::instance::Version;
 use fmi_export::variables::{self, Kind};
 use fmi_export::{
-    Binding, Dependencies, FmuModel, Instance, LifeState, ModelInfo, Notice, Status, StepFailure,
-    StepReport, Variable,
+    Binding, Dependencies, FmuModel, Function, Instance, LifeState, ModelInfo, Notice, Status,
+    StepFailure, StepReport, Variable,
 };
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
@@ -154,7 +154,7 @@ fn started() -> Instance<Lag> {
 fn started_as(version: Version) -> Instance<Lag> {
     let (mut i, _) = instance_of(version);
     i.setup_experiment("setup", 0.0, None).unwrap();
-    i.enter_initialization_mode("enter").unwrap();
+    i.enter_initialization_mode().unwrap();
     i.exit_initialization_mode("exit").unwrap();
     i
 }
@@ -166,32 +166,55 @@ fn value(i: &mut Instance<Lag>, name: &str) -> f64 {
     x
 }
 
+/// An instance behind a C handle, for the calls through the generic C API functions (which
+/// check the standard's state machine first).
+fn handle(version: Version) -> (*mut std::ffi::c_void, Log) {
+    let (i, log) = instance_of(version);
+    (fmi_export::ffi::into_handle(i), log)
+}
+
+fn state_of(c: *mut std::ffi::c_void) -> LifeState {
+    unsafe { fmi_export::ffi::instance_of::<Lag>(c) }
+        .unwrap()
+        .life_state()
+}
+
 #[test]
 fn each_transition_is_allowed_only_in_its_state() {
-    let (mut i, log) = instance();
-    assert!(i.exit_initialization_mode("exit").is_err());
-    assert!(i.terminate("terminate").is_err());
-    assert!(i.enter_initialization_mode("enter").is_ok());
-    assert!(i.setup_experiment("setup", 0.0, None).is_err());
-    assert!(i.enter_initialization_mode("enter").is_err());
-    assert!(i.exit_initialization_mode("exit").is_ok());
-    assert!(i.do_step("step", 0.0, 0.01).is_ok());
-    assert!(i.terminate("terminate").is_ok());
-    assert!(i.do_step("step", 0.01, 0.01).is_err());
-    assert_eq!(i.life_state(), LifeState::Terminated);
-    assert!(log
-        .borrow()
-        .iter()
-        .any(|m| { m == "step: Illegal call sequence (step is not allowed in state Terminated)" }));
-    assert!(i.reset().is_ok());
-    assert_eq!(i.life_state(), LifeState::Instantiated);
+    use fmi_export::fmi2::api::*;
+    use fmi_export::fmi2::fmi2Status::{fmi2Error as ERROR, fmi2OK as OK};
+    let (c, log) = handle(Version::Fmi2);
+    unsafe {
+        assert_eq!(fmi2ExitInitializationMode::<Lag>(c), ERROR);
+        assert_eq!(fmi2Terminate::<Lag>(c), ERROR);
+        assert_eq!(
+            state_of(c),
+            LifeState::Instantiated,
+            "a refusal changes nothing"
+        );
+        assert_eq!(fmi2EnterInitializationMode::<Lag>(c), OK);
+        assert_eq!(fmi2SetupExperiment::<Lag>(c, 0, 0.0, 0.0, 0, 0.0), ERROR);
+        assert_eq!(fmi2EnterInitializationMode::<Lag>(c), ERROR);
+        assert_eq!(fmi2ExitInitializationMode::<Lag>(c), OK);
+        assert_eq!(fmi2DoStep::<Lag>(c, 0.0, 0.01, 1), OK);
+        assert_eq!(fmi2Terminate::<Lag>(c), OK);
+        assert_eq!(fmi2DoStep::<Lag>(c, 0.01, 0.01, 1), ERROR);
+        assert_eq!(state_of(c), LifeState::Terminated);
+        assert!(log.borrow().iter().any(|m| {
+            m == "fmi2DoStep: Illegal call sequence (fmi2DoStep is not allowed in state \
+                  Terminated)"
+        }));
+        assert_eq!(fmi2Reset::<Lag>(c), OK);
+        assert_eq!(state_of(c), LifeState::Instantiated);
+        fmi2FreeInstance::<Lag>(c);
+    }
 }
 
 #[test]
 fn the_start_time_is_the_first_communication_point() {
     let (mut i, log) = instance();
     i.setup_experiment("setup", 2.5, None).unwrap();
-    i.enter_initialization_mode("enter").unwrap();
+    i.enter_initialization_mode().unwrap();
     i.exit_initialization_mode("exit").unwrap();
     assert!(i.do_step("step", 0.0, 0.01).is_err());
     assert!(log
@@ -206,7 +229,7 @@ fn the_start_time_is_the_first_communication_point() {
 fn a_step_past_the_stop_time_is_an_error() {
     let (mut i, log) = instance();
     i.setup_experiment("setup", 0.0, Some(0.1)).unwrap();
-    i.enter_initialization_mode("enter").unwrap();
+    i.enter_initialization_mode().unwrap();
     i.exit_initialization_mode("exit").unwrap();
     for k in 0..10 {
         // Time accumulated as t += h lands within the tolerance of the stop time.
@@ -224,11 +247,35 @@ fn a_step_past_the_stop_time_is_an_error() {
 }
 
 #[test]
-fn values_cannot_be_read_before_initialization_mode() {
-    let (mut i, _) = instance();
-    assert!(i.get("get", Kind::Real, &[0], |_, _| ()).is_err());
-    i.enter_initialization_mode("enter").unwrap();
-    assert!(i.get("get", Kind::Real, &[0], |_, _| ()).is_ok());
+fn before_initialization_mode_fmi2_reads_nothing_and_fmi3_reads_start_values() {
+    let u = variables::value_reference::<Lag>("u").unwrap();
+    let x = variables::value_reference::<Lag>("x").unwrap();
+    let mut value = f64::NAN;
+    // FMI 2.0 section 4.2.4: no fmi2GetReal in the instantiated state.
+    let (c, log) = handle(Version::Fmi2);
+    unsafe {
+        let status = fmi_export::fmi2::api::fmi2GetReal::<Lag>(c, &u, 1, &mut value);
+        assert_eq!(status, fmi_export::fmi2::fmi2Status::fmi2Error);
+        fmi_export::fmi2::api::fmi2FreeInstance::<Lag>(c);
+    }
+    assert!(log
+        .borrow()
+        .iter()
+        .any(|m| m.starts_with("fmi2GetReal: Illegal call sequence")));
+    // FMI 3.0 section 2.3.2: start values, and nothing for what has none (initial = calculated).
+    let (c, log) = handle(Version::Fmi3);
+    unsafe {
+        use fmi_export::fmi3::{api::*, fmi3Status};
+        let status = fmi3GetFloat64::<Lag>(c, &u, 1, &mut value, 1);
+        assert_eq!((status, value), (fmi3Status::fmi3OK, 0.0));
+        let status = fmi3GetFloat64::<Lag>(c, &x, 1, &mut value, 1);
+        assert_eq!(status, fmi3Status::fmi3Error);
+        fmi3FreeInstance::<Lag>(c);
+    }
+    assert!(log
+        .borrow()
+        .iter()
+        .any(|m| m.starts_with("fmi3GetFloat64: x has no value yet")));
 }
 
 #[test]
@@ -253,7 +300,7 @@ fn parameters_are_fixed_after_initialization_and_checked_against_min() {
         .borrow()
         .iter()
         .any(|m| m.contains("tau = -1 is below its min = 0")));
-    i.enter_initialization_mode("enter").unwrap();
+    i.enter_initialization_mode().unwrap();
     i.exit_initialization_mode("exit").unwrap();
     assert!(i.set("set", Kind::Real, &[tau], |_| 1.0).is_err());
     assert!(log
@@ -267,7 +314,7 @@ fn invalid_parameters_fail_initialization_with_the_models_reason() {
     let (mut i, log) = instance();
     let tau = variables::value_reference::<Lag>("tau").unwrap();
     i.set("set", Kind::Real, &[tau], |_| 0.0).unwrap();
-    i.enter_initialization_mode("enter").unwrap();
+    i.enter_initialization_mode().unwrap();
     assert!(i.exit_initialization_mode("exit").is_err());
     assert_eq!(i.life_state(), LifeState::Error);
     assert!(log
@@ -347,8 +394,9 @@ fn a_discarded_step_leaves_the_instance_at_the_last_successful_time() {
             // FMI 2.0: stepFailed; only reading, status, restore, terminate and reset remain.
             Version::Fmi2 => {
                 assert_eq!(i.life_state(), LifeState::StepFailed);
-                assert!(i.do_step("step", 0.1, 0.1).is_err());
-                assert!(i.terminate("terminate").is_ok());
+                assert!(i.check_call(Function::fmi2DoStep).is_err());
+                assert!(i.check_call(Function::fmi2Terminate).is_ok());
+                assert!(i.terminate().is_ok());
             }
             // FMI 3.0: the FMU is where it was, and a shorter step goes on.
             Version::Fmi3 => {
@@ -364,7 +412,7 @@ fn a_notice_to_log_reaches_the_log_and_leaves_the_status_ok() {
     let (mut i, log) = instance();
     let x0 = variables::value_reference::<Lag>("x0").unwrap();
     i.set("set", Kind::Real, &[x0], |_| 20.0).unwrap();
-    i.enter_initialization_mode("enter").unwrap();
+    i.enter_initialization_mode().unwrap();
     assert_eq!(i.exit_initialization_mode("exit"), Ok(Status::Ok));
     assert!(log.borrow().iter().any(|m| m == "starts high"));
 }

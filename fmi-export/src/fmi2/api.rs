@@ -8,9 +8,10 @@
 use super::types::*;
 use crate::adapter::{self, Arrays, Dialect, Request};
 use crate::ffi::{null_argument, unsupported};
-use crate::instance::{Allowed, Instance, Version};
+use crate::instance::{Instance, Version};
 use crate::logging::{CallResult, LogSink, Status};
 use crate::model::FmuModel;
+use crate::state_machine::Function;
 use crate::variables::Kind;
 use std::ffi::c_char;
 
@@ -32,7 +33,7 @@ const FMI2: Dialect = Dialect {
 /// the stated number of elements; string pointers are NULL or NUL-terminated.
 unsafe fn call<M: FmuModel>(
     c: fmi2Component,
-    function: &str,
+    function: Function,
     call: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> fmi2Status {
     adapter::call(c, function, call).into()
@@ -83,7 +84,7 @@ pub unsafe fn fmi2SetDebugLogging<M: FmuModel>(
 ) -> fmi2Status {
     adapter::set_debug_logging::<M>(
         c,
-        "fmi2SetDebugLogging",
+        Function::fmi2SetDebugLogging,
         loggingOn != 0,
         nCategories,
         categories,
@@ -107,7 +108,7 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
         format!("fmuType = {fmuType} requested, but {MODEL_EXCHANGE} (fmi2CoSimulation = 1)")
     });
     adapter::instantiate::<M>(
-        "fmi2Instantiate",
+        Function::fmi2Instantiate,
         &FMI2,
         Request::new(instanceName, fmuGUID, loggingOn != 0),
         |name| master_sink(callbacks, name),
@@ -130,32 +131,34 @@ pub unsafe fn fmi2SetupExperiment<M: FmuModel>(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
-    const F: &str = "fmi2SetupExperiment";
+    const F: Function = Function::fmi2SetupExperiment;
     let stop = (stopTimeDefined != 0).then_some(stopTime);
-    call::<M>(c, F, |i| i.setup_experiment(F, startTime, stop))
+    call::<M>(c, F, |i| i.setup_experiment(F.name(), startTime, stop))
 }
 
 /// `fmi2EnterInitializationMode`.
 pub unsafe fn fmi2EnterInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    const F: &str = "fmi2EnterInitializationMode";
-    call::<M>(c, F, |i| i.enter_initialization_mode(F))
+    call::<M>(
+        c,
+        Function::fmi2EnterInitializationMode,
+        Instance::enter_initialization_mode,
+    )
 }
 
 /// `fmi2ExitInitializationMode`: validates the parameters and computes the calculated ones.
 pub unsafe fn fmi2ExitInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    const F: &str = "fmi2ExitInitializationMode";
-    call::<M>(c, F, |i| i.exit_initialization_mode(F))
+    const F: Function = Function::fmi2ExitInitializationMode;
+    call::<M>(c, F, |i| i.exit_initialization_mode(F.name()))
 }
 
 /// `fmi2Terminate`.
 pub unsafe fn fmi2Terminate<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    const F: &str = "fmi2Terminate";
-    call::<M>(c, F, |i| i.terminate(F))
+    call::<M>(c, Function::fmi2Terminate, Instance::terminate)
 }
 
 /// `fmi2Reset`.
 pub unsafe fn fmi2Reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, "fmi2Reset", Instance::reset)
+    call::<M>(c, Function::fmi2Reset, Instance::reset)
 }
 
 // ---- getting and setting values ----------------------------------------------------------
@@ -163,7 +166,7 @@ pub unsafe fn fmi2Reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
 /// Reads values of `kind` through `convert` into `value`.
 unsafe fn get_values<M: FmuModel, T>(
     c: fmi2Component,
-    function: &str,
+    function: Function,
     kind: Kind,
     (vr, nvr, values): (*const fmi2ValueReference, usize, *mut T),
     convert: impl Fn(f64) -> T,
@@ -175,7 +178,7 @@ unsafe fn get_values<M: FmuModel, T>(
 /// Sets values of `kind`, each converted by `convert`.
 unsafe fn set_values<M: FmuModel, T: Copy>(
     c: fmi2Component,
-    function: &str,
+    function: Function,
     kind: Kind,
     (vr, nvr, values): (*const fmi2ValueReference, usize, *const T),
     convert: impl Fn(T) -> f64,
@@ -191,7 +194,13 @@ pub unsafe fn fmi2GetReal<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    get_values::<M, _>(c, "fmi2GetReal", Kind::Real, (vr, nvr, value), |x| x)
+    get_values::<M, _>(
+        c,
+        Function::fmi2GetReal,
+        Kind::Real,
+        (vr, nvr, value),
+        |x| x,
+    )
 }
 
 /// `fmi2GetInteger`: the enumerations.
@@ -201,9 +210,13 @@ pub unsafe fn fmi2GetInteger<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get_values::<M, _>(c, "fmi2GetInteger", crate::INTEGER, (vr, nvr, value), |x| {
-        x as fmi2Integer
-    })
+    get_values::<M, _>(
+        c,
+        Function::fmi2GetInteger,
+        crate::INTEGER,
+        (vr, nvr, value),
+        |x| x as fmi2Integer,
+    )
 }
 
 /// `fmi2GetBoolean`.
@@ -213,9 +226,13 @@ pub unsafe fn fmi2GetBoolean<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    get_values::<M, _>(c, "fmi2GetBoolean", Kind::Boolean, (vr, nvr, value), |x| {
-        fmi2Boolean::from(x != 0.0)
-    })
+    get_values::<M, _>(
+        c,
+        Function::fmi2GetBoolean,
+        Kind::Boolean,
+        (vr, nvr, value),
+        |x| fmi2Boolean::from(x != 0.0),
+    )
 }
 
 /// `fmi2GetString`: the layer has no String variables, so any value reference is an error.
@@ -225,7 +242,7 @@ pub unsafe fn fmi2GetString<M: FmuModel>(
     nvr: usize,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    no_strings::<M>(c, "fmi2GetString", Allowed::READABLE, vr, nvr)
+    no_strings::<M>(c, Function::fmi2GetString, vr, nvr)
 }
 
 /// `fmi2SetReal`.
@@ -235,7 +252,13 @@ pub unsafe fn fmi2SetReal<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    set_values::<M, _>(c, "fmi2SetReal", Kind::Real, (vr, nvr, value), |x| x)
+    set_values::<M, _>(
+        c,
+        Function::fmi2SetReal,
+        Kind::Real,
+        (vr, nvr, value),
+        |x| x,
+    )
 }
 
 /// `fmi2SetInteger`: the enumerations.
@@ -247,7 +270,7 @@ pub unsafe fn fmi2SetInteger<M: FmuModel>(
 ) -> fmi2Status {
     set_values::<M, _>(
         c,
-        "fmi2SetInteger",
+        Function::fmi2SetInteger,
         crate::INTEGER,
         (vr, nvr, value),
         f64::from,
@@ -261,9 +284,13 @@ pub unsafe fn fmi2SetBoolean<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    set_values::<M, _>(c, "fmi2SetBoolean", Kind::Boolean, (vr, nvr, value), |b| {
-        f64::from(u8::from(b != 0))
-    })
+    set_values::<M, _>(
+        c,
+        Function::fmi2SetBoolean,
+        Kind::Boolean,
+        (vr, nvr, value),
+        |b| f64::from(u8::from(b != 0)),
+    )
 }
 
 /// `fmi2SetString`: the layer has no String variables, so any value reference is an error.
@@ -273,17 +300,16 @@ pub unsafe fn fmi2SetString<M: FmuModel>(
     nvr: usize,
     _value: *const fmi2String,
 ) -> fmi2Status {
-    no_strings::<M>(c, "fmi2SetString", Allowed::SETTABLE, vr, nvr)
+    no_strings::<M>(c, Function::fmi2SetString, vr, nvr)
 }
 
 unsafe fn no_strings<M: FmuModel>(
     c: fmi2Component,
-    function: &str,
-    allowed: Allowed,
+    function: Function,
     vr: *const fmi2ValueReference,
     nvr: usize,
 ) -> fmi2Status {
-    adapter::no_variables_of_type::<M>(c, function, &FMI2, allowed, (vr, nvr), "String").into()
+    adapter::no_variables_of_type::<M>(c, function, &FMI2, (vr, nvr), "String").into()
 }
 
 // ---- FMU state ---------------------------------------------------------------------------
@@ -291,17 +317,17 @@ unsafe fn no_strings<M: FmuModel>(
 /// `fmi2GetFMUstate`: a new saved state in `*s`, or, when `*s` already holds one of this
 /// FMU's states, that state overwritten.
 pub unsafe fn fmi2GetFMUstate<M: FmuModel>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    adapter::get_state::<M>(c, "fmi2GetFMUstate", &FMI2, s).into()
+    adapter::get_state::<M>(c, Function::fmi2GetFMUstate, &FMI2, s).into()
 }
 
 /// `fmi2SetFMUstate`.
 pub unsafe fn fmi2SetFMUstate<M: FmuModel>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
-    adapter::set_state::<M>(c, "fmi2SetFMUstate", &FMI2, s).into()
+    adapter::set_state::<M>(c, Function::fmi2SetFMUstate, &FMI2, s).into()
 }
 
 /// `fmi2FreeFMUstate`: frees `*s` and sets it to NULL (a NULL `*s` is ignored).
 pub unsafe fn fmi2FreeFMUstate<M: FmuModel>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    adapter::free_state::<M>(c, "fmi2FreeFMUstate", &FMI2, s).into()
+    adapter::free_state::<M>(c, Function::fmi2FreeFMUstate, &FMI2, s).into()
 }
 
 /// `fmi2SerializedFMUstateSize`.
@@ -310,7 +336,7 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: FmuModel>(
     s: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    adapter::serialized_size::<M>(c, "fmi2SerializedFMUstateSize", &FMI2, s, size).into()
+    adapter::serialized_size::<M>(c, Function::fmi2SerializedFMUstateSize, &FMI2, s, size).into()
 }
 
 /// `fmi2SerializeFMUstate`: writes the state's bytes into `serializedState` of `size` bytes.
@@ -321,7 +347,7 @@ pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
     size: usize,
 ) -> fmi2Status {
     let bytes = (serializedState.cast::<u8>(), size);
-    adapter::serialize::<M>(c, "fmi2SerializeFMUstate", &FMI2, s, bytes).into()
+    adapter::serialize::<M>(c, Function::fmi2SerializeFMUstate, &FMI2, s, bytes).into()
 }
 
 /// `fmi2DeSerializeFMUstate`: a new saved state in `*s` from `size` bytes.
@@ -332,14 +358,14 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: FmuModel>(
     s: *mut fmi2FMUstate,
 ) -> fmi2Status {
     let bytes = (serializedState.cast::<u8>(), size);
-    adapter::deserialize::<M>(c, "fmi2DeSerializeFMUstate", &FMI2, bytes, s).into()
+    adapter::deserialize::<M>(c, Function::fmi2DeSerializeFMUstate, &FMI2, bytes, s).into()
 }
 
 // ---- what this layer does not provide ----------------------------------------------------
 
 /// `fmi2GetDirectionalDerivative`: not supported (providesDirectionalDerivative = false).
 pub unsafe fn fmi2GetDirectionalDerivative<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    const F: &str = "fmi2GetDirectionalDerivative";
+    const F: Function = Function::fmi2GetDirectionalDerivative;
     call::<M>(
         c,
         F,
@@ -348,22 +374,19 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: FmuModel>(c: fmi2Component) -> fmi
 }
 
 /// A model-exchange function: not supported.
-pub unsafe fn model_exchange_only<M: FmuModel>(
-    c: fmi2Component,
-    function: &'static str,
-) -> fmi2Status {
+pub unsafe fn model_exchange_only<M: FmuModel>(c: fmi2Component, function: Function) -> fmi2Status {
     call::<M>(c, function, unsupported(function, MODEL_EXCHANGE))
 }
 
 /// `fmi2SetRealInputDerivatives`: not supported (canInterpolateInputs = false).
 pub unsafe fn fmi2SetRealInputDerivatives<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    const F: &str = "fmi2SetRealInputDerivatives";
+    const F: Function = Function::fmi2SetRealInputDerivatives;
     call::<M>(c, F, unsupported(F, "canInterpolateInputs = false"))
 }
 
 /// `fmi2GetRealOutputDerivatives`: not supported (maxOutputDerivativeOrder = 0).
 pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    const F: &str = "fmi2GetRealOutputDerivatives";
+    const F: Function = Function::fmi2GetRealOutputDerivatives;
     call::<M>(c, F, unsupported(F, "maxOutputDerivativeOrder = 0"))
 }
 
@@ -376,15 +399,16 @@ pub unsafe fn fmi2DoStep<M: FmuModel>(
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    const F: &str = "fmi2DoStep";
+    const F: Function = Function::fmi2DoStep;
     call::<M>(c, F, |i| {
-        i.do_step(F, currentCommunicationPoint, communicationStepSize)
+        i.do_step(F.name(), currentCommunicationPoint, communicationStepSize)
     })
 }
 
-/// `fmi2CancelStep`: steps are synchronous, so there is nothing to cancel.
+/// `fmi2CancelStep`: steps are synchronous, so there is nothing to cancel; the standard allows
+/// it only in stepInProgress, which the slave is never in, so the state machine refuses it.
 pub unsafe fn fmi2CancelStep<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    const F: &str = "fmi2CancelStep";
+    const F: Function = Function::fmi2CancelStep;
     call::<M>(c, F, unsupported(F, "fmi2DoStep never returns fmi2Pending"))
 }
 
@@ -393,12 +417,11 @@ pub unsafe fn fmi2CancelStep<M: FmuModel>(c: fmi2Component) -> fmi2Status {
 /// able to return the required status information").
 unsafe fn status_value<M: FmuModel, T>(
     c: fmi2Component,
-    function: &str,
+    function: Function,
     value: *mut T,
     read: impl FnOnce(&Instance<M>) -> Result<T, String>,
 ) -> fmi2Status {
     call::<M>(c, function, |instance| {
-        instance.allow(function, Allowed::AFTER_STEP)?;
         if value.is_null() {
             return Err(null_argument(instance, function, "value"));
         }
@@ -429,7 +452,9 @@ pub unsafe fn fmi2GetStatus<M: FmuModel>(
     s: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    status_value::<M, _>(c, "fmi2GetStatus", value, |_| Err(no_such_status(s)))
+    status_value::<M, _>(c, Function::fmi2GetStatus, value, |_| {
+        Err(no_such_status(s))
+    })
 }
 
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the current communication point.
@@ -438,7 +463,7 @@ pub unsafe fn fmi2GetRealStatus<M: FmuModel>(
     s: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    status_value::<M, _>(c, "fmi2GetRealStatus", value, |i| {
+    status_value::<M, _>(c, Function::fmi2GetRealStatus, value, |i| {
         if s == FMI2_LAST_SUCCESSFUL_TIME {
             Ok(i.last_successful_time())
         } else {
@@ -453,7 +478,9 @@ pub unsafe fn fmi2GetIntegerStatus<M: FmuModel>(
     s: fmi2StatusKind,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    status_value::<M, _>(c, "fmi2GetIntegerStatus", value, |_| Err(no_such_status(s)))
+    status_value::<M, _>(c, Function::fmi2GetIntegerStatus, value, |_| {
+        Err(no_such_status(s))
+    })
 }
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated` says whether the model asked to end the simulation
@@ -463,7 +490,7 @@ pub unsafe fn fmi2GetBooleanStatus<M: FmuModel>(
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    status_value::<M, _>(c, "fmi2GetBooleanStatus", value, |i| {
+    status_value::<M, _>(c, Function::fmi2GetBooleanStatus, value, |i| {
         if s == FMI2_TERMINATED {
             Ok(fmi2Boolean::from(i.terminate_requested()))
         } else {
@@ -478,5 +505,7 @@ pub unsafe fn fmi2GetStringStatus<M: FmuModel>(
     s: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    status_value::<M, _>(c, "fmi2GetStringStatus", value, |_| Err(no_such_status(s)))
+    status_value::<M, _>(c, Function::fmi2GetStringStatus, value, |_| {
+        Err(no_such_status(s))
+    })
 }

@@ -193,15 +193,21 @@ macro_rules! export_fmi2 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: C) -> St {
-                f::model_exchange_only::<M>(c, "fmi2EnterEventMode")
+                f::model_exchange_only::<M>(c, $crate::state_machine::Function::fmi2EnterEventMode)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2NewDiscreteStates(c: C, _info: *mut fmi2EventInfo) -> St {
-                f::model_exchange_only::<M>(c, "fmi2NewDiscreteStates")
+                f::model_exchange_only::<M>(
+                    c,
+                    $crate::state_machine::Function::fmi2NewDiscreteStates,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: C) -> St {
-                f::model_exchange_only::<M>(c, "fmi2EnterContinuousTimeMode")
+                f::model_exchange_only::<M>(
+                    c,
+                    $crate::state_machine::Function::fmi2EnterContinuousTimeMode,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
@@ -210,27 +216,39 @@ macro_rules! export_fmi2 {
                 _enter_event_mode: *mut B,
                 _terminate: *mut B,
             ) -> St {
-                f::model_exchange_only::<M>(c, "fmi2CompletedIntegratorStep")
+                f::model_exchange_only::<M>(
+                    c,
+                    $crate::state_machine::Function::fmi2CompletedIntegratorStep,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetTime(c: C, _time: R) -> St {
-                f::model_exchange_only::<M>(c, "fmi2SetTime")
+                f::model_exchange_only::<M>(c, $crate::state_machine::Function::fmi2SetTime)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetContinuousStates(c: C, _x: *const R, _nx: usize) -> St {
-                f::model_exchange_only::<M>(c, "fmi2SetContinuousStates")
+                f::model_exchange_only::<M>(
+                    c,
+                    $crate::state_machine::Function::fmi2SetContinuousStates,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDerivatives(c: C, _dx: *mut R, _nx: usize) -> St {
-                f::model_exchange_only::<M>(c, "fmi2GetDerivatives")
+                f::model_exchange_only::<M>(c, $crate::state_machine::Function::fmi2GetDerivatives)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetEventIndicators(c: C, _z: *mut R, _nz: usize) -> St {
-                f::model_exchange_only::<M>(c, "fmi2GetEventIndicators")
+                f::model_exchange_only::<M>(
+                    c,
+                    $crate::state_machine::Function::fmi2GetEventIndicators,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetContinuousStates(c: C, _x: *mut R, _nx: usize) -> St {
-                f::model_exchange_only::<M>(c, "fmi2GetContinuousStates")
+                f::model_exchange_only::<M>(
+                    c,
+                    $crate::state_machine::Function::fmi2GetContinuousStates,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
@@ -238,7 +256,10 @@ macro_rules! export_fmi2 {
                 _x: *mut R,
                 _nx: usize,
             ) -> St {
-                f::model_exchange_only::<M>(c, "fmi2GetNominalsOfContinuousStates")
+                f::model_exchange_only::<M>(
+                    c,
+                    $crate::state_machine::Function::fmi2GetNominalsOfContinuousStates,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(

@@ -4,8 +4,10 @@
 //! [`export_fmi2!`](crate::export_fmi2) macro turns them into the exported C symbols of one
 //! model.
 //!
-//! Every function checks its pointers, catches panics (a panic must not unwind into the
-//! master) and returns `fmi2Error` with a logged message when something is wrong. Functions
+//! Every function that takes an instance first checks that the standard allows it in the
+//! instance's state ([`state_machine`](crate::state_machine)), then checks its pointers,
+//! catches panics (a panic must not unwind into the master) and
+//! returns `fmi2Error` with a logged message when something is wrong. Functions
 //! that do not apply to co-simulation are exported too, because masters refuse an FMU with
 //! missing symbols; they return `fmi2Error` with a logged reason.
 

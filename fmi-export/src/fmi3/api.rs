@@ -15,9 +15,10 @@
 use super::types::*;
 use crate::adapter::{self, Arrays, Dialect, Request};
 use crate::ffi::{null_argument, unsupported};
-use crate::instance::{Allowed, Instance, Version};
+use crate::instance::{Instance, Version};
 use crate::logging::{CallResult, LogSink};
 use crate::model::FmuModel;
+use crate::state_machine::Function;
 use crate::variables::Kind;
 use std::ffi::c_char;
 
@@ -50,7 +51,7 @@ pub const NO_STRUCTURAL_PARAMETERS: &str = "this FMU has no structural parameter
 /// NULL or hold the stated number of elements; string pointers are NULL or NUL-terminated.
 unsafe fn call<M: FmuModel>(
     c: fmi3Instance,
-    function: &str,
+    function: Function,
     call: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> fmi3Status {
     adapter::call(c, function, call).into()
@@ -87,8 +88,14 @@ pub unsafe fn fmi3SetDebugLogging<M: FmuModel>(
     nCategories: usize,
     categories: *const fmi3String,
 ) -> fmi3Status {
-    adapter::set_debug_logging::<M>(c, "fmi3SetDebugLogging", loggingOn, nCategories, categories)
-        .into()
+    adapter::set_debug_logging::<M>(
+        c,
+        Function::fmi3SetDebugLogging,
+        loggingOn,
+        nCategories,
+        categories,
+    )
+    .into()
 }
 
 /// `fmi3InstantiateCoSimulation`: a new instance, or NULL (with a logged reason) for a wrong
@@ -127,7 +134,7 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: FmuModel>(
         None
     };
     adapter::instantiate::<M>(
-        "fmi3InstantiateCoSimulation",
+        Function::fmi3InstantiateCoSimulation,
         &FMI3,
         Request::new(instanceName, instantiationToken, loggingOn),
         |_| importer_sink(instanceEnvironment, logMessage),
@@ -144,7 +151,7 @@ pub unsafe fn fmi3InstantiateModelExchange<M: FmuModel>(
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
     refuse_interface::<M>(
-        "fmi3InstantiateModelExchange",
+        Function::fmi3InstantiateModelExchange,
         Request::new(instanceName, instantiationToken, loggingOn),
         importer_sink(instanceEnvironment, logMessage),
         MODEL_EXCHANGE,
@@ -160,7 +167,7 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: FmuModel>(
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
     refuse_interface::<M>(
-        "fmi3InstantiateScheduledExecution",
+        Function::fmi3InstantiateScheduledExecution,
         Request::new(instanceName, instantiationToken, loggingOn),
         importer_sink(instanceEnvironment, logMessage),
         SCHEDULED_EXECUTION,
@@ -168,7 +175,7 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: FmuModel>(
 }
 
 fn refuse_interface<M: FmuModel>(
-    function: &str,
+    function: Function,
     request: Request,
     sink: LogSink,
     why: &str,
@@ -193,30 +200,29 @@ pub unsafe fn fmi3EnterInitializationMode<M: FmuModel>(
     stopTimeDefined: fmi3Boolean,
     stopTime: fmi3Float64,
 ) -> fmi3Status {
-    const F: &str = "fmi3EnterInitializationMode";
+    const F: Function = Function::fmi3EnterInitializationMode;
     let stop = stopTimeDefined.then_some(stopTime);
     call::<M>(c, F, |i| {
-        i.setup_experiment(F, startTime, stop)?;
-        i.enter_initialization_mode(F)
+        i.setup_experiment(F.name(), startTime, stop)?;
+        i.enter_initialization_mode()
     })
 }
 
 /// `fmi3ExitInitializationMode`: validates the parameters, computes the calculated ones and
 /// enters Step Mode.
 pub unsafe fn fmi3ExitInitializationMode<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
-    const F: &str = "fmi3ExitInitializationMode";
-    call::<M>(c, F, |i| i.exit_initialization_mode(F))
+    const F: Function = Function::fmi3ExitInitializationMode;
+    call::<M>(c, F, |i| i.exit_initialization_mode(F.name()))
 }
 
 /// `fmi3Terminate`.
 pub unsafe fn fmi3Terminate<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
-    const F: &str = "fmi3Terminate";
-    call::<M>(c, F, |i| i.terminate(F))
+    call::<M>(c, Function::fmi3Terminate, Instance::terminate)
 }
 
 /// `fmi3Reset`.
 pub unsafe fn fmi3Reset<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
-    call::<M>(c, "fmi3Reset", Instance::reset)
+    call::<M>(c, Function::fmi3Reset, Instance::reset)
 }
 
 // ---- getting and setting values ----------------------------------------------------------
@@ -224,7 +230,7 @@ pub unsafe fn fmi3Reset<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
 /// Reads values of `kind` through `convert`.
 unsafe fn get_values<M: FmuModel, T>(
     c: fmi3Instance,
-    function: &str,
+    function: Function,
     kind: Kind,
     arrays: Arrays<*mut T>,
     convert: impl Fn(f64) -> T,
@@ -235,7 +241,7 @@ unsafe fn get_values<M: FmuModel, T>(
 /// Sets values of `kind`, each converted by `convert`.
 unsafe fn set_values<M: FmuModel, T: Copy>(
     c: fmi3Instance,
-    function: &str,
+    function: Function,
     kind: Kind,
     arrays: Arrays<*const T>,
     convert: impl Fn(T) -> f64,
@@ -252,7 +258,7 @@ pub unsafe fn fmi3GetFloat64<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
-    get_values::<M, _>(c, "fmi3GetFloat64", Kind::Real, arrays, |x| x)
+    get_values::<M, _>(c, Function::fmi3GetFloat64, Kind::Real, arrays, |x| x)
 }
 
 /// `fmi3SetFloat64`.
@@ -264,7 +270,7 @@ pub unsafe fn fmi3SetFloat64<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
-    set_values::<M, _>(c, "fmi3SetFloat64", Kind::Real, arrays, |x| x)
+    set_values::<M, _>(c, Function::fmi3SetFloat64, Kind::Real, arrays, |x| x)
 }
 
 /// `fmi3GetInt64`: the enumerations (FMI 3.0 passes enumerations as Int64).
@@ -276,7 +282,9 @@ pub unsafe fn fmi3GetInt64<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
-    get_values::<M, _>(c, "fmi3GetInt64", crate::INTEGER, arrays, |x| x as i64)
+    get_values::<M, _>(c, Function::fmi3GetInt64, crate::INTEGER, arrays, |x| {
+        x as i64
+    })
 }
 
 /// `fmi3SetInt64`: the enumerations. A value far outside every item's value may round on its
@@ -289,7 +297,9 @@ pub unsafe fn fmi3SetInt64<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
-    set_values::<M, _>(c, "fmi3SetInt64", crate::INTEGER, arrays, |x| x as f64)
+    set_values::<M, _>(c, Function::fmi3SetInt64, crate::INTEGER, arrays, |x| {
+        x as f64
+    })
 }
 
 /// `fmi3GetBoolean`.
@@ -301,7 +311,9 @@ pub unsafe fn fmi3GetBoolean<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
-    get_values::<M, _>(c, "fmi3GetBoolean", Kind::Boolean, arrays, |x| x != 0.0)
+    get_values::<M, _>(c, Function::fmi3GetBoolean, Kind::Boolean, arrays, |x| {
+        x != 0.0
+    })
 }
 
 /// `fmi3SetBoolean`.
@@ -313,7 +325,7 @@ pub unsafe fn fmi3SetBoolean<M: FmuModel>(
     nValues: usize,
 ) -> fmi3Status {
     let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
-    set_values::<M, _>(c, "fmi3SetBoolean", Kind::Boolean, arrays, |b| {
+    set_values::<M, _>(c, Function::fmi3SetBoolean, Kind::Boolean, arrays, |b| {
         f64::from(u8::from(b))
     })
 }
@@ -323,7 +335,7 @@ pub unsafe fn fmi3SetBoolean<M: FmuModel>(
 /// value references it does nothing and succeeds. Only the value references are read, the
 /// export passes nothing else.
 macro_rules! no_variables_of_type {
-    ($($function:ident: $allowed:ident, $type_name:literal;)*) => {$(
+    ($($function:ident: $type_name:literal;)*) => {$(
         #[doc = concat!("`", stringify!($function), "`: this FMU has no ", $type_name,
                         " variables.")]
         pub unsafe fn $function<M: FmuModel>(
@@ -333,7 +345,7 @@ macro_rules! no_variables_of_type {
         ) -> fmi3Status {
             let vrs = (valueReferences, nValueReferences);
             adapter::no_variables_of_type::<M>(
-                c, stringify!($function), &FMI3, Allowed::$allowed, vrs, $type_name,
+                c, Function::$function, &FMI3, vrs, $type_name,
             )
             .into()
         }
@@ -341,28 +353,28 @@ macro_rules! no_variables_of_type {
 }
 
 no_variables_of_type! {
-    fmi3GetFloat32: READABLE, "Float32";
-    fmi3GetInt8: READABLE, "Int8";
-    fmi3GetUInt8: READABLE, "UInt8";
-    fmi3GetInt16: READABLE, "Int16";
-    fmi3GetUInt16: READABLE, "UInt16";
-    fmi3GetInt32: READABLE, "Int32";
-    fmi3GetUInt32: READABLE, "UInt32";
-    fmi3GetUInt64: READABLE, "UInt64";
-    fmi3GetString: READABLE, "String";
-    fmi3GetBinary: READABLE, "Binary";
-    fmi3GetClock: READABLE, "Clock";
-    fmi3SetFloat32: SETTABLE, "Float32";
-    fmi3SetInt8: SETTABLE, "Int8";
-    fmi3SetUInt8: SETTABLE, "UInt8";
-    fmi3SetInt16: SETTABLE, "Int16";
-    fmi3SetUInt16: SETTABLE, "UInt16";
-    fmi3SetInt32: SETTABLE, "Int32";
-    fmi3SetUInt32: SETTABLE, "UInt32";
-    fmi3SetUInt64: SETTABLE, "UInt64";
-    fmi3SetString: SETTABLE, "String";
-    fmi3SetBinary: SETTABLE, "Binary";
-    fmi3SetClock: SETTABLE, "Clock";
+    fmi3GetFloat32: "Float32";
+    fmi3GetInt8: "Int8";
+    fmi3GetUInt8: "UInt8";
+    fmi3GetInt16: "Int16";
+    fmi3GetUInt16: "UInt16";
+    fmi3GetInt32: "Int32";
+    fmi3GetUInt32: "UInt32";
+    fmi3GetUInt64: "UInt64";
+    fmi3GetString: "String";
+    fmi3GetBinary: "Binary";
+    fmi3GetClock: "Clock";
+    fmi3SetFloat32: "Float32";
+    fmi3SetInt8: "Int8";
+    fmi3SetUInt8: "UInt8";
+    fmi3SetInt16: "Int16";
+    fmi3SetUInt16: "UInt16";
+    fmi3SetInt32: "Int32";
+    fmi3SetUInt32: "UInt32";
+    fmi3SetUInt64: "UInt64";
+    fmi3SetString: "String";
+    fmi3SetBinary: "Binary";
+    fmi3SetClock: "Clock";
 }
 
 // ---- FMU state ---------------------------------------------------------------------------
@@ -370,17 +382,17 @@ no_variables_of_type! {
 /// `fmi3GetFMUState`: a new saved state in `*s`, or, when `*s` already holds one of this
 /// FMU's states, that state overwritten.
 pub unsafe fn fmi3GetFMUState<M: FmuModel>(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
-    adapter::get_state::<M>(c, "fmi3GetFMUState", &FMI3, s).into()
+    adapter::get_state::<M>(c, Function::fmi3GetFMUState, &FMI3, s).into()
 }
 
 /// `fmi3SetFMUState`.
 pub unsafe fn fmi3SetFMUState<M: FmuModel>(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status {
-    adapter::set_state::<M>(c, "fmi3SetFMUState", &FMI3, s).into()
+    adapter::set_state::<M>(c, Function::fmi3SetFMUState, &FMI3, s).into()
 }
 
 /// `fmi3FreeFMUState`: frees `*s` and sets it to NULL (a NULL `*s` is ignored).
 pub unsafe fn fmi3FreeFMUState<M: FmuModel>(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
-    adapter::free_state::<M>(c, "fmi3FreeFMUState", &FMI3, s).into()
+    adapter::free_state::<M>(c, Function::fmi3FreeFMUState, &FMI3, s).into()
 }
 
 /// `fmi3SerializedFMUStateSize`.
@@ -389,7 +401,7 @@ pub unsafe fn fmi3SerializedFMUStateSize<M: FmuModel>(
     s: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
-    adapter::serialized_size::<M>(c, "fmi3SerializedFMUStateSize", &FMI3, s, size).into()
+    adapter::serialized_size::<M>(c, Function::fmi3SerializedFMUStateSize, &FMI3, s, size).into()
 }
 
 /// `fmi3SerializeFMUState`: writes the state's bytes into `serializedState` of `size` bytes.
@@ -400,7 +412,7 @@ pub unsafe fn fmi3SerializeFMUState<M: FmuModel>(
     size: usize,
 ) -> fmi3Status {
     let bytes = (serializedState, size);
-    adapter::serialize::<M>(c, "fmi3SerializeFMUState", &FMI3, s, bytes).into()
+    adapter::serialize::<M>(c, Function::fmi3SerializeFMUState, &FMI3, s, bytes).into()
 }
 
 /// `fmi3DeserializeFMUState`: a saved state in `*s` from `size` bytes.
@@ -411,7 +423,7 @@ pub unsafe fn fmi3DeserializeFMUState<M: FmuModel>(
     s: *mut fmi3FMUState,
 ) -> fmi3Status {
     let bytes = (serializedState, size);
-    adapter::deserialize::<M>(c, "fmi3DeserializeFMUState", &FMI3, bytes, s).into()
+    adapter::deserialize::<M>(c, Function::fmi3DeserializeFMUState, &FMI3, bytes, s).into()
 }
 
 // ---- co-simulation -----------------------------------------------------------------------
@@ -433,8 +445,8 @@ pub unsafe fn fmi3DoStep<M: FmuModel>(
     earlyReturn: *mut fmi3Boolean,
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
-    const F: &str = "fmi3DoStep";
-    call::<M>(c, F, |instance| {
+    const F: Function = Function::fmi3DoStep;
+    let status = call::<M>(c, F, |instance| {
         let flags = [
             (eventHandlingNeeded, "eventHandlingNeeded"),
             (terminateSimulation, "terminateSimulation"),
@@ -446,13 +458,25 @@ pub unsafe fn fmi3DoStep<M: FmuModel>(
         if lastSuccessfulTime.is_null() {
             return Err(null_argument(instance, F, "lastSuccessfulTime"));
         }
-        let result = instance.do_step(F, currentCommunicationPoint, communicationStepSize);
-        *eventHandlingNeeded = false;
-        *terminateSimulation = instance.terminate_requested();
-        *earlyReturn = false;
-        *lastSuccessfulTime = instance.last_successful_time();
-        result
-    })
+        instance.do_step(F.name(), currentCommunicationPoint, communicationStepSize)
+    });
+    // Written after every call, a refused one too (where the standard leaves them undefined),
+    // so that they always tell where the instance stands.
+    if let Some(instance) = crate::ffi::instance_of::<M>(c) {
+        for (flag, value) in [
+            (eventHandlingNeeded, false),
+            (terminateSimulation, instance.terminate_requested()),
+            (earlyReturn, false),
+        ] {
+            if !flag.is_null() {
+                *flag = value;
+            }
+        }
+        if !lastSuccessfulTime.is_null() {
+            *lastSuccessfulTime = instance.last_successful_time();
+        }
+    }
+    status
 }
 
 // ---- what this FMU does not offer --------------------------------------------------------
@@ -463,7 +487,7 @@ macro_rules! refused {
     ($($function:ident: $why:expr;)*) => {$(
         #[doc = concat!("`", stringify!($function), "`: not supported.")]
         pub unsafe fn $function<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
-            call::<M>(c, stringify!($function), unsupported(stringify!($function), $why))
+            call::<M>(c, Function::$function, unsupported(Function::$function, $why))
         }
     )*};
 }

@@ -4,8 +4,10 @@
 //! FMI 2.0 does the same); the [`export_fmi3!`](crate::export_fmi3) macro turns them into the
 //! exported C symbols of one model.
 //!
-//! Every function checks its pointers, catches panics (a panic must not unwind into the
-//! importer) and returns `fmi3Error` with a logged message when something is wrong. What this
+//! Every function that takes an instance first checks that the standard allows it in the
+//! instance's state ([`state_machine`](crate::state_machine)), then checks its pointers,
+//! catches panics (a panic must not unwind into the importer) and
+//! returns `fmi3Error` with a logged message when something is wrong. What this
 //! FMU does not offer (model exchange, scheduled execution, Event Mode, clocks, Configuration
 //! Mode, directional and adjoint derivatives, intermediate update) is exported too, because
 //! importers refuse a binary with missing symbols, and returns `fmi3Error` with a logged reason

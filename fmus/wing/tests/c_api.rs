@@ -358,7 +358,9 @@ fn unsupported_functions_are_errors_with_a_reason() {
         assert_eq!(fmi2CancelStep(c.0), ERROR);
     }
     assert!(master.logged("fmi2EnterEventMode: not supported"));
-    assert!(master.logged("fmi2CancelStep: not supported"));
+    // Allowed only in stepInProgress (FMI 2.0 section 4.2.4), which a synchronous step never
+    // leaves the slave in.
+    assert!(master.logged("fmi2CancelStep: Illegal call sequence"));
 }
 
 #[test]
