@@ -473,8 +473,8 @@ impl<M: FmuModel> Instance<M> {
             Err(self.fail(&format!(
                 "{function}: variable {} (value reference {vr}) is of type {}, not {}",
                 v.name,
-                kind_name(v.kind),
-                kind_name(kind)
+                kind_name(v.kind, self.version),
+                kind_name(kind, self.version)
             )))
         }
     }
@@ -635,10 +635,13 @@ fn not_settable<M: FmuModel>(function: &str, v: &Variable<M>) -> String {
     }
 }
 
-fn kind_name(kind: Kind) -> &'static str {
-    match kind {
-        Kind::Real => "Real",
-        Kind::Enumeration(_) => "Integer (Enumeration)",
-        Kind::Boolean => "Boolean",
+/// The name of a type in `version`'s messages: its accessors' type (fmi2GetReal, fmi3GetFloat64).
+fn kind_name(kind: Kind, version: Version) -> &'static str {
+    match (kind, version) {
+        (Kind::Real, Version::Fmi2) => "Real",
+        (Kind::Real, Version::Fmi3) => "Float64",
+        (Kind::Enumeration(_), Version::Fmi2) => "Integer (Enumeration)",
+        (Kind::Enumeration(_), Version::Fmi3) => "Int64 (Enumeration)",
+        (Kind::Boolean, _) => "Boolean",
     }
 }

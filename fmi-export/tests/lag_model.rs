@@ -279,6 +279,35 @@ fn before_initialization_mode_fmi2_reads_nothing_and_fmi3_reads_start_values() {
 }
 
 #[test]
+fn type_names_in_messages_are_each_versions() {
+    let x = variables::value_reference::<Lag>("x").unwrap();
+    for (version, expected) in [
+        (
+            Version::Fmi2,
+            "x (value reference 1) is of type Real, not Boolean",
+        ),
+        (
+            Version::Fmi3,
+            "x (value reference 1) is of type Float64, not Boolean",
+        ),
+    ] {
+        let (mut i, log) = instance_of(version);
+        assert!(i.get("get", Kind::Boolean, &[x], |_, _| ()).is_err());
+        assert!(
+            log.borrow().iter().any(|m| m.contains(expected)),
+            "{version:?}: {:?}",
+            log.borrow()
+        );
+    }
+    let (mut i, log) = instance_of(Version::Fmi3);
+    assert!(i.set("set", fmi_export::INTEGER, &[x], |_| 1.0).is_err());
+    assert!(log
+        .borrow()
+        .iter()
+        .any(|m| m.contains("is of type Float64, not Int64 (Enumeration)")));
+}
+
+#[test]
 fn the_model_follows_its_exact_solution() {
     let mut i = started();
     let vr = variables::value_reference::<Lag>("u").unwrap();

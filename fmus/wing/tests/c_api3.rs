@@ -246,8 +246,9 @@ fn enumerations_are_int64_and_booleans_c_bool() {
         unsafe { fmi3GetFloat64(c.0, &vr("solver"), 1, &mut x, 1) },
         ERROR
     );
-    importer.assert_logged("variable m_T (value reference 15) is of type Real");
-    importer.assert_logged("variable solver (value reference 40) is of type Integer");
+    // In FMI 3.0's type names (the accessors'), not FMI 2.0's Real and Integer.
+    importer.assert_logged("variable m_T (value reference 15) is of type Float64, not Int64");
+    importer.assert_logged("variable solver (value reference 40) is of type Int64 (Enumeration)");
 }
 
 #[test]
