@@ -1,13 +1,16 @@
 //! What both C adapters need: reading C strings and arrays, and running a call on an instance
-//! after the state-machine check, with panics caught. With the adapters, the only `unsafe` code of the project.
+//! after the state-machine check, with panics caught (and kept off the host's stderr). With
+//! the adapters, the only `unsafe` code of the project.
 
 use crate::instance::Instance;
 use crate::logging::{CallResult, Status};
 use crate::model::FmuModel;
 use crate::state_machine::Function;
 use std::borrow::Cow;
+use std::cell::Cell;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::Once;
 
 /// A C string for the master: `text` with any NUL replaced, so that it is never cut short.
 #[must_use]
@@ -64,15 +67,64 @@ pub fn panic_text(payload: &(dyn std::any::Any + Send)) -> &str {
         .unwrap_or("unknown panic")
 }
 
-/// Runs `call` as a call from the master: a panic is caught and returned as its message.
+thread_local! {
+    /// Whether this thread is inside a call from the master ([`guarded`]).
+    static IN_CALL: Cell<bool> = const { Cell::new(false) };
+    /// What the panic hook recorded of the last panic inside a call: message and location.
+    static PANIC_REPORT: Cell<Option<String>> = const { Cell::new(None) };
+}
+
+/// Installs, once per process (per copy of std: the FMU's own in a cdylib), a panic hook that
+/// keeps panics inside a call from the master off the host's stderr: it records message and
+/// location for the log and prints nothing. A panic anywhere else (a test's own) goes to the
+/// hook that was installed before.
+fn install_panic_hook() {
+    static HOOK: Once = Once::new();
+    HOOK.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_CALL.with(Cell::get) {
+                let report = match info.location() {
+                    Some(at) => format!(
+                        "{} at {}:{}",
+                        panic_text(info.payload()),
+                        at.file(),
+                        at.line()
+                    ),
+                    None => panic_text(info.payload()).to_owned(),
+                };
+                // Gone only while the thread ends; then there is nobody to report to.
+                let _ = PANIC_REPORT.try_with(|slot| slot.set(Some(report)));
+            } else {
+                previous(info);
+            }
+        }));
+    });
+}
+
+/// Runs `call` as a call from the master: a panic is caught, printed nowhere, and returned as
+/// its message and location ("`message` at `file`:`line`").
 pub fn guarded<T>(call: impl FnOnce() -> T) -> Result<T, String> {
-    catch_unwind(AssertUnwindSafe(call)).map_err(|payload| panic_text(&*payload).to_owned())
+    install_panic_hook();
+    let result = IN_CALL.with(|inside| {
+        let outer = inside.replace(true);
+        let result = catch_unwind(AssertUnwindSafe(call));
+        inside.set(outer);
+        result
+    });
+    result.map_err(|payload| {
+        PANIC_REPORT
+            .try_with(Cell::take)
+            .ok()
+            .flatten()
+            .unwrap_or_else(|| panic_text(&*payload).to_owned())
+    })
 }
 
 /// Runs `call` on the instance behind `c` if the standard allows `function` in the instance's
 /// state ([`Instance::check_call`], "Illegal call sequence" otherwise), turning a NULL instance
-/// into an error and a panic into an error with a logged message (the instance is then in
-/// the Error state).
+/// into an error and a panic into an error with a logged message and location (the instance
+/// is then in the Error state).
 ///
 /// # Safety
 /// `c` is NULL or a pointer made by [`into_handle`] for the same `M`, not yet freed.

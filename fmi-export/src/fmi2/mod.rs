@@ -6,7 +6,7 @@
 //!
 //! Every function that takes an instance first checks that the standard allows it in the
 //! instance's state ([`state_machine`](crate::state_machine)), then checks its pointers,
-//! catches panics (a panic must not unwind into the master) and
+//! catches panics (a panic must not unwind into the master, nor print to its stderr) and
 //! returns `fmi2Error` with a logged message when something is wrong. Functions
 //! that do not apply to co-simulation are exported too, because masters refuse an FMU with
 //! missing symbols; they return `fmi2Error` with a logged reason.

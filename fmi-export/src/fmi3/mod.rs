@@ -6,7 +6,7 @@
 //!
 //! Every function that takes an instance first checks that the standard allows it in the
 //! instance's state ([`state_machine`](crate::state_machine)), then checks its pointers,
-//! catches panics (a panic must not unwind into the importer) and
+//! catches panics (a panic must not unwind into the importer, nor print to its stderr) and
 //! returns `fmi3Error` with a logged message when something is wrong. What this
 //! FMU does not offer (model exchange, scheduled execution, Event Mode, clocks, Configuration
 //! Mode, directional and adjoint derivatives, intermediate update) is exported too, because
