@@ -104,12 +104,12 @@ pub fn instantiate<M: FmuModel>(
         let given = name.filter(|n| !n.trim().is_empty());
         let shown = given.as_deref().unwrap_or(M::INFO.model_identifier);
         let instance = Instance::<M>::new(shown, dialect.version, logging_on, sink(shown));
-        let expected = variables::token::<M>();
+        let expected = variables::token_str::<M>();
         let refusal = if given.is_none() {
             Some(format!("{function}: missing instance name"))
         } else if let Some(refusal) = refusal {
             Some(format!("{function}: {refusal}"))
-        } else if token.as_deref() != Some(expected.as_str()) {
+        } else if token.as_deref() != Some(expected) {
             Some(format!(
                 "{function}: wrong {} {} (this binary is {expected}): the modelDescription \
                  does not belong to this binary",

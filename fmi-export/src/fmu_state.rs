@@ -43,7 +43,7 @@ pub fn fnv1a_64(bytes: &[u8]) -> u64 {
 #[must_use]
 pub fn encode<M: FmuModel>(snapshot: &Snapshot<M>) -> Vec<u8> {
     let identifier = M::INFO.model_identifier.as_bytes();
-    let token = variables::token::<M>();
+    let token = variables::token_str::<M>();
     let payload = postcard::to_allocvec(snapshot).expect("a snapshot always encodes");
     let length = FIXED_SIZE + identifier.len() + token.len() + payload.len();
     let mut bytes = Vec::with_capacity(length);
@@ -132,7 +132,7 @@ pub fn decode<M: FmuModel>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
         ));
     }
     let token = reader.text("instantiation token")?;
-    let expected = variables::token::<M>();
+    let expected = variables::token_str::<M>();
     if token != expected.as_bytes() {
         return Err(format!(
             "it was saved by an FMU with instantiation token {} (this one is {expected})",

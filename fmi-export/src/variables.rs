@@ -7,6 +7,8 @@
 //! Booleans as 0 or 1 (exact for every value the tables use).
 
 use crate::model::FmuModel;
+use std::any::TypeId;
+use std::sync::{Mutex, PoisonError};
 
 /// Who computes a variable and who may set it (FMI `causality`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -438,9 +440,30 @@ pub fn fnv1a_128(bytes: &[u8]) -> u128 {
 
 /// The GUID (FMI 2.0) and instantiation token (FMI 3.0) of `M`, `{8-4-4-4-12}` hex digits: the
 /// hash of [`canonical_text`], so it changes whenever a variable, its attributes or its value
-/// reference change.
+/// reference change. A copy of [`token_str`].
 #[must_use]
 pub fn token<M: FmuModel>() -> String {
+    token_str::<M>().to_owned()
+}
+
+/// The token of `M` ([`token`]), computed once per model type and kept for the life of the
+/// process: instantiation and every FMU-state record need it, and building the canonical text
+/// takes tens of microseconds.
+#[must_use]
+pub fn token_str<M: FmuModel>() -> &'static str {
+    // One entry per model type in the binary (usually one): a scan is as fast as a map.
+    static TOKENS: Mutex<Vec<(TypeId, &'static str)>> = Mutex::new(Vec::new());
+    let model = TypeId::of::<M>();
+    let mut tokens = TOKENS.lock().unwrap_or_else(PoisonError::into_inner);
+    if let Some(&(_, token)) = tokens.iter().find(|(m, _)| *m == model) {
+        return token;
+    }
+    let token: &'static str = Box::leak(computed_token::<M>().into_boxed_str());
+    tokens.push((model, token));
+    token
+}
+
+fn computed_token<M: FmuModel>() -> String {
     let h = fnv1a_128(canonical_text::<M>().as_bytes());
     let hex = format!("{h:032x}");
     format!(

@@ -409,6 +409,18 @@ fn the_model_description_declares_what_the_table_says() {
 }
 
 #[test]
+fn the_token_is_the_hash_of_the_canonical_text_computed_once() {
+    let token = variables::token_str::<Lag>();
+    let hash = variables::fnv1a_128(variables::canonical_text::<Lag>().as_bytes());
+    assert_eq!(token.replace(['{', '}', '-'], ""), format!("{hash:032x}"));
+    assert_eq!(variables::token::<Lag>(), token);
+    assert!(
+        std::ptr::eq(token, variables::token_str::<Lag>()),
+        "the same text, not a new one"
+    );
+}
+
+#[test]
 fn a_discarded_step_leaves_the_instance_at_the_last_successful_time() {
     for version in [Version::Fmi2, Version::Fmi3] {
         let mut i = started_as(version);
