@@ -258,7 +258,8 @@ impl<M: FmuModel> Instance<M> {
 
     /// The check every exported function makes first ([`crate::ffi::with_instance`]): whether
     /// `function` may be called in the current state, by the standard's table
-    /// ([`crate::state_machine`]). A refusal is logged as "Illegal call sequence" and changes nothing.
+    /// ([`crate::state_machine`]). A refusal is logged as "Illegal call sequence" and changes
+    /// nothing.
     ///
     /// # Errors
     /// The call is not allowed in the current state.

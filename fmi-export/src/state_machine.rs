@@ -31,7 +31,7 @@
 //! | Instantiated | instantiated | Instantiated |
 //! | InitializationMode | Initialization Mode | Initialization Mode |
 //! | StepMode | stepComplete | Step Mode |
-//! | StepFailed | stepFailed | never entered (a Discard leaves the FMU in Step Mode); as Step Mode |
+//! | StepFailed | stepFailed | never entered (Discard leaves Step Mode as it was); as Step Mode |
 //! | Terminated | terminated | Terminated |
 //! | Error | error | Terminated (entered through fmi3Error) |
 //!
