@@ -29,6 +29,25 @@ pub struct Outputs {
     pub moment: f64,
 }
 
+impl Outputs {
+    /// True when every output is a finite number.
+    #[must_use]
+    pub fn is_finite(&self) -> bool {
+        [
+            self.plunge,
+            self.pitch,
+            self.plunge_rate,
+            self.pitch_rate,
+            self.plunge_acceleration,
+            self.pitch_acceleration,
+            self.lift,
+            self.moment,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
+    }
+}
+
 /// Why a step was refused.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum StepError {
@@ -60,8 +79,11 @@ pub enum StepError {
         /// The internal step (s).
         step: f64,
     },
-    /// The solution left the floating-point range; the state is kept at the last good instant.
-    #[error("the solution diverged (non-finite state) between t = {from} s and t = {to} s")]
+    /// The solution left the floating-point range (the state, or the accelerations and loads
+    /// at its end); the state is kept at the last good instant.
+    #[error(
+        "the solution diverged (non-finite state or loads) between t = {from} s and t = {to} s"
+    )]
     Diverged {
         /// Start of the failed step (s).
         from: f64,
@@ -244,7 +266,10 @@ impl Wing {
             self.integrator
                 .step(&self.model, &mut self.state, &mut self.contacts, &inputs, h);
         }
-        if !self.state.is_finite() {
+        // A state can still be finite where the accelerations and loads it implies are not
+        // (cubic springs at |y| ~ 1e100): such a step has diverged too.
+        let outputs = self.outputs(&inputs);
+        if !(self.state.is_finite() && outputs.is_finite()) {
             let to = self.time + interval;
             *self = before;
             return Err(StepError::Diverged {
@@ -253,7 +278,7 @@ impl Wing {
             });
         }
         self.time += interval;
-        Ok(self.outputs(&inputs))
+        Ok(outputs)
     }
 
     /// The outputs at the current state under `inputs` (accelerations and loads depend on the
@@ -407,6 +432,30 @@ mod tests {
             wing, last_good,
             "a failed step must leave the wing where it was"
         );
+    }
+
+    #[test]
+    fn a_step_to_a_finite_state_with_infinite_loads_is_a_divergence() {
+        // Far past flutter and pushed by an enormous (finite) force, one step ends at a state
+        // near 1e100 whose cubic spring forces, accelerations and loads overflow: the step
+        // must fail and roll back, not hand out infinite outputs. (Found by the FMU's
+        // randomised call sequences.)
+        let mut wing = Wing::new(Params::default()).unwrap();
+        let fast = Inputs::with_airspeed(100.0);
+        wing.advance(1.1e-3, fast).unwrap();
+        wing.advance(1.1e-3, fast).unwrap();
+        let before = wing.clone();
+        let pushed = Inputs {
+            external_force: 1.385e34,
+            ..fast
+        };
+        let result = wing.advance(1.28e-3, pushed);
+        assert!(
+            matches!(result, Err(StepError::Diverged { .. })),
+            "{result:?}"
+        );
+        assert_eq!(wing, before);
+        assert!(wing.outputs(&pushed).plunge.is_finite());
     }
 
     #[test]
