@@ -110,6 +110,21 @@ impl Master {
         self.messages().iter().any(|m| m.contains(text))
     }
 
+    /// How many lines were logged so far.
+    pub fn lines(&self) -> usize {
+        self.log.lock().unwrap().len()
+    }
+
+    /// The lines logged after the first `n`.
+    pub fn since(&self, n: usize) -> Vec<(fmi2Status, String, String)> {
+        self.log.lock().unwrap()[n..].to_vec()
+    }
+
+    /// Forgets what was logged (long random runs would otherwise keep every line).
+    pub fn clear(&self) {
+        self.log.lock().unwrap().clear();
+    }
+
     pub fn count(&self, status: fmi2Status) -> usize {
         self.log
             .lock()
