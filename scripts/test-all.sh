@@ -35,6 +35,8 @@ cargo build-fmu
 
 step "Rust tests"
 cargo test --workspace --release
+step "valgrind memcheck over the packaged FMU (scripts/valgrind.sh)"
+scripts/valgrind.sh
 step "benchmarks build"
 cargo bench --workspace --no-run
 

@@ -1,0 +1,257 @@
+/*
+ * A master for valgrind memcheck (scripts/valgrind.sh, issue 8): loads the packaged FMU's
+ * binary with dlopen and, through the FMI 2.0 C API only, instantiates 1,000 instances with
+ * different parameters, initializes and steps them, saves, overwrites, restores, serializes and
+ * deserializes FMU states (intact and corrupted bytes), provokes a few refusals (each logs a
+ * message, which allocates), and frees every state and every instance before dlclose. Under
+ * memcheck nothing may leak and no read or write may be invalid.
+ *
+ * usage: harness BINARY.so GUID name=vr...   (the value references of the variables used)
+ */
+
+#include <dlfcn.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef void *fmi2Component;
+typedef void *fmi2ComponentEnvironment;
+typedef void *fmi2FMUstate;
+typedef unsigned int fmi2ValueReference;
+typedef double fmi2Real;
+typedef int fmi2Integer;
+typedef int fmi2Boolean;
+typedef char fmi2Byte;
+typedef const char *fmi2String;
+typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
+typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
+
+typedef struct {
+    void (*logger)(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+    void *(*allocateMemory)(size_t, size_t);
+    void (*freeMemory)(void *);
+    void (*stepFinished)(fmi2ComponentEnvironment, fmi2Status);
+    fmi2ComponentEnvironment componentEnvironment;
+} fmi2CallbackFunctions;
+
+static unsigned long logged;
+
+static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status status,
+                   fmi2String category, fmi2String message, ...) {
+    char text[2048];
+    va_list args;
+    (void)env;
+    (void)instance;
+    (void)status;
+    (void)category;
+    va_start(args, message);
+    vsnprintf(text, sizeof text, message, args);
+    va_end(args);
+    logged++;
+    if (getenv("HARNESS_VERBOSE") != NULL) fprintf(stderr, "log: %s\n", text);
+}
+
+static void *library;
+
+static void *symbol(const char *name) {
+    void *f = dlsym(library, name);
+    if (f == NULL) {
+        fprintf(stderr, "missing symbol %s\n", name);
+        exit(2);
+    }
+    return f;
+}
+
+#define FMI(name, ret, ...) \
+    typedef ret (*name##_t)(__VA_ARGS__); \
+    static name##_t name;
+
+FMI(fmi2Instantiate, fmi2Component, fmi2String, fmi2Type, fmi2String, fmi2String,
+    const fmi2CallbackFunctions *, fmi2Boolean, fmi2Boolean)
+FMI(fmi2FreeInstance, void, fmi2Component)
+FMI(fmi2SetupExperiment, fmi2Status, fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean,
+    fmi2Real)
+FMI(fmi2EnterInitializationMode, fmi2Status, fmi2Component)
+FMI(fmi2ExitInitializationMode, fmi2Status, fmi2Component)
+FMI(fmi2Terminate, fmi2Status, fmi2Component)
+FMI(fmi2Reset, fmi2Status, fmi2Component)
+FMI(fmi2SetReal, fmi2Status, fmi2Component, const fmi2ValueReference *, size_t, const fmi2Real *)
+FMI(fmi2GetReal, fmi2Status, fmi2Component, const fmi2ValueReference *, size_t, fmi2Real *)
+FMI(fmi2SetInteger, fmi2Status, fmi2Component, const fmi2ValueReference *, size_t,
+    const fmi2Integer *)
+FMI(fmi2SetDebugLogging, fmi2Status, fmi2Component, fmi2Boolean, size_t, const fmi2String *)
+FMI(fmi2DoStep, fmi2Status, fmi2Component, fmi2Real, fmi2Real, fmi2Boolean)
+FMI(fmi2GetFMUstate, fmi2Status, fmi2Component, fmi2FMUstate *)
+FMI(fmi2SetFMUstate, fmi2Status, fmi2Component, fmi2FMUstate)
+FMI(fmi2FreeFMUstate, fmi2Status, fmi2Component, fmi2FMUstate *)
+FMI(fmi2SerializedFMUstateSize, fmi2Status, fmi2Component, fmi2FMUstate, size_t *)
+FMI(fmi2SerializeFMUstate, fmi2Status, fmi2Component, fmi2FMUstate, fmi2Byte *, size_t)
+FMI(fmi2DeSerializeFMUstate, fmi2Status, fmi2Component, const fmi2Byte *, size_t, fmi2FMUstate *)
+
+static void load(const char *path) {
+    library = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (library == NULL) {
+        fprintf(stderr, "dlopen %s: %s\n", path, dlerror());
+        exit(2);
+    }
+#define LOAD(name) name = (name##_t)symbol(#name)
+    LOAD(fmi2Instantiate);
+    LOAD(fmi2FreeInstance);
+    LOAD(fmi2SetupExperiment);
+    LOAD(fmi2EnterInitializationMode);
+    LOAD(fmi2ExitInitializationMode);
+    LOAD(fmi2Terminate);
+    LOAD(fmi2Reset);
+    LOAD(fmi2SetReal);
+    LOAD(fmi2GetReal);
+    LOAD(fmi2SetInteger);
+    LOAD(fmi2SetDebugLogging);
+    LOAD(fmi2DoStep);
+    LOAD(fmi2GetFMUstate);
+    LOAD(fmi2SetFMUstate);
+    LOAD(fmi2FreeFMUstate);
+    LOAD(fmi2SerializedFMUstateSize);
+    LOAD(fmi2SerializeFMUstate);
+    LOAD(fmi2DeSerializeFMUstate);
+}
+
+static int argc_;
+static char **argv_;
+
+static fmi2ValueReference vr(const char *name) {
+    size_t n = strlen(name);
+    for (int i = 3; i < argc_; i++) {
+        if (strncmp(argv_[i], name, n) == 0 && argv_[i][n] == '=') {
+            return (fmi2ValueReference)strtoul(argv_[i] + n + 1, NULL, 10);
+        }
+    }
+    fprintf(stderr, "no value reference given for %s\n", name);
+    exit(2);
+}
+
+static int failures;
+
+static void expect(int ok, const char *what, int instance) {
+    if (!ok) {
+        fprintf(stderr, "instance %d: %s\n", instance, what);
+        failures++;
+    }
+}
+
+#define OKISH(s) ((s) == fmi2OK || (s) == fmi2Warning)
+
+/* Saves, overwrites, restores, serializes and deserializes FMU states of `c`. */
+static void exercise_states(fmi2Component c, int i, double *t, double h) {
+    fmi2FMUstate saved = NULL, copy = NULL;
+    fmi2ValueReference y = vr("y");
+    double before, after;
+    expect(fmi2GetFMUstate(c, &saved) == fmi2OK, "fmi2GetFMUstate", i);
+    expect(fmi2GetReal(c, &y, 1, &before) == fmi2OK, "fmi2GetReal", i);
+    expect(OKISH(fmi2DoStep(c, *t, h, 0)), "fmi2DoStep after saving", i);
+    /* GetFMUstate into an existing state overwrites it in place. */
+    expect(fmi2GetFMUstate(c, &saved) == fmi2OK, "fmi2GetFMUstate (overwrite)", i);
+    expect(fmi2SetFMUstate(c, saved) == fmi2OK, "fmi2SetFMUstate", i);
+    size_t size = 0;
+    expect(fmi2SerializedFMUstateSize(c, saved, &size) == fmi2OK && size > 0,
+           "fmi2SerializedFMUstateSize", i);
+    fmi2Byte *bytes = malloc(size);
+    expect(fmi2SerializeFMUstate(c, saved, bytes, size) == fmi2OK, "fmi2SerializeFMUstate", i);
+    /* A wrong size and corrupted bytes are refused (with a logged message). */
+    expect(fmi2SerializeFMUstate(c, saved, bytes, size - 1) == fmi2Error, "short buffer", i);
+    expect(fmi2DeSerializeFMUstate(c, bytes, size, &copy) == fmi2OK, "fmi2DeSerializeFMUstate",
+           i);
+    /* Into an existing state, too. */
+    expect(fmi2DeSerializeFMUstate(c, bytes, size, &copy) == fmi2OK, "deserialize (overwrite)",
+           i);
+    bytes[size / 2] ^= 0x20;
+    fmi2FMUstate refused = NULL;
+    expect(fmi2DeSerializeFMUstate(c, bytes, size, &refused) == fmi2Error && refused == NULL,
+           "corrupted bytes refused", i);
+    expect(fmi2DeSerializeFMUstate(c, bytes, size / 3, &refused) == fmi2Error && refused == NULL,
+           "truncated bytes refused", i);
+    free(bytes);
+    expect(OKISH(fmi2DoStep(c, *t + h, h, 0)), "fmi2DoStep after restoring", i);
+    expect(fmi2SetFMUstate(c, copy) == fmi2OK, "fmi2SetFMUstate (deserialized)", i);
+    expect(fmi2GetReal(c, &y, 1, &after) == fmi2OK, "fmi2GetReal", i);
+    *t += h;
+    expect(fmi2FreeFMUstate(c, &saved) == fmi2OK && saved == NULL, "fmi2FreeFMUstate", i);
+    /* HARNESS_LEAK=1 forgets one state, to see that memcheck notices (the script must fail). */
+    if (getenv("HARNESS_LEAK") == NULL || i != 0) {
+        expect(fmi2FreeFMUstate(c, &copy) == fmi2OK && copy == NULL, "fmi2FreeFMUstate (copy)",
+               i);
+    }
+    (void)before;
+    (void)after;
+}
+
+int main(int argc, char **argv) {
+    if (argc < 4) {
+        fprintf(stderr, "usage: %s BINARY.so GUID name=vr...\n", argv[0]);
+        return 2;
+    }
+    argc_ = argc;
+    argv_ = argv;
+    load(argv[1]);
+    const char *guid = argv[2];
+    fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL};
+    const int instances = 1000;
+    /* Every instance is instantiated, set up and freed; every `deep`-th is also initialized
+     * and stepped (the flutter analysis at initialization dominates the cost under
+     * memcheck), and every `states`-th of those exercises FMU states. */
+    const int deep = 2, states = 5;
+    const fmi2ValueReference v_inf = vr("V_inf"), xi = vr("xi"), zeta = vr("zeta"),
+                             f_ext = vr("F_ext"), solver = vr("solver");
+    const double h = 1e-3;
+    fmi2Component wrong = fmi2Instantiate("wrong", fmi2CoSimulation, "{not-the-guid}", NULL,
+                                          &callbacks, 0, 0);
+    expect(wrong == NULL, "a wrong GUID is refused", -1);
+
+    for (int i = 0; i < instances; i++) {
+        fmi2Component c = fmi2Instantiate("wing", fmi2CoSimulation, guid, NULL, &callbacks, 0,
+                                          i % 2);
+        expect(c != NULL, "fmi2Instantiate", i);
+        if (c == NULL) continue;
+        double hardening[2] = {0.09, 50.0 + i % 7};
+        fmi2ValueReference springs[2] = {xi, zeta};
+        expect(fmi2SetReal(c, springs, 2, hardening) == fmi2OK, "fmi2SetReal", i);
+        fmi2Integer houbolt = 1 + (i / deep) % 2;
+        expect(fmi2SetInteger(c, &solver, 1, &houbolt) == fmi2OK, "fmi2SetInteger", i);
+        /* A refusal: an unknown value reference (logged). */
+        fmi2ValueReference unknown = 100000;
+        double one = 1.0;
+        expect(fmi2SetReal(c, &unknown, 1, &one) == fmi2Error, "unknown vr refused", i);
+        if (i % 3 == 0) {
+            fmi2String categories[2] = {"logEvents", "logStatusError"};
+            expect(fmi2SetDebugLogging(c, 1, 2, categories) == fmi2OK, "fmi2SetDebugLogging", i);
+        }
+        if (i % deep == 0) {
+            double t = 0.0, speed = 10.0 + (i % 11);
+            expect(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == fmi2OK, "fmi2SetupExperiment",
+                   i);
+            expect(fmi2EnterInitializationMode(c) == fmi2OK, "fmi2EnterInitializationMode", i);
+            expect(OKISH(fmi2ExitInitializationMode(c)), "fmi2ExitInitializationMode", i);
+            expect(fmi2SetReal(c, &v_inf, 1, &speed) == fmi2OK, "fmi2SetReal V_inf", i);
+            double force = 0.1 * i;
+            expect(fmi2SetReal(c, &f_ext, 1, &force) == fmi2OK, "fmi2SetReal F_ext", i);
+            for (int k = 0; k < 3; k++, t += h) {
+                expect(OKISH(fmi2DoStep(c, t, h, 1)), "fmi2DoStep", i);
+            }
+            /* A refusal while stepping: a communication point that is not the FMU's time. */
+            expect(fmi2DoStep(c, t + 1.0, h, 1) == fmi2Error, "wrong time refused", i);
+            if ((i / deep) % states == 0) exercise_states(c, i, &t, h);
+            if (i % 4 == 0) {
+                expect(fmi2Terminate(c) == fmi2OK, "fmi2Terminate", i);
+                expect(fmi2Reset(c) == fmi2OK, "fmi2Reset", i);
+            }
+        }
+        fmi2FreeInstance(c);
+    }
+    fmi2FreeInstance(NULL);
+    if (dlclose(library) != 0) {
+        fprintf(stderr, "dlclose: %s\n", dlerror());
+        failures++;
+    }
+    printf("%d instances, %lu messages logged, %d failed checks\n", instances, logged, failures);
+    return failures == 0 ? 0 : 1;
+}
