@@ -3,6 +3,7 @@
 //! keeps the harness from generating its input until it is; un-ignore both together.
 
 mod master2;
+mod master3;
 
 use aeroelastic_wing_fmu::fmi2_exports::*;
 use fmi_export::fmi2::*;
@@ -54,4 +55,23 @@ fn a_huge_finite_input_is_refused_rather_than_making_infinite_outputs() {
             "{input} = {value}: {status:?}, then y_ddot, alpha_ddot, lift, moment = {outputs:?}"
         );
     }
+}
+
+#[test]
+#[ignore = "layer bug: fmi3DoStep reports terminateSimulation = true on an accepted step after a discarded one"]
+fn an_accepted_fmi3_step_does_not_repeat_an_old_termination_request() {
+    use fmi_export::fmi3::fmi3Status;
+    let importer = master3::Importer::new();
+    let c = importer.instantiate();
+    assert_eq!(c.initialize(), fmi3Status::fmi3OK);
+    assert_eq!(c.set("F_ext", 1e9), fmi3Status::fmi3OK);
+    // Too long a step under this force: the motion diverges, the step is discarded and the
+    // FMU asks to terminate.
+    let long = c.step(0.0, 0.1);
+    assert_eq!(long.status, fmi3Status::fmi3Discard, "{long:?}");
+    assert!(long.terminate_simulation);
+    // A shorter one from the same point is taken: nothing asks to terminate now.
+    let short = c.step(0.0, 1e-3);
+    assert_eq!(short.status, fmi3Status::fmi3OK, "{short:?}");
+    assert!(!short.terminate_simulation, "{short:?}");
 }

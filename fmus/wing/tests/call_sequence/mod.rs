@@ -67,7 +67,7 @@ impl<'a> Source<'a> {
         matches!(self, Source::Bytes(data, at) if *at >= data.len())
     }
 
-    fn next(&mut self) -> u64 {
+    pub fn next(&mut self) -> u64 {
         match self {
             Source::Random(x) => {
                 *x ^= *x >> 12;
@@ -84,7 +84,7 @@ impl<'a> Source<'a> {
     }
 
     /// Eight bytes of a fuzz input, or 64 random bits.
-    fn word(&mut self) -> u64 {
+    pub fn word(&mut self) -> u64 {
         match self {
             Source::Random(_) => self.next(),
             Source::Bytes(..) => (0..8).fold(0, |w, _| (w << 8) | self.next()),
@@ -92,7 +92,7 @@ impl<'a> Source<'a> {
     }
 
     /// A choice in 0..n (n <= 256 takes one byte of a fuzz input).
-    fn below(&mut self, n: usize) -> usize {
+    pub fn below(&mut self, n: usize) -> usize {
         assert!(n > 0);
         if n <= 256 {
             (self.next() & 0xff) as usize % n
@@ -102,17 +102,17 @@ impl<'a> Source<'a> {
     }
 
     /// True once in `n` on average.
-    fn one_in(&mut self, n: usize) -> bool {
+    pub fn one_in(&mut self, n: usize) -> bool {
         self.below(n) == 0
     }
 
     /// One of `items`.
-    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
+    pub fn pick<T: Copy>(&mut self, items: &[T]) -> T {
         items[self.below(items.len())]
     }
 
     /// A number in [0, 1).
-    fn unit(&mut self) -> f64 {
+    pub fn unit(&mut self) -> f64 {
         (self.word() >> 11) as f64 / (1u64 << 53) as f64
     }
 }
@@ -136,7 +136,7 @@ pub fn count_panics() {
     });
 }
 
-fn panics() -> usize {
+pub fn panics() -> usize {
     PANICS.with(Cell::get)
 }
 
@@ -145,18 +145,18 @@ fn panics() -> usize {
 /// The master's model of one instance's log filter: per category of the layer, whether it is
 /// on (`None`: not known, a category this harness does not know the default of).
 #[derive(Debug, Clone)]
-struct Filter(Vec<(&'static str, Option<bool>)>);
+pub struct Filter(Vec<(&'static str, Option<bool>)>);
 
 impl Filter {
     /// As after fmi2Instantiate: warnings and errors on, debug events only with loggingOn.
-    fn at_instantiation(logging_on: bool) -> Self {
+    pub fn at_instantiation(logging_on: bool) -> Self {
         Filter(
             Category::ALL
                 .iter()
                 .map(|c| {
                     let on = match c {
                         Category::Events => Some(logging_on),
-                        Category::Warning | Category::Error => Some(true),
+                        Category::Warning | Category::Discard | Category::Error => Some(true),
                         #[allow(unreachable_patterns)]
                         _ => logging_on.then_some(true),
                     };
@@ -167,7 +167,7 @@ impl Filter {
     }
 
     /// fmi2SetDebugLogging with known names (`logAll`, or none, standing for all).
-    fn switch(&mut self, on: bool, names: &[&str]) {
+    pub fn switch(&mut self, on: bool, names: &[&str]) {
         for (name, state) in &mut self.0 {
             if names.is_empty() || names.contains(&"logAll") || names.contains(name) {
                 *state = Some(on);
@@ -175,20 +175,14 @@ impl Filter {
         }
     }
 
-    fn errors(&self) -> Option<bool> {
+    pub fn errors(&self) -> Option<bool> {
         self.get(Category::Error.name())
     }
 
-    fn get(&self, name: &str) -> Option<bool> {
+    pub fn get(&self, name: &str) -> Option<bool> {
         self.0.iter().find(|(n, _)| *n == name).and_then(|(_, s)| *s)
     }
 
-    /// Whether every category but the debug events is on.
-    fn every_status_on(&self) -> bool {
-        self.0
-            .iter()
-            .all(|(n, s)| *n == Category::Events.name() || *s == Some(true))
-    }
 }
 
 /// One instance slot: the master's side and the handle (NULL when not instantiated).
@@ -323,16 +317,21 @@ pub struct KnownBugs {
     /// accepted and the accelerations and loads computed from it are infinite. Values of the
     /// inputs are kept within +-1e12 while this is set.
     pub unbounded_inputs: bool,
+    /// fmi3DoStep writes terminateSimulation = true on an accepted step after a discarded step
+    /// asked to terminate (the flag is never cleared by a step that is taken). While this is
+    /// set the flag is not checked after accepted steps.
+    pub stale_terminate_simulation: bool,
 }
 
 /// See [`KnownBugs`].
 pub const KNOWN_BUGS: KnownBugs = KnownBugs {
     infinite_communication_point: true,
     unbounded_inputs: true,
+    stale_terminate_simulation: true,
 };
 
 /// `value` for `v`, kept within +-1e12 for the inputs while [`KnownBugs::unbounded_inputs`].
-fn avoiding_known_bugs(v: Option<&Variable<WingFmu>>, value: f64) -> f64 {
+pub fn avoiding_known_bugs(v: Option<&Variable<WingFmu>>, value: f64) -> f64 {
     let input = v.is_some_and(|v| v.causality == fmi_export::variables::Causality::Input);
     if KNOWN_BUGS.unbounded_inputs && input && value.is_finite() {
         value.clamp(-1e12, 1e12)
@@ -494,7 +493,9 @@ impl Calls {
                 if status == ERROR && s.filter.errors() == Some(true) && errors == 0 {
                     self.fail(format!("{what} returned fmi2Error and logged nothing"));
                 }
-                if status == DISCARD && s.filter.every_status_on() && new.is_empty() {
+                let discards = new.iter().filter(|(st, _, _)| *st == DISCARD).count();
+                let discard_on = s.filter.get(Category::Discard.name()) == Some(true);
+                if status == DISCARD && discard_on && discards == 0 {
                     self.fail(format!("{what} returned fmi2Discard and logged nothing"));
                 }
             }
@@ -1142,10 +1143,26 @@ impl Calls {
             source.pick(&[1e-3, 1e-3, 5e-3, 1e-2, 2e-2]) * (0.5 + source.unit())
         };
         let no_set_prior = source.pick(&[0, 1]);
+        let before = if now.is_some() { self.values(slot) } else { None };
         // SAFETY: c is NULL or live.
         let status = self.call(slot, format!("fmi2DoStep({t:e}, {h:e}, {no_set_prior})"), || unsafe {
             fmi2DoStep(c, t, h, no_set_prior)
         });
+        if status == DISCARD {
+            // The standard's answer to a step not taken: the outputs stay at the last good
+            // values, fmi2LastSuccessfulTime says where.
+            let after = self.values(slot);
+            if after != before {
+                self.fail("a discarded step changed the values".to_owned());
+            }
+            let last = self.last_successful_time(slot);
+            if last != now {
+                self.fail(format!(
+                    "after a discarded step fmi2LastSuccessfulTime is {last:?}, not {now:?}"
+                ));
+            }
+            return;
+        }
         if !matches!(status, OK | WARNING) {
             return;
         }
@@ -1518,7 +1535,7 @@ impl Drop for Calls {
 // ---- values ------------------------------------------------------------------------------------
 
 /// How many calls a failure message lists: `ROBUST_TRACE`, 16 by default.
-fn trace_length() -> usize {
+pub fn trace_length() -> usize {
     static LENGTH: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
     *LENGTH.get_or_init(|| {
         std::env::var("ROBUST_TRACE").map_or(16, |n| n.parse().unwrap_or(16))
@@ -1526,7 +1543,7 @@ fn trace_length() -> usize {
 }
 
 /// NULL once in 16 when `n` > 0, else `ptr`.
-fn maybe_null<T>(source: &mut Source, ptr: *const T, n: usize) -> *const T {
+pub fn maybe_null<T>(source: &mut Source, ptr: *const T, n: usize) -> *const T {
     if n > 0 && source.one_in(16) {
         null()
     } else {
@@ -1534,7 +1551,7 @@ fn maybe_null<T>(source: &mut Source, ptr: *const T, n: usize) -> *const T {
     }
 }
 
-fn maybe_null_mut<T>(source: &mut Source, ptr: *mut T, n: usize) -> *mut T {
+pub fn maybe_null_mut<T>(source: &mut Source, ptr: *mut T, n: usize) -> *mut T {
     if n > 0 && source.one_in(16) {
         null_mut()
     } else {
@@ -1543,7 +1560,7 @@ fn maybe_null_mut<T>(source: &mut Source, ptr: *mut T, n: usize) -> *mut T {
 }
 
 /// A value no variable should take, or an odd one.
-fn special_real(source: &mut Source) -> f64 {
+pub fn special_real(source: &mut Source) -> f64 {
     match source.below(12) {
         0 => f64::NAN,
         1 => f64::INFINITY,
@@ -1562,7 +1579,7 @@ fn special_real(source: &mut Source) -> f64 {
 
 /// A value for `v`: often a sensible one near its start value, sometimes its bounds or just
 /// past them, sometimes nonsense.
-fn real_for(source: &mut Source, v: &Variable<WingFmu>) -> f64 {
+pub fn real_for(source: &mut Source, v: &Variable<WingFmu>) -> f64 {
     let start = v.start().unwrap_or(0.0);
     if v.name == "V_inf" && source.one_in(2) {
         return source.pick(&[0.0, 5.0, 15.0, 30.0, 60.0, 300.0, 1e4]);
@@ -1583,7 +1600,7 @@ fn real_for(source: &mut Source, v: &Variable<WingFmu>) -> f64 {
 
 /// `start` changed by up to a factor of two, or a small offset when it is 0; kept inside the
 /// variable's bounds.
-fn near(source: &mut Source, v: &Variable<WingFmu>, start: f64) -> f64 {
+pub fn near(source: &mut Source, v: &Variable<WingFmu>, start: f64) -> f64 {
     let x = if start == 0.0 {
         0.1 * (source.unit() - 0.5)
     } else {
@@ -1593,7 +1610,7 @@ fn near(source: &mut Source, v: &Variable<WingFmu>, start: f64) -> f64 {
 }
 
 /// Bytes that are no state at all (sometimes beginning like one).
-fn garbage(source: &mut Source) -> Vec<u8> {
+pub fn garbage(source: &mut Source) -> Vec<u8> {
     let n = source.pick(&[0, 1, 8, 16, 40, 300]);
     let mut bytes: Vec<u8> = (0..n).map(|_| source.word() as u8).collect();
     if n >= 8 && source.one_in(2) {
@@ -1604,7 +1621,7 @@ fn garbage(source: &mut Source) -> Vec<u8> {
 
 /// `bytes` (a serialized state) with its payload changed, its length and checksum made right
 /// again, so that the reader gets past its integrity checks and has to judge the content.
-fn resealed_corruption(source: &mut Source, bytes: &[u8]) -> Vec<u8> {
+pub fn resealed_corruption(source: &mut Source, bytes: &[u8]) -> Vec<u8> {
     let mut body = bytes[..bytes.len() - 8].to_vec();
     // The header: magic 8, version 4, length 4, then the identifier and the token, 2 + n each.
     let id = usize::from(u16::from_le_bytes([body[16], body[17]]));
