@@ -3,7 +3,7 @@
 //! catches at its C boundary included, since libfuzzer's panic hook aborts first), crash,
 //! sanitizer report or violated check is a finding.
 //!
-//! `cargo +nightly fuzz run fmi2_calls` (from the repository root).
+//! `cargo +nightly fuzz run fmi2_calls` (from `fuzz/`).
 
 #![no_main]
 

@@ -45,7 +45,10 @@ fn over_seeds(version: &str, run: impl Fn(&mut Source) -> Report) -> Report {
             }
         }
     }
-    eprintln!("{version}: {total:?} in {:.1} s", started.elapsed().as_secs_f64());
+    eprintln!(
+        "{version}: {total:?} in {:.1} s",
+        started.elapsed().as_secs_f64()
+    );
     total
 }
 
@@ -74,7 +77,10 @@ fn assert_coverage(total: Report) {
     if seeds().count() >= 40 && calls_per_run() >= 1_500 {
         assert!(total.calls >= 50_000, "{total:?}");
         assert!(total.steps >= 1_000, "{total:?}");
-        assert!(total.discard >= 10 && total.resealed_accepted >= 10, "{total:?}");
+        assert!(
+            total.discard >= 10 && total.resealed_accepted >= 10,
+            "{total:?}"
+        );
         assert!(total.error >= 1_000, "{total:?}");
         assert!(total.replays >= 50, "{total:?}");
     }

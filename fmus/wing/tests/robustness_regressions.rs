@@ -34,10 +34,7 @@ fn an_infinite_communication_point_is_refused() {
 
 fn real(c: fmi2Component, name: &str) -> f64 {
     let mut x = f64::NAN;
-    assert_eq!(
-        unsafe { fmi2GetReal(c, &master2::vr(name), 1, &mut x) },
-        OK
-    );
+    assert_eq!(unsafe { fmi2GetReal(c, &master2::vr(name), 1, &mut x) }, OK);
     x
 }
 

@@ -73,7 +73,10 @@ fn load_and_run(path: &Path, guid: &CString, master: &Master) -> u64 {
         assert!(!c.is_null(), "{:?}", master.messages());
         let names = [vr("xi"), vr("zeta")];
         let springs = [0.09, 50.0];
-        assert_eq!(set_real(c, names.as_ptr(), 2, springs.as_ptr()), fmi2Status::fmi2OK);
+        assert_eq!(
+            set_real(c, names.as_ptr(), 2, springs.as_ptr()),
+            fmi2Status::fmi2OK
+        );
         assert_eq!(setup(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2OK);
         assert_eq!(enter(c), fmi2Status::fmi2OK);
         assert_ne!(exit(c), fmi2Status::fmi2Error);
@@ -103,5 +106,8 @@ fn the_shared_library_loads_and_unloads_a_hundred_times() {
     // library with live thread-local destructors mapped; that is no error, but worth knowing).
     let maps = std::fs::read_to_string("/proc/self/maps").unwrap_or_default();
     let mapped = maps.contains(path.to_str().unwrap());
-    eprintln!("after {LOADS} loads the library is {}mapped", if mapped { "still " } else { "un" });
+    eprintln!(
+        "after {LOADS} loads the library is {}mapped",
+        if mapped { "still " } else { "un" }
+    );
 }

@@ -180,9 +180,11 @@ impl Filter {
     }
 
     pub fn get(&self, name: &str) -> Option<bool> {
-        self.0.iter().find(|(n, _)| *n == name).and_then(|(_, s)| *s)
+        self.0
+            .iter()
+            .find(|(n, _)| *n == name)
+            .and_then(|(_, s)| *s)
     }
-
 }
 
 /// One instance slot: the master's side and the handle (NULL when not instantiated).
@@ -500,7 +502,8 @@ impl Calls {
                 }
             }
             let error_category = Category::Error.name();
-            if s.filter.errors() == Some(false) && new.iter().any(|(_, cat, _)| cat == error_category)
+            if s.filter.errors() == Some(false)
+                && new.iter().any(|(_, cat, _)| cat == error_category)
             {
                 self.fail(format!(
                     "{what} logged under {error_category}, which is switched off: {new:?}"
@@ -601,9 +604,11 @@ impl Calls {
                     &mut size
                 };
                 // SAFETY: s is NULL, one of ours or readable foreign memory; size_ptr NULL or valid.
-                self.call(slot, format!("fmi2SerializedFMUstateSize({s:?})"), || unsafe {
-                    fmi2SerializedFMUstateSize(c, s, size_ptr)
-                });
+                self.call(
+                    slot,
+                    format!("fmi2SerializedFMUstateSize({s:?})"),
+                    || unsafe { fmi2SerializedFMUstateSize(c, s, size_ptr) },
+                );
             }
             Op::Serialize => self.serialize(slot, source),
             Op::Deserialize => self.deserialize(slot, source),
@@ -611,7 +616,9 @@ impl Calls {
             Op::CancelStep => {
                 let c = self.component(slot);
                 // SAFETY: c is NULL or live.
-                self.call(slot, "fmi2CancelStep".into(), || unsafe { fmi2CancelStep(c) });
+                self.call(slot, "fmi2CancelStep".into(), || unsafe {
+                    fmi2CancelStep(c)
+                });
             }
             Op::StatusQuery => self.status_query(slot, source),
             Op::Unsupported => self.unsupported(slot, source),
@@ -731,7 +738,7 @@ impl Calls {
     fn start(&mut self, slot: Option<usize>, source: &mut Source) {
         let Some(k) = slot else { return };
         if self.slots[k].c.is_null() {
-            let mut functions = self.slots[k].master.functions;
+            let functions = self.slots[k].master.functions;
             // SAFETY: valid strings and callbacks.
             let c = unsafe {
                 fmi2Instantiate(
@@ -739,7 +746,7 @@ impl Calls {
                     FMI2_CO_SIMULATION,
                     self.guid.as_ptr(),
                     null(),
-                    &mut functions,
+                    &functions,
                     0,
                     0,
                 )
@@ -901,7 +908,9 @@ impl Calls {
         });
         self.expect_null_refused(name, c, status, vrs.len(), vr_ptr, value_ptr);
         if status == OK && boolean && values.iter().any(|&b| b != 0 && b != 1) {
-            self.fail(format!("fmi2GetBoolean gave {values:?}, not fmi2True/fmi2False"));
+            self.fail(format!(
+                "fmi2GetBoolean gave {values:?}, not fmi2True/fmi2False"
+            ));
         }
     }
 
@@ -943,7 +952,14 @@ impl Calls {
             format!("fmi2SetReal({vrs:?}, {values:?})"),
             || unsafe { fmi2SetReal(c, vr_ptr, vrs.len(), value_ptr) },
         );
-        self.expect_null_refused("fmi2SetReal", c, status, vrs.len(), vr_ptr, value_ptr.cast_mut());
+        self.expect_null_refused(
+            "fmi2SetReal",
+            c,
+            status,
+            vrs.len(),
+            vr_ptr,
+            value_ptr.cast_mut(),
+        );
         for (&vr, &value) in vrs.iter().zip(&values) {
             if let Some(v) = variables::variable::<WingFmu>(vr) {
                 if v.kind == Kind::Real && v.check_range(value).is_some() && status != ERROR {
@@ -1062,7 +1078,11 @@ impl Calls {
         let vr_ptr = maybe_null(source, vrs.as_ptr(), vrs.len());
         let value_ptr = maybe_null_mut(source, values.as_mut_ptr(), vrs.len());
         let get = matches!(op, Op::GetString);
-        let name = if get { "fmi2GetString" } else { "fmi2SetString" };
+        let name = if get {
+            "fmi2GetString"
+        } else {
+            "fmi2SetString"
+        };
         // SAFETY: each pointer is NULL or holds vrs.len() elements, the strings NULL or valid.
         let status = self.call(slot, format!("{name}({vrs:?})"), || unsafe {
             if get {
@@ -1072,7 +1092,9 @@ impl Calls {
             }
         });
         if !vrs.is_empty() && status != ERROR {
-            self.fail(format!("{name}({vrs:?}) on an FMU without strings returned {status:?}"));
+            self.fail(format!(
+                "{name}({vrs:?}) on an FMU without strings returned {status:?}"
+            ));
         }
     }
 
@@ -1107,9 +1129,11 @@ impl Calls {
         let c = self.component(slot);
         let mut t = f64::NAN;
         // SAFETY: t is valid.
-        let status = self.call(slot, "fmi2GetRealStatus(fmi2LastSuccessfulTime)".into(), || unsafe {
-            fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut t)
-        });
+        let status = self.call(
+            slot,
+            "fmi2GetRealStatus(fmi2LastSuccessfulTime)".into(),
+            || unsafe { fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) },
+        );
         (status == OK).then_some(t)
     }
 
@@ -1143,11 +1167,17 @@ impl Calls {
             source.pick(&[1e-3, 1e-3, 5e-3, 1e-2, 2e-2]) * (0.5 + source.unit())
         };
         let no_set_prior = source.pick(&[0, 1]);
-        let before = if now.is_some() { self.values(slot) } else { None };
+        let before = if now.is_some() {
+            self.values(slot)
+        } else {
+            None
+        };
         // SAFETY: c is NULL or live.
-        let status = self.call(slot, format!("fmi2DoStep({t:e}, {h:e}, {no_set_prior})"), || unsafe {
-            fmi2DoStep(c, t, h, no_set_prior)
-        });
+        let status = self.call(
+            slot,
+            format!("fmi2DoStep({t:e}, {h:e}, {no_set_prior})"),
+            || unsafe { fmi2DoStep(c, t, h, no_set_prior) },
+        );
         if status == DISCARD {
             // The standard's answer to a step not taken: the outputs stay at the last good
             // values, fmi2LastSuccessfulTime says where.
@@ -1214,7 +1244,10 @@ impl Calls {
             },
         );
         if status == OK && null_value {
-            self.fail(format!("{} with a NULL value returned fmi2OK", names[which]));
+            self.fail(format!(
+                "{} with a NULL value returned fmi2OK",
+                names[which]
+            ));
         }
         if status == OK && which == 1 && !real.is_finite() {
             self.fail(format!("fmi2GetRealStatus({kind}) gave {real}"));
@@ -1261,9 +1294,7 @@ impl Calls {
             }
         });
         if status != ERROR {
-            self.fail(format!(
-                "unsupported function {which} returned {status:?}"
-            ));
+            self.fail(format!("unsupported function {which} returned {status:?}"));
         }
     }
 
@@ -1308,7 +1339,9 @@ impl Calls {
         let existing = into.and_then(|(_, k)| k);
         if status != OK {
             if s != before {
-                self.fail(format!("fmi2GetFMUstate returned {status:?} but changed the state to {s:?}"));
+                self.fail(format!(
+                    "fmi2GetFMUstate returned {status:?} but changed the state to {s:?}"
+                ));
             }
             return;
         }
@@ -1325,9 +1358,15 @@ impl Calls {
             }
             None => {
                 if s.is_null() || s == foreign {
-                    self.fail(format!("fmi2GetFMUstate returned fmi2OK and the state {s:?}"));
+                    self.fail(format!(
+                        "fmi2GetFMUstate returned fmi2OK and the state {s:?}"
+                    ));
                 }
-                self.states.push(Saved { state: s, values, owner: slot.unwrap() });
+                self.states.push(Saved {
+                    state: s,
+                    values,
+                    owner: slot.unwrap(),
+                });
             }
         }
     }
@@ -1340,7 +1379,9 @@ impl Calls {
             fmi2SetFMUstate(c, s)
         });
         if k.is_none() && status != ERROR {
-            self.fail(format!("fmi2SetFMUstate({s:?}) of no state returned {status:?}"));
+            self.fail(format!(
+                "fmi2SetFMUstate({s:?}) of no state returned {status:?}"
+            ));
         }
         if status != OK {
             return;
@@ -1387,11 +1428,15 @@ impl Calls {
         let (s, k) = self.state_argument(source);
         let mut size = 0usize;
         // SAFETY: s is NULL, one of ours or readable foreign memory; size is valid.
-        let status = self.call(slot, format!("fmi2SerializedFMUstateSize({s:?})"), || unsafe {
-            fmi2SerializedFMUstateSize(c, s, &mut size)
-        });
+        let status = self.call(
+            slot,
+            format!("fmi2SerializedFMUstateSize({s:?})"),
+            || unsafe { fmi2SerializedFMUstateSize(c, s, &mut size) },
+        );
         if k.is_some() && !c.is_null() && status != OK {
-            self.fail(format!("fmi2SerializedFMUstateSize of a saved state returned {status:?}"));
+            self.fail(format!(
+                "fmi2SerializedFMUstateSize of a saved state returned {status:?}"
+            ));
         }
         let asked = match source.below(8) {
             0 => size.saturating_sub(1),
@@ -1407,9 +1452,11 @@ impl Calls {
             buffer.as_mut_ptr().cast::<fmi2Byte>()
         };
         // SAFETY: ptr is NULL or holds `asked` bytes.
-        let status = self.call(slot, format!("fmi2SerializeFMUstate({s:?}, {asked})"), || unsafe {
-            fmi2SerializeFMUstate(c, s, ptr, asked)
-        });
+        let status = self.call(
+            slot,
+            format!("fmi2SerializeFMUstate({s:?}, {asked})"),
+            || unsafe { fmi2SerializeFMUstate(c, s, ptr, asked) },
+        );
         let right = k.is_some() && !c.is_null() && asked == size && (asked == 0 || !null_buffer);
         if right != (status == OK) {
             self.fail(format!(
@@ -1422,7 +1469,10 @@ impl Calls {
                 let drop = source.below(POOL);
                 self.blobs.swap_remove(drop);
             }
-            self.blobs.push(Blob { bytes: buffer, values });
+            self.blobs.push(Blob {
+                bytes: buffer,
+                values,
+            });
         }
     }
 
@@ -1512,7 +1562,11 @@ impl Calls {
                 if s.is_null() {
                     self.fail("fmi2DeSerializeFMUstate returned fmi2OK and NULL".into());
                 }
-                self.states.push(Saved { state: s, values, owner: slot.unwrap() });
+                self.states.push(Saved {
+                    state: s,
+                    values,
+                    owner: slot.unwrap(),
+                });
             }
             None => self.fail("fmi2DeSerializeFMUstate into NULL returned fmi2OK".into()),
         }
@@ -1537,9 +1591,7 @@ impl Drop for Calls {
 /// How many calls a failure message lists: `ROBUST_TRACE`, 16 by default.
 pub fn trace_length() -> usize {
     static LENGTH: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-    *LENGTH.get_or_init(|| {
-        std::env::var("ROBUST_TRACE").map_or(16, |n| n.parse().unwrap_or(16))
-    })
+    *LENGTH.get_or_init(|| std::env::var("ROBUST_TRACE").map_or(16, |n| n.parse().unwrap_or(16)))
 }
 
 /// NULL once in 16 when `n` > 0, else `ptr`.

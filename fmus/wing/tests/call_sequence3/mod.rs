@@ -8,8 +8,8 @@
 #![allow(dead_code)]
 
 use crate::call_sequence::{
-    avoiding_known_bugs, garbage, maybe_null, panics, real_for,
-    resealed_corruption, special_real, trace_length, Filter, Report, Source, KNOWN_BUGS,
+    avoiding_known_bugs, garbage, maybe_null, panics, real_for, resealed_corruption, special_real,
+    trace_length, Filter, Report, Source, KNOWN_BUGS,
 };
 use crate::master3::{log_message, Importer};
 use aeroelastic_wing_fmu::fmi3_exports::*;
@@ -264,7 +264,8 @@ impl Calls3 {
                 }
             }
             let error_category = Category::Error.name();
-            if s.filter.errors() == Some(false) && new.iter().any(|(_, cat, _)| cat == error_category)
+            if s.filter.errors() == Some(false)
+                && new.iter().any(|(_, cat, _)| cat == error_category)
             {
                 self.fail(format!(
                     "{what} logged under {error_category}, which is switched off: {new:?}"
@@ -274,7 +275,12 @@ impl Calls3 {
         status
     }
 
-    fn simple(&mut self, slot: Option<usize>, name: &str, f: unsafe extern "C" fn(fmi3Instance) -> fmi3Status) -> fmi3Status {
+    fn simple(
+        &mut self,
+        slot: Option<usize>,
+        name: &str,
+        f: unsafe extern "C" fn(fmi3Instance) -> fmi3Status,
+    ) -> fmi3Status {
         let c = self.component(slot);
         // SAFETY: c is NULL or live.
         self.call(slot, name.to_owned(), || unsafe { f(c) })
@@ -431,10 +437,24 @@ impl Calls3 {
                         None,
                     ),
                     1 => fmi3InstantiateModelExchange(
-                        name_ptr, token_ptr, null(), false, logging_on, env, log,
+                        name_ptr,
+                        token_ptr,
+                        null(),
+                        false,
+                        logging_on,
+                        env,
+                        log,
                     ),
                     _ => fmi3InstantiateScheduledExecution(
-                        name_ptr, token_ptr, null(), false, logging_on, env, log, None, None,
+                        name_ptr,
+                        token_ptr,
+                        null(),
+                        false,
+                        logging_on,
+                        env,
+                        log,
+                        None,
+                        None,
                         None,
                     ),
                 }
@@ -465,7 +485,11 @@ impl Calls3 {
     }
 
     fn exit(&mut self, slot: Option<usize>) {
-        let status = self.simple(slot, "fmi3ExitInitializationMode", fmi3ExitInitializationMode);
+        let status = self.simple(
+            slot,
+            "fmi3ExitInitializationMode",
+            fmi3ExitInitializationMode,
+        );
         if matches!(status, OK | WARNING) {
             self.assert_finite(slot, "after fmi3ExitInitializationMode");
         }
@@ -623,15 +647,27 @@ impl Calls3 {
         let status = self.call(slot, name.clone(), || unsafe {
             match op {
                 Op::GetFloat64 => {
-                    let p = if null_values { null_mut() } else { reals.as_mut_ptr() };
+                    let p = if null_values {
+                        null_mut()
+                    } else {
+                        reals.as_mut_ptr()
+                    };
                     fmi3GetFloat64(c, vr_ptr, n, p, nv)
                 }
                 Op::GetInt64 => {
-                    let p = if null_values { null_mut() } else { ints.as_mut_ptr() };
+                    let p = if null_values {
+                        null_mut()
+                    } else {
+                        ints.as_mut_ptr()
+                    };
                     fmi3GetInt64(c, vr_ptr, n, p, nv)
                 }
                 _ => {
-                    let p = if null_values { null_mut() } else { bools.as_mut_ptr() };
+                    let p = if null_values {
+                        null_mut()
+                    } else {
+                        bools.as_mut_ptr()
+                    };
                     fmi3GetBoolean(c, vr_ptr, n, p, nv)
                 }
             }
@@ -665,7 +701,9 @@ impl Calls3 {
         let nv = Self::n_values(source, n);
         let reals: Vec<f64> = (0..nv)
             .map(|i| {
-                let v = vrs.get(i).and_then(|&vr| variables::variable::<WingFmu>(vr));
+                let v = vrs
+                    .get(i)
+                    .and_then(|&vr| variables::variable::<WingFmu>(vr));
                 let value = match v {
                     Some(v) if !source.one_in(4) => real_for(source, v),
                     _ => special_real(source),
@@ -710,7 +748,9 @@ impl Calls3 {
         });
         self.expect_refused(&name, c, status, n, nv, vr_ptr.is_null() || null_values);
         if vrs.contains(&self.time) && status != ERROR {
-            self.fail(format!("{name}: setting the independent variable returned {status:?}"));
+            self.fail(format!(
+                "{name}: setting the independent variable returned {status:?}"
+            ));
         }
         if status == OK && n > 0 {
             let set: Vec<f64> = match op {
@@ -774,7 +814,9 @@ impl Calls3 {
             }
         });
         if n > 0 && status != ERROR {
-            self.fail(format!("Binary/Clock {which} on an FMU without them returned {status:?}"));
+            self.fail(format!(
+                "Binary/Clock {which} on an FMU without them returned {status:?}"
+            ));
         }
     }
 
@@ -847,7 +889,11 @@ impl Calls3 {
         };
         let null_out = source.below(24);
         let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
-        let before = if now.is_some() { self.values(slot) } else { None };
+        let before = if now.is_some() {
+            self.values(slot)
+        } else {
+            None
+        };
         let name = format!("fmi3DoStep({t:e}, {h:e}, NULL out-argument {null_out})");
         // SAFETY: each out-pointer is NULL or valid.
         let status = self.call(slot, name.clone(), || unsafe {
@@ -856,14 +902,28 @@ impl Calls3 {
                 t,
                 h,
                 source_bool(null_out),
-                if null_out == 0 { null_mut() } else { &mut event },
-                if null_out == 1 { null_mut() } else { &mut terminate },
-                if null_out == 2 { null_mut() } else { &mut early },
+                if null_out == 0 {
+                    null_mut()
+                } else {
+                    &mut event
+                },
+                if null_out == 1 {
+                    null_mut()
+                } else {
+                    &mut terminate
+                },
+                if null_out == 2 {
+                    null_mut()
+                } else {
+                    &mut early
+                },
                 if null_out == 3 { null_mut() } else { &mut last },
             )
         });
         if null_out < 4 && !c.is_null() && status != ERROR {
-            self.fail(format!("{name} with a NULL out-argument returned {status:?}"));
+            self.fail(format!(
+                "{name} with a NULL out-argument returned {status:?}"
+            ));
         }
         if status == DISCARD {
             let after = self.values(slot);
@@ -962,7 +1022,9 @@ impl Calls3 {
         });
         if status != OK {
             if s != before {
-                self.fail(format!("fmi3GetFMUState returned {status:?} but changed the state"));
+                self.fail(format!(
+                    "fmi3GetFMUState returned {status:?} but changed the state"
+                ));
             }
             return;
         }
@@ -979,7 +1041,9 @@ impl Calls3 {
             }
             None => {
                 if s.is_null() || s == foreign {
-                    self.fail(format!("fmi3GetFMUState returned fmi3OK and the state {s:?}"));
+                    self.fail(format!(
+                        "fmi3GetFMUState returned fmi3OK and the state {s:?}"
+                    ));
                 }
                 self.states.push(Saved {
                     state: s,
@@ -998,7 +1062,9 @@ impl Calls3 {
             fmi3SetFMUState(c, s)
         });
         if k.is_none() && status != ERROR {
-            self.fail(format!("fmi3SetFMUState({s:?}) of no state returned {status:?}"));
+            self.fail(format!(
+                "fmi3SetFMUState({s:?}) of no state returned {status:?}"
+            ));
         }
         if status != OK {
             return;
@@ -1006,7 +1072,9 @@ impl Calls3 {
         if let Some(saved) = k.and_then(|k| self.states[k].values.clone()) {
             let now = self.values(slot);
             if now.as_ref() != Some(&saved) {
-                self.fail("a restored state does not read back the values it was saved with".into());
+                self.fail(
+                    "a restored state does not read back the values it was saved with".into(),
+                );
             }
             self.report.replays += 1;
         }
@@ -1043,9 +1111,11 @@ impl Calls3 {
         let null_size = source.one_in(10);
         let size_ptr: *mut usize = if null_size { null_mut() } else { &mut size };
         // SAFETY: s is NULL, one of ours or readable foreign memory; size_ptr NULL or valid.
-        let status = self.call(slot, format!("fmi3SerializedFMUStateSize({s:?})"), || unsafe {
-            fmi3SerializedFMUStateSize(c, s, size_ptr)
-        });
+        let status = self.call(
+            slot,
+            format!("fmi3SerializedFMUStateSize({s:?})"),
+            || unsafe { fmi3SerializedFMUStateSize(c, s, size_ptr) },
+        );
         if (k.is_some() && !c.is_null() && !null_size) != (status == OK) {
             self.fail(format!("fmi3SerializedFMUStateSize returned {status:?}"));
         }
@@ -1063,9 +1133,11 @@ impl Calls3 {
             buffer.as_mut_ptr()
         };
         // SAFETY: ptr is NULL or holds `asked` bytes.
-        let status = self.call(slot, format!("fmi3SerializeFMUState({s:?}, {asked})"), || unsafe {
-            fmi3SerializeFMUState(c, s, ptr, asked)
-        });
+        let status = self.call(
+            slot,
+            format!("fmi3SerializeFMUState({s:?}, {asked})"),
+            || unsafe { fmi3SerializeFMUState(c, s, ptr, asked) },
+        );
         let right = k.is_some()
             && !c.is_null()
             && !null_size
@@ -1182,7 +1254,7 @@ impl Calls3 {
 
 /// noSetFMUStatePriorToCurrentPoint from a choice already made.
 fn source_bool(choice: usize) -> bool {
-    choice % 2 == 0
+    choice.is_multiple_of(2)
 }
 
 impl Drop for Calls3 {
