@@ -1,9 +1,10 @@
 /*
  * A master for valgrind memcheck (scripts/valgrind.sh, issue 8): loads the packaged FMU's
- * binary with dlopen and, through the FMI 2.0 C API only, instantiates 1,000 instances with
+ * binary with dlopen and, through its FMI 2.0 C API, instantiates 1,000 instances with
  * different parameters, initializes and steps them, saves, overwrites, restores, serializes and
  * deserializes FMU states (intact and corrupted bytes), provokes a few refusals (each logs a
- * message, which allocates), and frees every state and every instance before dlclose. Under
+ * message, which allocates), and frees every state and every instance; then the same, briefer,
+ * for 200 instances through the binary's FMI 3.0 C API; then dlclose. Under
  * memcheck nothing may leak and no read or write may be invalid.
  *
  * usage: harness BINARY.so GUID name=vr...   (the value references of the variables used)
@@ -11,6 +12,8 @@
 
 #include <dlfcn.h>
 #include <stdarg.h>
+#include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,6 +39,15 @@ typedef struct {
 } fmi2CallbackFunctions;
 
 static unsigned long logged;
+
+/* FMI 3.0's logMessage: not variadic. */
+static void log_message(void *env, int status, const char *category, const char *message) {
+    (void)env;
+    (void)status;
+    (void)category;
+    logged++;
+    if (getenv("HARNESS_VERBOSE") != NULL) fprintf(stderr, "log3: %s\n", message);
+}
 
 static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status status,
                    fmi2String category, fmi2String message, ...) {
@@ -89,6 +101,24 @@ FMI(fmi2SerializedFMUstateSize, fmi2Status, fmi2Component, fmi2FMUstate, size_t 
 FMI(fmi2SerializeFMUstate, fmi2Status, fmi2Component, fmi2FMUstate, fmi2Byte *, size_t)
 FMI(fmi2DeSerializeFMUstate, fmi2Status, fmi2Component, const fmi2Byte *, size_t, fmi2FMUstate *)
 
+/* FMI 3.0, from the same binary. */
+typedef void (*fmi3LogMessageCallback)(void *, int, const char *, const char *);
+FMI(fmi3InstantiateCoSimulation, void *, const char *, const char *, const char *, bool, bool,
+    bool, bool, const unsigned int *, size_t, void *, fmi3LogMessageCallback, void *)
+FMI(fmi3FreeInstance, void, void *)
+FMI(fmi3EnterInitializationMode, int, void *, bool, double, double, bool, double)
+FMI(fmi3ExitInitializationMode, int, void *)
+FMI(fmi3SetFloat64, int, void *, const unsigned int *, size_t, const double *, size_t)
+FMI(fmi3GetFloat64, int, void *, const unsigned int *, size_t, double *, size_t)
+FMI(fmi3DoStep, int, void *, double, double, bool, bool *, bool *, bool *, double *)
+FMI(fmi3GetFMUState, int, void *, void **)
+FMI(fmi3SetFMUState, int, void *, void *)
+FMI(fmi3FreeFMUState, int, void *, void **)
+FMI(fmi3SerializedFMUStateSize, int, void *, void *, size_t *)
+FMI(fmi3SerializeFMUState, int, void *, void *, uint8_t *, size_t)
+FMI(fmi3DeserializeFMUState, int, void *, const uint8_t *, size_t, void **)
+FMI(fmi3Terminate, int, void *)
+
 static void load(const char *path) {
     library = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (library == NULL) {
@@ -114,7 +144,22 @@ static void load(const char *path) {
     LOAD(fmi2SerializedFMUstateSize);
     LOAD(fmi2SerializeFMUstate);
     LOAD(fmi2DeSerializeFMUstate);
+    LOAD(fmi3InstantiateCoSimulation);
+    LOAD(fmi3FreeInstance);
+    LOAD(fmi3EnterInitializationMode);
+    LOAD(fmi3ExitInitializationMode);
+    LOAD(fmi3SetFloat64);
+    LOAD(fmi3GetFloat64);
+    LOAD(fmi3DoStep);
+    LOAD(fmi3GetFMUState);
+    LOAD(fmi3SetFMUState);
+    LOAD(fmi3FreeFMUState);
+    LOAD(fmi3SerializedFMUStateSize);
+    LOAD(fmi3SerializeFMUState);
+    LOAD(fmi3DeserializeFMUState);
+    LOAD(fmi3Terminate);
 }
+
 
 static int argc_;
 static char **argv_;
@@ -140,6 +185,62 @@ static void expect(int ok, const char *what, int instance) {
 }
 
 #define OKISH(s) ((s) == fmi2OK || (s) == fmi2Warning)
+
+/* The FMI 3.0 side: `count` instances through fmi3, initialized, stepped, every fifth saving,
+ * restoring, serializing and deserializing a state; a refused instantiation and refused
+ * arguments on the way. */
+static void fmi3_instances(const char *token, int count) {
+    const unsigned int v_inf = vr("V_inf"), y = vr("y");
+    void *refused = fmi3InstantiateCoSimulation("wing", token, NULL, false, false, true, false,
+                                                NULL, 0, NULL, log_message, NULL);
+    expect(refused == NULL, "fmi3: eventModeUsed is refused", -1);
+    for (int i = 0; i < count; i++) {
+        void *c = fmi3InstantiateCoSimulation("wing", token, NULL, false, i % 2, false, false,
+                                              NULL, 0, NULL, log_message, NULL);
+        expect(c != NULL, "fmi3InstantiateCoSimulation", i);
+        if (c == NULL) continue;
+        double t = 0.0, h = 1e-3, speed = 5.0 + i % 13, last = 0.0, value = 0.0;
+        bool event, terminate, early;
+        expect(fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0) == 0,
+               "fmi3EnterInitializationMode", i);
+        expect(fmi3ExitInitializationMode(c) <= 1, "fmi3ExitInitializationMode", i);
+        expect(fmi3SetFloat64(c, &v_inf, 1, &speed, 1) == 0, "fmi3SetFloat64", i);
+        expect(fmi3SetFloat64(c, &v_inf, 1, &speed, 2) == 3, "fmi3: nValues refused", i);
+        for (int k = 0; k < 3; k++, t += h) {
+            expect(fmi3DoStep(c, t, h, true, &event, &terminate, &early, &last) <= 1,
+                   "fmi3DoStep", i);
+        }
+        expect(fmi3DoStep(c, t, h, true, NULL, &terminate, &early, &last) == 3,
+               "fmi3: a NULL out-argument refused", i);
+        if (i % 5 == 0) {
+            void *saved = NULL, *copy = NULL;
+            size_t size = 0;
+            expect(fmi3GetFMUState(c, &saved) == 0, "fmi3GetFMUState", i);
+            expect(fmi3DoStep(c, t, h, false, &event, &terminate, &early, &last) <= 1,
+                   "fmi3DoStep after saving", i);
+            expect(fmi3SetFMUState(c, saved) == 0, "fmi3SetFMUState", i);
+            expect(fmi3SerializedFMUStateSize(c, saved, &size) == 0 && size > 0,
+                   "fmi3SerializedFMUStateSize", i);
+            uint8_t *bytes = malloc(size);
+            expect(fmi3SerializeFMUState(c, saved, bytes, size) == 0, "fmi3SerializeFMUState",
+                   i);
+            expect(fmi3DeserializeFMUState(c, bytes, size, &copy) == 0,
+                   "fmi3DeserializeFMUState", i);
+            bytes[size - 1] ^= 1;
+            void *bad = NULL;
+            expect(fmi3DeserializeFMUState(c, bytes, size, &bad) == 3 && bad == NULL,
+                   "fmi3: corrupted bytes refused", i);
+            free(bytes);
+            expect(fmi3SetFMUState(c, copy) == 0, "fmi3SetFMUState (deserialized)", i);
+            expect(fmi3GetFloat64(c, &y, 1, &value, 1) == 0, "fmi3GetFloat64", i);
+            expect(fmi3FreeFMUState(c, &saved) == 0 && saved == NULL, "fmi3FreeFMUState", i);
+            expect(fmi3FreeFMUState(c, &copy) == 0 && copy == NULL, "fmi3FreeFMUState", i);
+        }
+        if (i % 3 == 0) expect(fmi3Terminate(c) == 0, "fmi3Terminate", i);
+        fmi3FreeInstance(c);
+    }
+    fmi3FreeInstance(NULL);
+}
 
 /* Saves, overwrites, restores, serializes and deserializes FMU states of `c`. */
 static void exercise_states(fmi2Component c, int i, double *t, double h) {
@@ -248,10 +349,13 @@ int main(int argc, char **argv) {
         fmi2FreeInstance(c);
     }
     fmi2FreeInstance(NULL);
+    /* The FMI 3.0 token is the FMI 2.0 GUID (one variable table, one token). */
+    fmi3_instances(guid, 200);
     if (dlclose(library) != 0) {
         fprintf(stderr, "dlclose: %s\n", dlerror());
         failures++;
     }
-    printf("%d instances, %lu messages logged, %d failed checks\n", instances, logged, failures);
+    printf("%d FMI 2.0 and 200 FMI 3.0 instances, %lu messages logged, %d failed checks\n",
+           instances, logged, failures);
     return failures == 0 ? 0 : 1;
 }
