@@ -95,6 +95,17 @@ impl State {
             && self.velocity.iter().all(|v| v.is_finite())
             && self.aero_lag.iter().all(|v| v.is_finite())
     }
+
+    /// The largest magnitude of any component (NaN counts as infinitely large).
+    #[must_use]
+    pub fn largest_component(&self) -> f64 {
+        self.displacement
+            .iter()
+            .chain(self.velocity.iter())
+            .chain(self.aero_lag.iter())
+            .map(|v| if v.is_nan() { f64::INFINITY } else { v.abs() })
+            .fold(0.0, f64::max)
+    }
 }
 
 /// Time derivative of a [`State`].
