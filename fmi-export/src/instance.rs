@@ -501,9 +501,14 @@ impl<M: FmuModel> Instance<M> {
             self.rebuild()
                 .map_err(|message| self.fail(&format!("{function}: {message}")))?;
         }
-        let outputs = self.now.model.as_ref().map(|m| m.outputs(&self.now.inputs));
+        // The outputs cost one evaluation of the model: computed once, and only when an output
+        // is asked for (not for parameters, inputs or calculated parameters).
+        let mut outputs = None;
         for (i, &vr) in vrs.iter().enumerate() {
             let v = self.variable(function, vr, kind)?;
+            if matches!(v.binding, Binding::Output(_)) && outputs.is_none() {
+                outputs = self.now.model.as_ref().map(|m| m.outputs(&self.now.inputs));
+            }
             let value = match (v.binding, &self.now.model, &outputs) {
                 (Binding::Parameter { get, .. }, _, _) => get(&self.now.params),
                 (Binding::Input { get, .. }, _, _) => get(&self.now.inputs),
