@@ -271,6 +271,12 @@ pub mod limits {
     /// The smallest internal step other than 0 (s): below it a communication step costs more
     /// than any master waits for, and rounding swamps the step.
     pub const MIN_INTERNAL_STEP: f64 = 1e-6;
+    /// The input V_inf (m/s): the flow meets the leading edge; far past incompressible flow.
+    pub const AIRSPEED: Limits = within(0.0, 1000.0);
+    /// The input F_ext (N).
+    pub const EXTERNAL_FORCE: Limits = within(-1e6, 1e6);
+    /// The input M_ext (N m).
+    pub const EXTERNAL_MOMENT: Limits = within(-1e5, 1e5);
 }
 
 impl Params {

@@ -3,7 +3,7 @@
 use crate::analysis;
 use crate::model::friction::{contacts_from_velocity, Contacts};
 use crate::model::{Inputs, Model, State, StateRate, PITCH, PLUNGE};
-use crate::params::{ParamError, Params};
+use crate::params::{limits, ParamError, Params};
 use crate::solver::{self, Integrator};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -62,6 +62,19 @@ pub enum StepError {
     /// The freestream comes from behind: thin-airfoil theory assumes it meets the leading edge.
     #[error("input V_inf = {0} m/s must be >= 0 (the flow meets the leading edge)")]
     NegativeAirspeed(f64),
+    /// An input lies outside its [`limits`](crate::params::limits): no wing meets such a load,
+    /// and the accelerations it gives would overflow.
+    #[error("input {name} = {value} is outside its limits [{min}, {max}]")]
+    InputOutsideLimits {
+        /// FMU variable name of the input.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// The smallest allowed value.
+        min: f64,
+        /// The largest allowed value.
+        max: f64,
+    },
     /// The interval is zero, negative or not finite.
     #[error("communication step {0} s must be a finite number > 0")]
     BadInterval(f64),
@@ -368,6 +381,20 @@ fn check_inputs(inputs: &Inputs) -> Result<(), StepError> {
     if inputs.airspeed < 0.0 {
         return Err(StepError::NegativeAirspeed(inputs.airspeed));
     }
+    for (name, value, range) in [
+        ("V_inf", inputs.airspeed, limits::AIRSPEED),
+        ("F_ext", inputs.external_force, limits::EXTERNAL_FORCE),
+        ("M_ext", inputs.external_moment, limits::EXTERNAL_MOMENT),
+    ] {
+        if !(range.min..=range.max).contains(&value) {
+            return Err(StepError::InputOutsideLimits {
+                name,
+                value,
+                min: range.min,
+                max: range.max,
+            });
+        }
+    }
     Ok(())
 }
 
@@ -474,19 +501,18 @@ mod tests {
 
     #[test]
     fn a_step_to_a_finite_state_with_infinite_loads_is_a_divergence() {
-        // Far past flutter and pushed by an enormous (finite) force, one step ends at a state
-        // near 1e100 whose cubic spring forces, accelerations and loads overflow: the step
-        // must fail and roll back, not hand out infinite outputs. (Found by the FMU's
-        // randomised call sequences.)
-        let mut wing = Wing::new(Params::default()).unwrap();
-        let fast = Inputs::with_airspeed(100.0);
-        wing.advance(1.1e-3, fast).unwrap();
-        wing.advance(1.1e-3, fast).unwrap();
+        // A motion that has already run away (the randomised call sequences reached one
+        // through an enormous force, which the inputs' limits now refuse): one more step ends
+        // at a state whose cubic spring forces, accelerations and loads overflow. The step
+        // must fail and roll back, not hand out infinite outputs.
+        let mut wing = Wing::new(Params {
+            plunge_hardening: 0.09,
+            ..Params::default()
+        })
+        .unwrap();
+        wing.set_state(0.0, State::new(1e29, 0.0, 1e33, 0.0));
         let before = wing.clone();
-        let pushed = Inputs {
-            external_force: 1.385e34,
-            ..fast
-        };
+        let pushed = Inputs::with_airspeed(100.0);
         let result = wing.advance(1.28e-3, pushed);
         assert!(
             matches!(result, Err(StepError::Diverged { .. })),

@@ -396,8 +396,9 @@ impl<M: FmuModel> Instance<M> {
     pub fn do_step(&mut self, function: &str, current: f64, step: f64) -> CallResult {
         let time = self.now.time;
         let scale = current.abs().max(time.abs()).max(step.abs());
-        // Written so that a NaN communication point counts as a mismatch.
-        let on_time = (current - time).abs() <= TIME_TOLERANCE * scale;
+        // Written so that a NaN communication point counts as a mismatch; an infinite one
+        // would pass the scaled tolerance, so finiteness is asked first.
+        let on_time = current.is_finite() && (current - time).abs() <= TIME_TOLERANCE * scale;
         if !on_time {
             return Err(self.fail(&format!(
                 "{function}: Expected currentCommunicationPoint = {time} but was {current}"
@@ -422,6 +423,8 @@ impl<M: FmuModel> Instance<M> {
         match model.step(step, &inputs) {
             Ok(report) => {
                 self.now.time = current + step;
+                // A request to end belongs to the discarded step that made it.
+                self.now.terminate_requested = false;
                 Ok(self.notify(report.notice))
             }
             Err(StepFailure::Discard { message, terminate }) => {

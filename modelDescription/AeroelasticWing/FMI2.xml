@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AeroelasticWing"
-  guid="{d2f9674b-0e37-5cb4-3b3f-e6ac0c7d7952}"
+  guid="{33c50819-9746-36dd-6a91-5c2bb56bb4d4}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -113,15 +113,15 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="V_inf" valueReference="0" description="Freestream velocity (from a tunnel or flight model), &gt;= 0" causality="input" variability="continuous">
-      <Real unit="m/s" start="0" min="0"/>
+      <Real unit="m/s" start="0" min="0" max="1000"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="F_ext" valueReference="1" description="External force on the elastic axis along +y (downward)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+      <Real unit="N" start="0" min="-1000000" max="1000000"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="M_ext" valueReference="2" description="External moment about the elastic axis, nose-up (e.g. from a control law)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0"/>
+      <Real unit="N.m" start="0" min="-100000" max="100000"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="y" valueReference="3" description="Plunge displacement of the elastic axis, positive down" causality="output" variability="continuous" initial="calculated">

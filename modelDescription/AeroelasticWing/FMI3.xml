@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="AeroelasticWing"
-  instantiationToken="{d2f9674b-0e37-5cb4-3b3f-e6ac0c7d7952}"
+  instantiationToken="{33c50819-9746-36dd-6a91-5c2bb56bb4d4}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -130,9 +130,9 @@
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
     <Float64 name="time" valueReference="45" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
-    <Float64 name="V_inf" valueReference="0" description="Freestream velocity (from a tunnel or flight model), &gt;= 0" causality="input" variability="continuous" declaredType="m/s" start="0" min="0"/>
-    <Float64 name="F_ext" valueReference="1" description="External force on the elastic axis along +y (downward)" causality="input" variability="continuous" declaredType="N" start="0"/>
-    <Float64 name="M_ext" valueReference="2" description="External moment about the elastic axis, nose-up (e.g. from a control law)" causality="input" variability="continuous" declaredType="N.m" start="0"/>
+    <Float64 name="V_inf" valueReference="0" description="Freestream velocity (from a tunnel or flight model), &gt;= 0" causality="input" variability="continuous" declaredType="m/s" start="0" min="0" max="1000"/>
+    <Float64 name="F_ext" valueReference="1" description="External force on the elastic axis along +y (downward)" causality="input" variability="continuous" declaredType="N" start="0" min="-1000000" max="1000000"/>
+    <Float64 name="M_ext" valueReference="2" description="External moment about the elastic axis, nose-up (e.g. from a control law)" causality="input" variability="continuous" declaredType="N.m" start="0" min="-100000" max="100000"/>
     <Float64 name="y" valueReference="3" description="Plunge displacement of the elastic axis, positive down" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="alpha" valueReference="4" description="Pitch angle, positive nose-up" causality="output" variability="continuous" initial="calculated" declaredType="rad shown in deg"/>
     <Float64 name="y_dot" valueReference="5" description="Plunge rate" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>

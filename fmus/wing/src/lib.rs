@@ -105,6 +105,7 @@ fn failure(error: &StepError) -> StepFailure {
         // The layer refuses non-finite and negative inputs and bad steps before they get here.
         StepError::NonFiniteInput { .. }
         | StepError::NegativeAirspeed(_)
+        | StepError::InputOutsideLimits { .. }
         | StepError::BadInterval(_) => StepFailure::Error(error.to_string()),
     }
 }

@@ -140,11 +140,6 @@ const fn limited(v: Var, limits: Limits) -> Var {
     v.bounded(Some(limits.min), Some(limits.max))
 }
 
-/// An input that must be >= 0.
-const fn non_negative(v: Var) -> Var {
-    v.non_negative()
-}
-
 fn solver_value(p: &WingParams) -> f64 {
     match p.wing.solver {
         Solver::Rk4 => 1.0,
@@ -208,12 +203,12 @@ pub const COUNT: usize = 45;
 /// section 3. The value reference of each is its index.
 #[rustfmt::skip]
 pub static VARIABLES: [Var; COUNT] = [
-    non_negative(input("V_inf", "m/s", "Freestream velocity (from a tunnel or flight model), >= 0",
-        |i| i.airspeed, |i, v| i.airspeed = v)),
-    input("F_ext", "N", "External force on the elastic axis along +y (downward)",
-        |i| i.external_force, |i, v| i.external_force = v),
-    input("M_ext", "N.m", "External moment about the elastic axis, nose-up (e.g. from a control law)",
-        |i| i.external_moment, |i, v| i.external_moment = v),
+    limited(input("V_inf", "m/s", "Freestream velocity (from a tunnel or flight model), >= 0",
+        |i| i.airspeed, |i, v| i.airspeed = v), limits::AIRSPEED),
+    limited(input("F_ext", "N", "External force on the elastic axis along +y (downward)",
+        |i| i.external_force, |i, v| i.external_force = v), limits::EXTERNAL_FORCE),
+    limited(input("M_ext", "N.m", "External moment about the elastic axis, nose-up (e.g. from a control law)",
+        |i| i.external_moment, |i, v| i.external_moment = v), limits::EXTERNAL_MOMENT),
     state("y", "m", "Plunge displacement of the elastic axis, positive down", |o| o.plunge, &["y0"]),
     with_display(state("alpha", "rad", "Pitch angle, positive nose-up", |o| o.pitch, &["alpha0"]), "deg"),
     state("y_dot", "m/s", "Plunge rate", |o| o.plunge_rate, &["y_dot0"]),

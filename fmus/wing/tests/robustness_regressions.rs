@@ -20,7 +20,6 @@ fn last_successful_time(c: fmi2Component) -> f64 {
 }
 
 #[test]
-#[ignore = "layer bug: Instance::do_step accepts currentCommunicationPoint = inf"]
 fn an_infinite_communication_point_is_refused() {
     for t in [f64::INFINITY, f64::NEG_INFINITY] {
         let master = Master::new();
@@ -39,7 +38,6 @@ fn real(c: fmi2Component, name: &str) -> f64 {
 }
 
 #[test]
-#[ignore = "wing table: the inputs V_inf, F_ext, M_ext have no max, so huge finite values make infinite outputs"]
 fn a_huge_finite_input_is_refused_rather_than_making_infinite_outputs() {
     for (input, value) in [("F_ext", 1e308), ("M_ext", -1e308), ("V_inf", 1e300)] {
         let master = Master::new();
@@ -55,16 +53,16 @@ fn a_huge_finite_input_is_refused_rather_than_making_infinite_outputs() {
 }
 
 #[test]
-#[ignore = "layer bug: fmi3DoStep reports terminateSimulation = true on an accepted step after a discarded one"]
 fn an_accepted_fmi3_step_does_not_repeat_an_old_termination_request() {
     use fmi_export::fmi3::fmi3Status;
     let importer = master3::Importer::new();
     let c = importer.instantiate();
     assert_eq!(c.initialize(), fmi3Status::fmi3OK);
-    assert_eq!(c.set("F_ext", 1e9), fmi3Status::fmi3OK);
-    // Too long a step under this force: the motion diverges, the step is discarded and the
-    // FMU asks to terminate.
-    let long = c.step(0.0, 0.1);
+    // Three times the flutter speed (linear springs): over a long enough step the motion
+    // diverges, the step is discarded and the FMU asks to terminate. (The harness found it
+    // through F_ext = 1e9, which the inputs' limits now refuse.)
+    assert_eq!(c.set("V_inf", 40.0), fmi3Status::fmi3OK);
+    let long = c.step(0.0, 800.0);
     assert_eq!(long.status, fmi3Status::fmi3Discard, "{long:?}");
     assert!(long.terminate_simulation);
     // A shorter one from the same point is taken: nothing asks to terminate now.

@@ -327,9 +327,9 @@ pub struct KnownBugs {
 
 /// See [`KnownBugs`].
 pub const KNOWN_BUGS: KnownBugs = KnownBugs {
-    infinite_communication_point: true,
-    unbounded_inputs: true,
-    stale_terminate_simulation: true,
+    infinite_communication_point: false,
+    unbounded_inputs: false,
+    stale_terminate_simulation: false,
 };
 
 /// `value` for `v`, kept within +-1e12 for the inputs while [`KnownBugs::unbounded_inputs`].
