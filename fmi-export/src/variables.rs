@@ -475,3 +475,106 @@ fn computed_token<M: FmuModel>() -> String {
         &hex[20..32]
     )
 }
+
+/// Another value `v` may take than `current`: within its bounds, an item of its enumeration,
+/// the other Boolean.
+fn other_value<M: FmuModel>(v: &Variable<M>, current: f64) -> f64 {
+    match v.kind {
+        Kind::Boolean => 1.0 - current,
+        Kind::Enumeration(e) => e
+            .items
+            .iter()
+            .map(|&(_, value, _)| f64::from(value))
+            .find(|&value| value != current)
+            .unwrap_or(current),
+        Kind::Real => match (v.min, v.max) {
+            (Some(min), Some(max)) => {
+                let x = min + 0.37 * (max - min);
+                if x == current {
+                    min + 0.61 * (max - min)
+                } else {
+                    x
+                }
+            }
+            (Some(min), None) => current.max(min) + 1.0,
+            (None, Some(max)) => current.min(max) - 1.0,
+            (None, None) => current + 0.5,
+        },
+    }
+}
+
+/// Whether two serializable values differ (the parameter and input types need not be
+/// `PartialEq`; their serde encodings tell).
+fn differ<T: serde::Serialize>(a: &T, b: &T) -> bool {
+    postcard::to_allocvec(a).ok() != postcard::to_allocvec(b).ok()
+}
+
+/// What is wrong with the variable table `table` of `M`, if anything: the rules every table
+/// keeps, checked once here for every model. Names are unique; every start value lies within
+/// the variable's own bounds; every parameter and input setter writes the field its getter
+/// reads (and changes something); every dependency names a variable; every unit is in the
+/// catalogue with the display unit it is shown in. A model's tests call it with its table.
+#[must_use]
+pub fn table_problems<M: FmuModel>(table: &[Variable<M>]) -> Vec<String> {
+    let mut problems = Vec::new();
+    for (i, v) in table.iter().enumerate() {
+        if table[..i].iter().any(|w| w.name == v.name) {
+            problems.push(format!("{} is declared twice", v.name));
+        }
+        if let Some(problem) = v.start().and_then(|start| v.check_range(start)) {
+            problems.push(format!("start value: {problem}"));
+        }
+        let round_trip = match v.binding {
+            Binding::Parameter { get, set } => {
+                let mut p = M::Parameters::default();
+                let value = other_value(v, get(&p));
+                set(&mut p, value);
+                (get(&p) == value, differ(&p, &M::Parameters::default()))
+            }
+            Binding::Input { get, set } => {
+                let mut u = M::Inputs::default();
+                let value = other_value(v, get(&u));
+                set(&mut u, value);
+                (get(&u) == value, differ(&u, &M::Inputs::default()))
+            }
+            Binding::Output(_) | Binding::Calculated(_) => (true, true),
+        };
+        if !round_trip.0 {
+            problems.push(format!(
+                "{}: its getter does not read what its setter wrote",
+                v.name
+            ));
+        }
+        if !round_trip.1 {
+            problems.push(format!("{}: its setter changes nothing", v.name));
+        }
+        for deps in [v.dependencies, v.initial_dependencies] {
+            if let Dependencies::Named(names) = deps {
+                for name in names
+                    .iter()
+                    .filter(|n| !table.iter().any(|w| w.name == **n))
+                {
+                    problems.push(format!(
+                        "{} depends on {name}, which is not a variable",
+                        v.name
+                    ));
+                }
+            }
+        }
+        if let Some(name) = v.unit {
+            match crate::description::units::find(name) {
+                None => problems.push(format!("{}: unit {name} is not in the catalogue", v.name)),
+                Some(unit) if v.display_unit.is_some() => {
+                    if unit.display.map(|(d, _)| d) != v.display_unit {
+                        problems.push(format!(
+                            "{}: display unit {:?} is not one of {name}",
+                            v.name, v.display_unit
+                        ));
+                    }
+                }
+                Some(_) => {}
+            }
+        }
+    }
+    problems
+}

@@ -457,3 +457,46 @@ fn a_notice_to_log_reaches_the_log_and_leaves_the_status_ok() {
     assert_eq!(i.exit_initialization_mode("exit"), Ok(Status::Ok));
     assert!(log.borrow().iter().any(|m| m == "starts high"));
 }
+
+/// A table with the mistakes [`variables::table_problems`] exists to catch.
+static BROKEN: [Variable<Lag>; 3] = [
+    Variable::new(
+        "tau",
+        Some("s"),
+        "its setter writes the initial value",
+        Binding::Parameter {
+            get: |p: &LagParams| p.time_constant,
+            set: |p: &mut LagParams, v| p.initial = v,
+        },
+    ),
+    Variable::new(
+        "x",
+        Some("m"),
+        "lagged value",
+        Binding::Output(|o: &LagOutput| o.value),
+    )
+    .initially_depends_on(Dependencies::Named(&["x_start"])),
+    Variable::new(
+        "x",
+        Some("furlong"),
+        "declared twice, in a unit nobody knows",
+        Binding::Output(|o: &LagOutput| o.value),
+    ),
+];
+
+#[test]
+fn the_table_rules_hold_for_a_good_table_and_name_each_mistake_of_a_bad_one() {
+    assert_eq!(variables::table_problems(&VARIABLES), Vec::<String>::new());
+    let problems = variables::table_problems(&BROKEN);
+    for expected in [
+        "tau: its getter does not read what its setter wrote",
+        "x depends on x_start, which is not a variable",
+        "x is declared twice",
+        "x: unit furlong is not in the catalogue",
+    ] {
+        assert!(
+            problems.iter().any(|p| p == expected),
+            "{expected}: {problems:?}"
+        );
+    }
+}

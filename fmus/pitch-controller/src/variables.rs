@@ -121,62 +121,17 @@ pub static VARIABLES: [Var; COUNT] = [
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi_export::variables::{self, Kind};
-    use std::collections::HashSet;
 
     #[test]
-    fn names_are_unique_and_value_references_are_positions() {
-        let names: HashSet<_> = VARIABLES.iter().map(|v| v.name).collect();
-        assert_eq!(names.len(), COUNT);
-        for (i, v) in VARIABLES.iter().enumerate() {
-            assert_eq!(
-                variables::value_reference::<PitchControllerFmu>(v.name),
-                Some(i as u32)
-            );
-        }
+    fn the_table_keeps_the_layers_rules() {
+        assert_eq!(
+            fmi_export::variables::table_problems(&VARIABLES),
+            Vec::<String>::new()
+        );
     }
 
     #[test]
-    fn parameter_setters_write_the_field_their_getters_read() {
-        for v in &VARIABLES {
-            if let Binding::Parameter { get, set } = v.binding {
-                let mut p = ControllerParams::default();
-                let value = match v.kind {
-                    Kind::Real => get(&p) + 0.5,
-                    Kind::Enumeration(_) => 3.0 - get(&p),
-                    Kind::Boolean => 1.0 - get(&p),
-                };
-                set(&mut p, value);
-                assert_eq!(get(&p), value, "{}", v.name);
-                assert_ne!(p, ControllerParams::default(), "{}", v.name);
-            }
-        }
-    }
-
-    #[test]
-    fn input_setters_write_the_field_their_getters_read() {
-        for v in &VARIABLES {
-            if let Binding::Input { get, set } = v.binding {
-                let mut m = Measurements::default();
-                set(&mut m, 0.25);
-                assert_eq!(get(&m), 0.25, "{}", v.name);
-                assert_ne!(m, Measurements::default(), "{}", v.name);
-            }
-        }
-    }
-
-    #[test]
-    fn defaults_respect_declared_bounds_and_validate() {
-        for v in &VARIABLES {
-            if let Some(start) = v.start() {
-                assert_eq!(v.check_range(start), None);
-            }
-        }
+    fn the_defaults_validate() {
         assert_eq!(ControllerParams::default().validate(), Ok(()));
-    }
-
-    #[test]
-    fn every_unit_is_in_the_catalogue() {
-        assert!(!fmi_export::description::units::used::<PitchControllerFmu>().is_empty());
     }
 }

@@ -103,36 +103,13 @@ pub static VARIABLES: [Var; COUNT] = [
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi_export::variables::{self, Kind};
-    use std::collections::HashSet;
 
     #[test]
-    fn names_are_unique_and_value_references_are_positions() {
-        let names: HashSet<_> = VARIABLES.iter().map(|v| v.name).collect();
-        assert_eq!(names.len(), COUNT);
-        for (i, v) in VARIABLES.iter().enumerate() {
-            assert_eq!(
-                variables::value_reference::<WindTunnelFmu>(v.name),
-                Some(i as u32)
-            );
-        }
-    }
-
-    #[test]
-    fn parameter_setters_write_the_field_their_getters_read() {
-        for v in &VARIABLES {
-            if let Binding::Parameter { get, set } = v.binding {
-                let mut p = TunnelParams::default();
-                let value = match v.kind {
-                    Kind::Real => get(&p) + 0.5,
-                    Kind::Enumeration(_) => get(&p) + 1.0,
-                    Kind::Boolean => 1.0 - get(&p),
-                };
-                set(&mut p, value);
-                assert_eq!(get(&p), value, "{}", v.name);
-                assert_ne!(p, TunnelParams::default(), "{}", v.name);
-            }
-        }
+    fn the_table_keeps_the_layers_rules() {
+        assert_eq!(
+            fmi_export::variables::table_problems(&VARIABLES),
+            Vec::<String>::new()
+        );
     }
 
     #[test]
@@ -145,13 +122,7 @@ mod tests {
     }
 
     #[test]
-    fn defaults_respect_declared_bounds_and_validate() {
-        for v in &VARIABLES {
-            if let Some(start) = v.start() {
-                assert_eq!(v.check_range(start), None);
-            }
-        }
+    fn the_defaults_validate() {
         assert_eq!(TunnelParams::default().validate(), Ok(()));
-        assert!(!fmi_export::description::units::used::<WindTunnelFmu>().is_empty());
     }
 }

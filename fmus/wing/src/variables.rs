@@ -328,12 +328,10 @@ mod tests {
         variables::by_name::<WingFmu>(name)
     }
     use aeroelastic_wing::analysis::FLUTTER_SEARCH_LIMIT;
-    use std::collections::HashSet;
 
     #[test]
-    fn names_are_unique() {
-        let names: HashSet<_> = VARIABLES.iter().map(|v| v.name).collect();
-        assert_eq!(names.len(), COUNT);
+    fn the_table_keeps_the_layers_rules() {
+        assert_eq!(variables::table_problems(&VARIABLES), Vec::<String>::new());
     }
 
     #[test]
@@ -358,23 +356,6 @@ mod tests {
             let v = by_name(name).unwrap_or_else(|| panic!("{name} missing"));
             assert_eq!(v.causality, Causality::Parameter);
             assert_eq!(v.start(), Some(value), "{name}");
-        }
-    }
-
-    #[test]
-    fn parameter_setters_write_the_field_their_getters_read() {
-        for v in &VARIABLES {
-            if let Binding::Parameter { get, set } = v.binding {
-                let mut p = WingParams::default();
-                let value = match v.kind {
-                    Kind::Real => get(&p) + 0.5,
-                    Kind::Enumeration(_) => 3.0 - get(&p),
-                    Kind::Boolean => 1.0 - get(&p),
-                };
-                set(&mut p, value);
-                assert_eq!(get(&p), value, "{}", v.name);
-                assert_ne!(p, WingParams::default(), "{}", v.name);
-            }
         }
     }
 
@@ -419,15 +400,6 @@ mod tests {
         for v in VARIABLES.iter().filter(|v| v.kind == Kind::Real) {
             for x in [f64::INFINITY, f64::NEG_INFINITY] {
                 assert!(v.check_range(x).is_some(), "{} = {x}", v.name);
-            }
-        }
-    }
-
-    #[test]
-    fn defaults_respect_declared_bounds() {
-        for v in &VARIABLES {
-            if let Some(start) = v.start() {
-                assert_eq!(v.check_range(start), None);
             }
         }
     }
