@@ -379,8 +379,8 @@ def fig11(c: Suite, path, map_mode, scheduler):
           "LCO region, boundary depends on alpha0",
           f"LCO {n_lco}, decay {n_dec}; first LCO at V = {onset:.2f} m/s; alpha0-dependent for "
           f"V in [{min(mixed):.2f}, {max(mixed):.2f}] m/s" if mixed else f"LCO {n_lco}, decay {n_dec}",
-          "", f"onset {pct(onset, v_f)} vs linear V_flutter: subcritical LCO (hardening pitch raises f_alpha "
-          "toward f_y)" if onset < v_f else "")
+          "", f"onset {pct(onset, v_f)} vs linear V_flutter: a subcritical Hopf point, the stable cycles end "
+          "at a fold (see below)" if onset < v_f else "")
     figures.lco_map(V, a0, labels, amps, figdir / "fig11_lco_map.png",
                     f"Fig. 11 analogue: LCO map, xi = 0.09, zeta = 500, y0 = 0.0254 m ({len(V)} x {len(a0)} FMU runs)",
                     v_flutter=v_f)
@@ -468,6 +468,22 @@ def write_markdown(md_path, T, figs, R, path):
         "seed's flutter speeds.",
         "- Fig. 11: each grid point is a 15 s run with 5 ms communication steps, classified as above; "
         "`python examples/lco_map.py` runs it on Dask (`--scheduler ADDRESS` for an existing cluster).",
+        "",
+        "## Why Fig. 11 has limit cycles below the flutter speed",
+        "",
+        "The bifurcation diagram (figures/bifurcation.png, from `cargo run --release --example bifurcation` "
+        "and `python examples/bifurcation.py`; limit cycles by shooting and pseudo-arclength continuation, "
+        "stability from the Floquet multipliers) explains the map's onset and its edge. V_flutter is a "
+        "subcritical Hopf point, so the cycles born there are unstable and lie below it. With the seed's friction "
+        "(xi = 0.09, zeta = 500) the stable branch ends at a fold at 10.479 m/s (3.12 deg): the map's first LCO "
+        "column is the first grid speed above it, and a time-integration search that carries the LCO down in "
+        "0.01 m/s steps loses it below 10.48 m/s. Between the fold and divergence, V_flutter included (friction "
+        "holds the wing at rest against small disturbances), the unstable cycle separates decay from LCO: its "
+        "stable manifold is the map's initial-condition-dependent edge, and the decaying cells above V_flutter "
+        "are releases inside it (15 m/s from alpha0 = 9 deg decays with friction and reaches the LCO without). "
+        "Runs started 2 % inside and outside the unstable cycle decay and reach the stable LCO. Without friction "
+        "the fold is at 5.66 m/s and stable cycles start at a torus (Neimark-Sacker) point at 6.06 m/s, so "
+        "friction, not the spring, sets the map's onset.",
         "",
         "## Figures",
         "",
