@@ -291,7 +291,12 @@ impl Wing {
             });
         }
         // Only these change while stepping; the model (half the wing's bytes) stays as it is.
-        let before = (self.state, self.contacts, self.integrator);
+        // RK4 keeps no history, so only Houbolt's (a few hundred bytes) is copied.
+        let before = (self.state, self.contacts);
+        let history = match self.integrator {
+            Integrator::Rk4 => None,
+            houbolt @ Integrator::Houbolt(_) => Some(houbolt),
+        };
         let (n, h) = solver::substeps(interval, self.max_step);
         for _ in 0..n {
             self.integrator
@@ -299,9 +304,13 @@ impl Wing {
         }
         // A state can still be finite where the accelerations and loads it implies are not
         // (cubic springs at |y| ~ 1e100): past DIVERGED the step has diverged too. A bound on
-        // the state costs nothing, where evaluating the outputs would cost a quarter of a step.
-        if !(self.state.is_finite() && self.state.largest_component() < DIVERGED) {
-            (self.state, self.contacts, self.integrator) = before;
+        // the state costs nothing, where evaluating the outputs would cost a quarter of a step;
+        // it also catches NaN and inf (`largest_component` counts NaN as infinite).
+        if self.state.largest_component() >= DIVERGED {
+            (self.state, self.contacts) = before;
+            if let Some(history) = history {
+                self.integrator = history;
+            }
             return Err(StepError::Diverged {
                 from: self.time,
                 to: self.time + interval,
