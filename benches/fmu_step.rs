@@ -65,7 +65,7 @@ fn benches(c: &mut Criterion) {
     });
     // What fmi2DoStep needs: it answers fmi2GetReal later, from the state.
     group.bench_function("wing_integrate_one_substep", |b| {
-        b.iter(|| wing.integrate(black_box(h), black_box(inputs)))
+        b.iter(|| wing.integrate(black_box(h), black_box(&inputs)))
     });
 
     let path = fmu_ffi::default_fmu();
@@ -132,7 +132,7 @@ fn benches(c: &mut Criterion) {
                 )
             },
             || {
-                black_box(wing.integrate(black_box(h), black_box(inputs))).ok();
+                black_box(wing.integrate(black_box(h), black_box(&inputs))).ok();
             },
             201,
             20_000,

@@ -474,7 +474,7 @@ fn run_validated(case: &Case, config: &RunConfig, samples: &mut Vec<f64>) -> Run
     record(0, wing.state().pitch(), samples);
     for k in 1..=steps {
         // Only the pitch is sampled: the outputs (accelerations, loads) are not needed.
-        match wing.integrate(dt, case.inputs) {
+        match wing.integrate(dt, &case.inputs) {
             Ok(()) => record(k, wing.state().pitch(), samples),
             Err(_) => return diverged,
         }

@@ -3,7 +3,7 @@
 use crate::analysis;
 use crate::model::friction::{contacts_from_velocity, Contacts};
 use crate::model::{Inputs, Model, State, StateRate, PITCH, PLUNGE};
-use crate::params::{limits, ParamError, Params};
+use crate::params::{limits, Limits, ParamError, Params};
 use crate::solver::{self, Integrator};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -265,7 +265,7 @@ impl Wing {
     /// # Errors
     /// A bad interval or input, or a diverged solution (the wing then stays where it was).
     pub fn advance(&mut self, interval: f64, inputs: Inputs) -> Result<Outputs, StepError> {
-        self.integrate(interval, inputs)?;
+        self.integrate(interval, &inputs)?;
         Ok(self.outputs(&inputs))
     }
 
@@ -273,20 +273,22 @@ impl Wing {
     /// cost one more evaluation of the equations, which a caller that reads them later (an FMU
     /// answering fmi2GetReal) or not at all need not pay on every step.
     ///
-    /// Allocates nothing.
+    /// Allocates nothing. The inputs come by reference, like those of [`Wing::outputs`]: a
+    /// copy made just before the call costs a stalled load (its store is still in flight) on
+    /// every step.
     ///
     /// # Errors
     /// As [`Wing::advance`].
-    pub fn integrate(&mut self, interval: f64, inputs: Inputs) -> Result<(), StepError> {
-        check_inputs(&inputs)?;
+    pub fn integrate(&mut self, interval: f64, inputs: &Inputs) -> Result<(), StepError> {
+        check_inputs(inputs)?;
         if !(interval.is_finite() && interval > 0.0) {
             return Err(StepError::BadInterval(interval));
         }
-        let substeps = interval / self.max_step;
-        if substeps > MAX_SUBSTEPS as f64 {
+        // A product, not a quotient: this sits on the path of every step.
+        if interval > MAX_SUBSTEPS as f64 * self.max_step {
             return Err(StepError::TooManySubsteps {
                 interval,
-                substeps: substeps.ceil(),
+                substeps: (interval / self.max_step).ceil(),
                 step: self.max_step,
             });
         }
@@ -300,13 +302,13 @@ impl Wing {
         let (n, h) = solver::substeps(interval, self.max_step);
         for _ in 0..n {
             self.integrator
-                .step(&self.model, &mut self.state, &mut self.contacts, &inputs, h);
+                .step(&self.model, &mut self.state, &mut self.contacts, inputs, h);
         }
         // A state can still be finite where the accelerations and loads it implies are not
         // (cubic springs at |y| ~ 1e100): past DIVERGED the step has diverged too. A bound on
         // the state costs nothing, where evaluating the outputs would cost a quarter of a step;
-        // it also catches NaN and inf (`largest_component` counts NaN as infinite).
-        if self.state.largest_component() >= DIVERGED {
+        // it also catches NaN and inf.
+        if !self.state.is_within(DIVERGED) {
             (self.state, self.contacts) = before;
             if let Some(history) = history {
                 self.integrator = history;
@@ -377,18 +379,36 @@ impl Wing {
     }
 }
 
+/// Checks the inputs against their limits (which are finite, so that NaN and infinity fail
+/// them too); which rule failed is worked out only when one did.
+#[inline]
 fn check_inputs(inputs: &Inputs) -> Result<(), StepError> {
+    let within = |value: f64, range: Limits| (range.min..=range.max).contains(&value);
+    if within(inputs.airspeed, limits::AIRSPEED)
+        & within(inputs.external_force, limits::EXTERNAL_FORCE)
+        & within(inputs.external_moment, limits::EXTERNAL_MOMENT)
+    {
+        Ok(())
+    } else {
+        input_problem(inputs).map_or(Ok(()), Err)
+    }
+}
+
+/// The first rule of [`check_inputs`] that `inputs` break, if any.
+#[cold]
+#[inline(never)]
+fn input_problem(inputs: &Inputs) -> Option<StepError> {
     for (name, value) in [
         ("V_inf", inputs.airspeed),
         ("F_ext", inputs.external_force),
         ("M_ext", inputs.external_moment),
     ] {
         if !value.is_finite() {
-            return Err(StepError::NonFiniteInput { name, value });
+            return Some(StepError::NonFiniteInput { name, value });
         }
     }
     if inputs.airspeed < 0.0 {
-        return Err(StepError::NegativeAirspeed(inputs.airspeed));
+        return Some(StepError::NegativeAirspeed(inputs.airspeed));
     }
     for (name, value, range) in [
         ("V_inf", inputs.airspeed, limits::AIRSPEED),
@@ -396,7 +416,7 @@ fn check_inputs(inputs: &Inputs) -> Result<(), StepError> {
         ("M_ext", inputs.external_moment, limits::EXTERNAL_MOMENT),
     ] {
         if !(range.min..=range.max).contains(&value) {
-            return Err(StepError::InputOutsideLimits {
+            return Some(StepError::InputOutsideLimits {
                 name,
                 value,
                 min: range.min,
@@ -404,7 +424,7 @@ fn check_inputs(inputs: &Inputs) -> Result<(), StepError> {
             });
         }
     }
-    Ok(())
+    None
 }
 
 #[cfg(test)]
@@ -498,12 +518,12 @@ mod tests {
         let (mut a, mut b) = (Wing::new(params).unwrap(), Wing::new(params).unwrap());
         for _ in 0..500 {
             let out = a.advance(0.005, inputs).unwrap();
-            b.integrate(0.005, inputs).unwrap();
+            b.integrate(0.005, &inputs).unwrap();
             assert_eq!(b.outputs(&inputs), out);
         }
         assert_eq!(a, b);
         assert!(matches!(
-            b.integrate(0.0, inputs),
+            b.integrate(0.0, &inputs),
             Err(StepError::BadInterval(_))
         ));
     }

@@ -78,28 +78,38 @@ thread_local! {
 /// keeps panics inside a call from the master off the host's stderr: it records message and
 /// location for the log and prints nothing. A panic anywhere else (a test's own) goes to the
 /// hook that was installed before.
+///
+/// Inline, so that a call from the master pays one load for it; the installing is out of line.
+#[inline]
 fn install_panic_hook() {
     static HOOK: Once = Once::new();
-    HOOK.call_once(|| {
-        let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
-            if IN_CALL.with(Cell::get) {
-                let report = match info.location() {
-                    Some(at) => format!(
-                        "{} at {}:{}",
-                        panic_text(info.payload()),
-                        at.file(),
-                        at.line()
-                    ),
-                    None => panic_text(info.payload()).to_owned(),
-                };
-                // Gone only while the thread ends; then there is nobody to report to.
-                let _ = PANIC_REPORT.try_with(|slot| slot.set(Some(report)));
-            } else {
-                previous(info);
-            }
-        }));
-    });
+    if !HOOK.is_completed() {
+        HOOK.call_once(set_panic_hook);
+    }
+}
+
+#[cold]
+#[inline(never)]
+/// The installing of [`install_panic_hook`].
+fn set_panic_hook() {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if IN_CALL.with(Cell::get) {
+            let report = match info.location() {
+                Some(at) => format!(
+                    "{} at {}:{}",
+                    panic_text(info.payload()),
+                    at.file(),
+                    at.line()
+                ),
+                None => panic_text(info.payload()).to_owned(),
+            };
+            // Gone only while the thread ends; then there is nobody to report to.
+            let _ = PANIC_REPORT.try_with(|slot| slot.set(Some(report)));
+        } else {
+            previous(info);
+        }
+    }));
 }
 
 /// Runs `call` as a call from the master: a panic is caught, printed nowhere, and returned as

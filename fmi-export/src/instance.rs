@@ -416,11 +416,12 @@ impl<M: FmuModel> Instance<M> {
                 )));
             }
         }
-        let inputs = self.now.inputs;
         let Some(model) = self.now.model.as_mut() else {
             return Err(self.fail(&format!("{function}: the model was never initialized")));
         };
-        match model.step(step, &inputs) {
+        // The inputs by reference, not a copy: a fresh copy is read back before its stores
+        // have landed (a stalled load on every step).
+        match model.step(step, &self.now.inputs) {
             Ok(report) => {
                 self.now.time = current + step;
                 // A request to end belongs to the discarded step that made it.

@@ -120,6 +120,7 @@ macro_rules! state_machine {
 
             /// The function's C name.
             #[must_use]
+            #[inline]
             pub const fn name(self) -> &'static str {
                 match self {
                     $(Function::$function => stringify!($function),)*

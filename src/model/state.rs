@@ -96,15 +96,17 @@ impl State {
             && self.aero_lag.iter().all(|v| v.is_finite())
     }
 
-    /// The largest magnitude of any component (NaN counts as infinitely large).
+    /// True when every component is smaller than `bound` in magnitude (NaN never is).
+    ///
+    /// Evaluated without early exit: six independent comparisons are cheaper than a chain of
+    /// `max` (this runs once per communication step, see `Wing::integrate`).
     #[must_use]
-    pub fn largest_component(&self) -> f64 {
+    pub fn is_within(&self, bound: f64) -> bool {
         self.displacement
             .iter()
             .chain(self.velocity.iter())
             .chain(self.aero_lag.iter())
-            .map(|v| if v.is_nan() { f64::INFINITY } else { v.abs() })
-            .fold(0.0, f64::max)
+            .fold(true, |within, v| within & (v.abs() < bound))
     }
 }
 
@@ -137,6 +139,37 @@ impl Mul<f64> for StateRate {
             velocity: self.velocity * factor,
             acceleration: self.acceleration * factor,
             aero_lag: self.aero_lag * factor,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn is_within_bounds_every_component_and_never_holds_for_nan() {
+        let bound = 1e30;
+        assert!(State::new(1.0, -2.0, 3.0, -4.0).is_within(bound));
+        for component in 0..6 {
+            for (value, within) in [
+                (0.999e30, true),
+                (-0.999e30, true),
+                (1e30, false),
+                (-1e30, false),
+                (f64::INFINITY, false),
+                (f64::NEG_INFINITY, false),
+                (f64::NAN, false),
+            ] {
+                let mut state = State::default();
+                let vectors = [
+                    &mut state.displacement,
+                    &mut state.velocity,
+                    &mut state.aero_lag,
+                ];
+                vectors[component / 2][component % 2] = value;
+                assert_eq!(state.is_within(bound), within, "{component}: {value}");
+            }
         }
     }
 }

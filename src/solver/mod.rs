@@ -63,6 +63,12 @@ impl Integrator {
 /// floating point does not become three substeps.
 #[must_use]
 pub fn substeps(interval: f64, max_step: f64) -> (usize, f64) {
+    // The common case (communication step no longer than the internal step) without the
+    // two divisions and the ceil, which sit on the path of every step: the same answer, since
+    // a ratio of at most 1 gives n = 1 below.
+    if interval <= max_step {
+        return (1, interval);
+    }
     let ratio = interval / max_step;
     let n = ((ratio - 1e-9).ceil() as usize).max(1);
     (n, interval / n as f64)
@@ -80,5 +86,9 @@ mod tests {
         assert_eq!(n, 5);
         assert!(h <= 0.00145 && (h * n as f64 - 0.007).abs() < 1e-18);
         assert_eq!(substeps(1e-6, 0.001).0, 1);
+        // Either side of the shortcut for H <= h: one substep of exactly H.
+        assert_eq!(substeps(0.001, 0.001), (1, 0.001));
+        assert_eq!(substeps(0.001 * (1.0 + 1e-12), 0.001).0, 1);
+        assert_eq!(substeps(0.001 * (1.0 + 1e-6), 0.001).0, 2);
     }
 }

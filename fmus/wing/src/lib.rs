@@ -167,7 +167,7 @@ impl FmuModel for WingFmu {
         let before = (self.notices == NoticePolicy::RefusePastStall).then(|| self.wing.clone());
         let start = self.wing.time();
         self.wing
-            .integrate(interval, *inputs)
+            .integrate(interval, inputs)
             .map_err(|e| failure(&e))?;
         if let Some(before) = before.filter(|_| self.past_stall()) {
             self.wing = before;
