@@ -356,26 +356,8 @@ pub unsafe fn get_state<M: FmuModel>(
         if s.is_null() {
             return Err(null_argument(instance, function, dialect.state));
         }
-        match ffi::state_of::<M>(*s) {
-            Some(existing) => instance.snapshot_into(&mut existing.snapshot),
-            None => *s = ffi::state_handle(instance.snapshot()),
-        }
+        *s = instance.save_state(*s);
         Ok(Status::Ok)
-    })
-}
-
-/// The saved state behind `s`, or a logged refusal.
-unsafe fn saved<'a, M: FmuModel>(
-    instance: &Instance<M>,
-    function: Function,
-    dialect: &Dialect,
-    s: *mut c_void,
-) -> Result<&'a mut ffi::StateBox<M>, Status> {
-    ffi::state_of::<M>(s).ok_or_else(|| {
-        instance.fail(&format!(
-            "{function}: {} {s:?} is not a state of this FMU (NULL, freed or foreign)",
-            dialect.state
-        ))
     })
 }
 
@@ -390,8 +372,7 @@ pub unsafe fn set_state<M: FmuModel>(
     s: *mut c_void,
 ) -> Status {
     call::<M>(c, function, |instance| {
-        let saved = saved(instance, function, dialect, s)?;
-        instance.restore(&saved.snapshot)
+        instance.restore_state(function.name(), dialect.state, s)
     })
 }
 
@@ -412,12 +393,7 @@ pub unsafe fn free_state<M: FmuModel>(
         if (*s).is_null() {
             return Ok(Status::Ok);
         }
-        if !ffi::free_state::<M>(*s) {
-            return Err(instance.fail(&format!(
-                "{function}: {} {:?} is not a state of this FMU (freed or foreign)",
-                dialect.state, *s
-            )));
-        }
+        instance.free_state(function.name(), dialect.state, *s)?;
         *s = std::ptr::null_mut();
         Ok(Status::Ok)
     })
@@ -438,8 +414,8 @@ pub unsafe fn serialized_size<M: FmuModel>(
         if size.is_null() {
             return Err(null_argument(instance, function, "size"));
         }
-        let saved = saved(instance, function, dialect, s)?;
-        *size = instance.serialize(&saved.snapshot).len();
+        let saved = instance.saved_state(function.name(), dialect.state, s)?;
+        *size = instance.serialize(saved).len();
         Ok(Status::Ok)
     })
 }
@@ -456,8 +432,8 @@ pub unsafe fn serialize<M: FmuModel>(
     (bytes, size): (*mut u8, usize),
 ) -> Status {
     call::<M>(c, function, |instance| {
-        let saved = saved(instance, function, dialect, s)?;
-        let record = instance.serialize(&saved.snapshot);
+        let saved = instance.saved_state(function.name(), dialect.state, s)?;
+        let record = instance.serialize(saved);
         let Some(out) = slice_mut(bytes, size) else {
             return Err(null_argument(instance, function, "serializedState"));
         };
@@ -493,10 +469,7 @@ pub unsafe fn deserialize<M: FmuModel>(
             return Err(null_argument(instance, function, "serializedState"));
         };
         let snapshot = instance.deserialize(function.name(), record)?;
-        match ffi::state_of::<M>(*s) {
-            Some(existing) => existing.snapshot = snapshot,
-            None => *s = ffi::state_handle(snapshot),
-        }
+        *s = instance.keep_state(*s, snapshot);
         Ok(Status::Ok)
     })
 }

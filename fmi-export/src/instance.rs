@@ -5,9 +5,11 @@
 use crate::fmu_state;
 use crate::logging::{CallResult, Category, LogFilter, LogSink, Status};
 use crate::model::{FmuModel, Notice, StepFailure};
+use crate::saved_states::SavedStates;
 use crate::state_machine::Function;
 use crate::variables::{self, Binding, Causality, Kind, Variable};
 use serde::{Deserialize, Serialize};
+use std::ffi::c_void;
 
 /// The life-cycle states of a co-simulation instance (FMI 2.0 section 4.2.4, FMI 3.0 section
 /// 4.2), the ones this layer implements; [`crate::state_machine`] maps them onto each
@@ -177,6 +179,8 @@ pub struct Instance<M: FmuModel> {
     sink: LogSink,
     filter: LogFilter,
     now: Snapshot<M>,
+    /// The FMU states handed to the master; freed with the instance at the latest.
+    saved: SavedStates<M>,
 }
 
 impl<M: FmuModel> Instance<M> {
@@ -190,6 +194,7 @@ impl<M: FmuModel> Instance<M> {
             sink,
             filter: LogFilter::at_instantiation(logging_on),
             now: Snapshot::at_start(),
+            saved: SavedStates::default(),
         }
     }
 
@@ -588,13 +593,6 @@ impl<M: FmuModel> Instance<M> {
         self.now.clone()
     }
 
-    /// Overwrites `into` with the complete state, reusing its memory where it can (the
-    /// standard's GetFMUstate on an existing state).
-    pub fn snapshot_into(&self, into: &mut Snapshot<M>) {
-        into.clone_from(&self.now);
-        self.log(Status::Ok, Category::Events, "FMU state saved");
-    }
-
     /// Makes `saved` the instance's state (fmi2SetFMUstate, fmi3SetFMUState).
     pub fn restore(&mut self, saved: &Snapshot<M>) -> CallResult {
         self.now.clone_from(saved);
@@ -607,6 +605,106 @@ impl<M: FmuModel> Instance<M> {
             ),
         );
         Ok(Status::Ok)
+    }
+
+    // ---- FMU states held for the master (see [`SavedStates`]) --------------------------------
+
+    /// GetFMUState: the complete state saved into `handle` when that is one of this
+    /// instance's states (as both standards say), else into a new one; its handle.
+    pub fn save_state(&mut self, handle: *mut c_void) -> *mut c_void {
+        let handle = match self.saved.get_mut(handle) {
+            Some(existing) => {
+                existing.clone_from(&self.now);
+                handle
+            }
+            None => self.saved.keep(self.now.clone()),
+        };
+        self.log(Status::Ok, Category::Events, "FMU state saved");
+        handle
+    }
+
+    /// DeserializeFMUState's last part: `snapshot` kept in `handle` when that is one of this
+    /// instance's states, else in a new one; its handle.
+    pub fn keep_state(&mut self, handle: *mut c_void, snapshot: Snapshot<M>) -> *mut c_void {
+        match self.saved.get_mut(handle) {
+            Some(existing) => {
+                *existing = snapshot;
+                handle
+            }
+            None => self.saved.keep(snapshot),
+        }
+    }
+
+    /// The saved state behind `handle`, or a logged refusal naming `argument` of `function`.
+    ///
+    /// # Errors
+    /// A handle that is not one of this instance's states.
+    pub fn saved_state(
+        &self,
+        function: &str,
+        argument: &str,
+        handle: *mut c_void,
+    ) -> Result<&Snapshot<M>, Status> {
+        self.saved
+            .get(handle)
+            .ok_or_else(|| self.not_a_state(function, argument, handle))
+    }
+
+    /// SetFMUState: the saved state behind `handle` becomes the instance's state.
+    ///
+    /// # Errors
+    /// A handle that is not one of this instance's states.
+    pub fn restore_state(
+        &mut self,
+        function: &str,
+        argument: &str,
+        handle: *mut c_void,
+    ) -> CallResult {
+        let Some(saved) = self.saved.get(handle) else {
+            return Err(self.not_a_state(function, argument, handle));
+        };
+        self.now.clone_from(saved);
+        self.log(
+            Status::Ok,
+            Category::Events,
+            &format!(
+                "FMU state restored: t = {}, state {:?}",
+                self.now.time, self.now.state
+            ),
+        );
+        Ok(Status::Ok)
+    }
+
+    /// FreeFMUState: frees the saved state behind `handle`.
+    ///
+    /// # Errors
+    /// A handle that is not one of this instance's states.
+    pub fn free_state(
+        &mut self,
+        function: &str,
+        argument: &str,
+        handle: *mut c_void,
+    ) -> CallResult {
+        if self.saved.free(handle) {
+            Ok(Status::Ok)
+        } else {
+            Err(self.not_a_state(function, argument, handle))
+        }
+    }
+
+    /// How many FMU states the instance holds for the master.
+    #[must_use]
+    pub fn saved_states(&self) -> usize {
+        self.saved.len()
+    }
+
+    #[cold]
+    fn not_a_state(&self, function: &str, argument: &str, handle: *mut c_void) -> Status {
+        self.fail(&format!(
+            "{function}: {argument} {handle:?} is not a state of this instance (NULL, freed, \
+             made by another instance or not an FMU state; move states between instances \
+             by serializing them)"
+        ))
     }
 
     /// The bytes of `saved` in the serialized FMU-state format ([`fmu_state`]).

@@ -30,6 +30,7 @@ pub mod fmu_state;
 pub mod instance;
 pub mod logging;
 pub mod model;
+pub mod saved_states;
 pub mod state_machine;
 pub mod variables;
 

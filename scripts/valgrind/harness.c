@@ -238,7 +238,10 @@ static void fmi3_instances(const char *token, int count) {
             expect(fmi3SetFMUState(c, copy) == 0, "fmi3SetFMUState (deserialized)", i);
             expect(fmi3GetFloat64(c, &y, 1, &value, 1) == 0, "fmi3GetFloat64", i);
             expect(fmi3FreeFMUState(c, &saved) == 0 && saved == NULL, "fmi3FreeFMUState", i);
-            expect(fmi3FreeFMUState(c, &copy) == 0 && copy == NULL, "fmi3FreeFMUState", i);
+            /* Every other time the copy is left to fmi3FreeInstance. */
+            if ((i / 10) % 2 == 0) {
+                expect(fmi3FreeFMUState(c, &copy) == 0 && copy == NULL, "fmi3FreeFMUState", i);
+            }
         }
         if (i % 3 == 0) expect(fmi3Terminate(c) == 0, "fmi3Terminate", i);
         fmi3FreeInstance(c);
@@ -281,8 +284,9 @@ static void exercise_states(fmi2Component c, int i, double *t, double h) {
     expect(fmi2GetReal(c, &y, 1, &after) == fmi2OK, "fmi2GetReal", i);
     *t += h;
     expect(fmi2FreeFMUstate(c, &saved) == fmi2OK && saved == NULL, "fmi2FreeFMUstate", i);
-    /* HARNESS_LEAK=1 forgets one state, to see that memcheck notices (the script must fail). */
-    if (getenv("HARNESS_LEAK") == NULL || i != 0) {
+    /* Every other time the copy is left to fmi2FreeInstance, which frees the states the master
+     * did not (memcheck sees a leak if it does not). */
+    if ((i / 10) % 2 == 0) {
         expect(fmi2FreeFMUstate(c, &copy) == fmi2OK && copy == NULL, "fmi2FreeFMUstate (copy)",
                i);
     }
@@ -350,7 +354,9 @@ int main(int argc, char **argv) {
                 expect(fmi2Reset(c) == fmi2OK, "fmi2Reset", i);
             }
         }
-        fmi2FreeInstance(c);
+        /* HARNESS_LEAK=1 forgets the first instance (and the states it holds), to see that
+         * memcheck notices: the script must then fail. */
+        if (getenv("HARNESS_LEAK") == NULL || i != 0) fmi2FreeInstance(c);
     }
     fmi2FreeInstance(NULL);
     /* The FMI 3.0 token is the FMI 2.0 GUID (one variable table, one token). */

@@ -632,14 +632,16 @@ fn a_pointer_that_is_not_a_state_is_refused() {
         let mut bogus = [0u64; 8];
         assert_eq!(c.set_state(bogus.as_mut_ptr().cast()), Status::Error);
         assert_eq!(c.set_state(null_mut()), Status::Error);
-        assert!(c.logged("is not a state of this FMU"), "{version:?}");
+        assert!(c.logged("is not a state of this instance"), "{version:?}");
     }
 }
 
 #[test]
-fn a_state_restores_into_another_instance_and_back_to_initialization() {
+fn a_state_moves_to_another_instance_serialized_and_back_to_initialization() {
     // Saved in initialization mode (after parameters were set), restored into an instance that
-    // has stepped: it is back in initialization mode with those parameters.
+    // has stepped: it is back in initialization mode with those parameters. A state belongs to
+    // the instance that made it (which frees it with itself), so the other instance refuses
+    // the pointer and takes the serialized bytes.
     for version in VERSIONS {
         let a = instantiate(version);
         a.set_real("zeta", 50.0);
@@ -648,6 +650,13 @@ fn a_state_restores_into_another_instance_and_back_to_initialization() {
         get_state(&*a, &mut state);
         let b = start(version, fig8(1, 1));
         run(&*b, 0, 10);
+        assert_eq!(b.set_state(state), Status::Error, "{version:?}");
+        assert!(b.logged("made by another instance"), "{version:?}");
+        let mut free_of_b = state;
+        assert_eq!(b.free_state(&mut free_of_b), Status::Error, "{version:?}");
+        let bytes = serialize(&*a, state);
+        a.free_state(&mut state);
+        assert_eq!(b.deserialize(&bytes, &mut state), Status::Ok);
         assert_eq!(b.set_state(state), Status::Ok);
         assert_eq!(
             b.step(0.0, H),
@@ -655,7 +664,7 @@ fn a_state_restores_into_another_instance_and_back_to_initialization() {
             "{version:?}: not in step mode"
         );
         assert_eq!(b.exit_initialization(), Status::Ok);
-        a.free_state(&mut state);
+        b.free_state(&mut state);
         assert_eq!(b.get_real("zeta"), (Status::Ok, 50.0));
         assert_eq!(b.step(0.0, H), Status::Ok);
     }

@@ -201,8 +201,8 @@ struct Slot {
 struct Saved {
     state: fmi2FMUstate,
     values: Option<Vec<u64>>,
-    /// The slot whose instance made it: freed through it before that instance is freed,
-    /// since fmi2FreeInstance may free "all the allocated memory" of the instance.
+    /// The slot whose instance made it: only that instance takes it (any other refuses it as
+    /// not one of its states), and fmi2FreeInstance frees it if the harness has not.
     owner: usize,
 }
 
@@ -354,8 +354,9 @@ pub struct Calls {
     states: Vec<Saved>,
     blobs: Vec<Blob>,
     guid: CString,
-    /// Memory that is readable but no state of the FMU: the "foreign" FMU-state pointer. As
-    /// large as the layer's state box, so that reading its tag stays inside it.
+    /// Memory that is no state of the FMU: the "foreign" FMU-state pointer. The FMU only
+    /// compares such pointers with its own, but a bug that read one should read harmless
+    /// memory rather than crash before the harness can report it.
     foreign: Vec<u64>,
     /// Value references of the Real variables, of the enumerations, of the Booleans.
     reals: Vec<u32>,
@@ -386,7 +387,7 @@ impl Calls {
     /// No instance yet, no saved state.
     #[must_use]
     pub fn new() -> Self {
-        let words = std::mem::size_of::<fmi_export::ffi::StateBox<WingFmu>>() / 8 + 1;
+        let words = 64;
         Calls {
             slots: (0..SLOTS)
                 .map(|_| Slot {
@@ -519,7 +520,8 @@ impl Calls {
             Op::Free => {
                 if let Some(k) = slot {
                     self.trace.push_back(format!("slot {k}: fmi2FreeInstance"));
-                    self.release(k);
+                    let free_states_first = source.one_in(2);
+                    self.release(k, free_states_first);
                 } else {
                     // SAFETY: NULL is ignored.
                     unsafe { fmi2FreeInstance(null_mut()) }
@@ -626,9 +628,9 @@ impl Calls {
         }
     }
 
-    /// Frees the states `slot` made (as a master does before it frees their instance: the
-    /// standard's fmi2FreeInstance may free them with it) and then its instance.
-    fn release(&mut self, k: usize) {
+    /// Frees the instance of slot `k`, and before it the states it made if
+    /// `free_states_first` (else fmi2FreeInstance must free them: a leak checker sees it).
+    fn release(&mut self, k: usize, free_states_first: bool) {
         let c = std::mem::replace(&mut self.slots[k].c, null_mut());
         let mut i = 0;
         while i < self.states.len() {
@@ -637,6 +639,9 @@ impl Calls {
                 continue;
             }
             let mut saved = self.states.swap_remove(i);
+            if !free_states_first {
+                continue;
+            }
             // SAFETY: c is the live instance that made the state, freed once here.
             let status = unsafe { fmi2FreeFMUstate(c, &mut saved.state) };
             if status != OK || !saved.state.is_null() {
@@ -653,7 +658,7 @@ impl Calls {
 
     fn instantiate(&mut self, slot: Option<usize>, source: &mut Source) {
         let Some(k) = slot else { return };
-        self.release(k);
+        self.release(k, false);
         let names: [Option<&std::ffi::CStr>; 5] = [
             Some(c"wing"),
             Some(c"wing"),
@@ -1300,6 +1305,12 @@ impl Calls {
 
     // ---- FMU state -----------------------------------------------------------------------
 
+    /// `k` if the state of the pool it names belongs to the instance of `slot`: a state of
+    /// another instance is, to this one, as foreign as any other pointer.
+    fn owned_by(&self, k: Option<usize>, slot: Option<usize>) -> Option<usize> {
+        k.filter(|&k| slot == Some(self.states[k].owner))
+    }
+
     /// An FMU-state argument: a saved state of the pool (its index), NULL, or the foreign
     /// pointer.
     fn state_argument(&mut self, source: &mut Source) -> (fmi2FMUstate, Option<usize>) {
@@ -1336,7 +1347,7 @@ impl Calls {
         let status = self.call(slot, format!("fmi2GetFMUstate({before:?})"), || unsafe {
             fmi2GetFMUstate(c, place)
         });
-        let existing = into.and_then(|(_, k)| k);
+        let existing = self.owned_by(into.and_then(|(_, k)| k), slot);
         if status != OK {
             if s != before {
                 self.fail(format!(
@@ -1357,7 +1368,7 @@ impl Calls {
                 self.states[k].values = values;
             }
             None => {
-                if s.is_null() || s == foreign {
+                if s.is_null() || s == foreign || self.states.iter().any(|saved| saved.state == s) {
                     self.fail(format!(
                         "fmi2GetFMUstate returned fmi2OK and the state {s:?}"
                     ));
@@ -1374,6 +1385,7 @@ impl Calls {
     fn set_state(&mut self, slot: Option<usize>, source: &mut Source) {
         let c = self.component(slot);
         let (s, k) = self.state_argument(source);
+        let k = self.owned_by(k, slot);
         // SAFETY: s is NULL, one of ours or readable foreign memory.
         let status = self.call(slot, format!("fmi2SetFMUstate({s:?})"), || unsafe {
             fmi2SetFMUstate(c, s)
@@ -1403,6 +1415,7 @@ impl Calls {
         let c = self.component(slot);
         let null_place = source.one_in(10);
         let (mut s, k) = self.state_argument(source);
+        let k = self.owned_by(k, slot);
         let place: *mut fmi2FMUstate = if null_place { null_mut() } else { &mut s };
         // SAFETY: place is NULL or points to NULL, one of ours or readable foreign memory.
         let status = self.call(slot, format!("fmi2FreeFMUstate({s:?})"), || unsafe {
@@ -1426,6 +1439,7 @@ impl Calls {
     fn serialize(&mut self, slot: Option<usize>, source: &mut Source) {
         let c = self.component(slot);
         let (s, k) = self.state_argument(source);
+        let k = self.owned_by(k, slot);
         let mut size = 0usize;
         // SAFETY: s is NULL, one of ours or readable foreign memory; size is valid.
         let status = self.call(
@@ -1552,7 +1566,7 @@ impl Calls {
             self.report.resealed_accepted += 1;
         }
         match into {
-            Some(k) if k != usize::MAX => {
+            Some(k) if k != usize::MAX && self.owned_by(Some(k), slot).is_some() => {
                 if s != before {
                     self.fail("fmi2DeSerializeFMUstate into a state moved it".into());
                 }
@@ -1581,7 +1595,7 @@ impl Drop for Calls {
             return; // the failure is what matters; the process ends soon
         }
         for k in 0..SLOTS {
-            self.release(k);
+            self.release(k, k % 2 == 0);
         }
     }
 }

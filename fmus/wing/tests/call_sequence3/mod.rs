@@ -99,6 +99,8 @@ impl Slot {
 struct Saved {
     state: fmi3FMUState,
     values: Option<Vec<u64>>,
+    /// The slot whose instance made it: only that instance takes it, and fmi3FreeInstance
+    /// frees it if the harness has not.
     owner: usize,
 }
 
@@ -143,7 +145,7 @@ impl Calls3 {
     /// No instance yet, no saved state.
     #[must_use]
     pub fn new() -> Self {
-        let words = std::mem::size_of::<fmi_export::ffi::StateBox<WingFmu>>() / 8 + 1;
+        let words = 64;
         let time = variables::time_value_reference::<WingFmu>();
         let mut reals = all_of(|k| k == Kind::Real);
         reals.push(time);
@@ -292,7 +294,8 @@ impl Calls3 {
             Op::Free => match slot {
                 Some(k) => {
                     self.traced(format!("slot {k}: fmi3FreeInstance"));
-                    self.release(k);
+                    let free_states_first = source.one_in(2);
+                    self.release(k, free_states_first);
                 }
                 // SAFETY: NULL is ignored.
                 None => unsafe { fmi3FreeInstance(null_mut()) },
@@ -353,7 +356,9 @@ impl Calls3 {
         }
     }
 
-    fn release(&mut self, k: usize) {
+    /// Frees the instance of slot `k`, and before it the states it made if
+    /// `free_states_first` (else fmi3FreeInstance must free them: a leak checker sees it).
+    fn release(&mut self, k: usize, free_states_first: bool) {
         let c = std::mem::replace(&mut self.slots[k].c, null_mut());
         let mut i = 0;
         while i < self.states.len() {
@@ -362,6 +367,9 @@ impl Calls3 {
                 continue;
             }
             let mut saved = self.states.swap_remove(i);
+            if !free_states_first {
+                continue;
+            }
             // SAFETY: c is the live instance that made the state, freed once here.
             let status = unsafe { fmi3FreeFMUState(c, &mut saved.state) };
             if status != OK || !saved.state.is_null() {
@@ -378,7 +386,7 @@ impl Calls3 {
 
     fn instantiate(&mut self, slot: Option<usize>, source: &mut Source) {
         let Some(k) = slot else { return };
-        self.release(k);
+        self.release(k, false);
         let names: [Option<&std::ffi::CStr>; 5] = [
             Some(c"wing"),
             Some(c"wing"),
@@ -988,6 +996,12 @@ impl Calls3 {
 
     // ---- FMU state -----------------------------------------------------------------------
 
+    /// `k` if the state of the pool it names belongs to the instance of `slot`: a state of
+    /// another instance is, to this one, as foreign as any other pointer.
+    fn owned_by(&self, k: Option<usize>, slot: Option<usize>) -> Option<usize> {
+        k.filter(|&k| slot == Some(self.states[k].owner))
+    }
+
     fn state_argument(&mut self, source: &mut Source) -> (fmi3FMUState, Option<usize>) {
         match source.below(8) {
             0 => (null_mut(), None),
@@ -1032,7 +1046,7 @@ impl Calls3 {
             self.fail("fmi3GetFMUState(NULL) returned fmi3OK".to_owned());
         };
         let values = self.values(slot);
-        match existing {
+        match self.owned_by(existing, slot) {
             Some(k) => {
                 if s != before {
                     self.fail("fmi3GetFMUState on an existing state moved it".to_owned());
@@ -1040,7 +1054,7 @@ impl Calls3 {
                 self.states[k].values = values;
             }
             None => {
-                if s.is_null() || s == foreign {
+                if s.is_null() || s == foreign || self.states.iter().any(|saved| saved.state == s) {
                     self.fail(format!(
                         "fmi3GetFMUState returned fmi3OK and the state {s:?}"
                     ));
@@ -1057,6 +1071,7 @@ impl Calls3 {
     fn set_state(&mut self, slot: Option<usize>, source: &mut Source) {
         let c = self.component(slot);
         let (s, k) = self.state_argument(source);
+        let k = self.owned_by(k, slot);
         // SAFETY: s is NULL, one of ours or readable foreign memory.
         let status = self.call(slot, format!("fmi3SetFMUState({s:?})"), || unsafe {
             fmi3SetFMUState(c, s)
@@ -1084,6 +1099,7 @@ impl Calls3 {
         let c = self.component(slot);
         let null_place = source.one_in(10);
         let (mut s, k) = self.state_argument(source);
+        let k = self.owned_by(k, slot);
         let place: *mut fmi3FMUState = if null_place { null_mut() } else { &mut s };
         // SAFETY: place is NULL or points to NULL, one of ours or readable foreign memory.
         let status = self.call(slot, format!("fmi3FreeFMUState({s:?})"), || unsafe {
@@ -1107,6 +1123,7 @@ impl Calls3 {
     fn serialize(&mut self, slot: Option<usize>, source: &mut Source) {
         let c = self.component(slot);
         let (s, k) = self.state_argument(source);
+        let k = self.owned_by(k, slot);
         let mut size = 0usize;
         let null_size = source.one_in(10);
         let size_ptr: *mut usize = if null_size { null_mut() } else { &mut size };
@@ -1231,7 +1248,7 @@ impl Calls3 {
             self.report.resealed_accepted += 1;
         }
         match into {
-            Some(k) if k != usize::MAX => {
+            Some(k) if k != usize::MAX && self.owned_by(Some(k), slot).is_some() => {
                 if s != before {
                     self.fail("fmi3DeserializeFMUState into a state moved it".into());
                 }
@@ -1264,7 +1281,7 @@ impl Drop for Calls3 {
             return;
         }
         for k in 0..SLOTS {
-            self.release(k);
+            self.release(k, k % 2 == 0);
         }
     }
 }
