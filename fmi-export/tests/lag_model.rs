@@ -15,6 +15,13 @@ use std::rc::Rc;
 struct LagParams {
     time_constant: f64,
     initial: f64,
+    /// Not used by the lag: fields for the table-rule tests ([`CLAMPED`], [`BROKEN`]).
+    share: f64,
+    floor: f64,
+    ceiling: f64,
+    /// Kept out of the serialized parameters, as a mistake the table rules catch.
+    #[serde(skip)]
+    unsaved: f64,
 }
 
 impl Default for LagParams {
@@ -22,6 +29,10 @@ impl Default for LagParams {
         LagParams {
             time_constant: 0.5,
             initial: 1.0,
+            share: 0.37,
+            floor: 0.0,
+            ceiling: 0.0,
+            unsaved: 0.0,
         }
     }
 }
@@ -458,8 +469,50 @@ fn a_notice_to_log_reaches_the_log_and_leaves_the_status_ok() {
     assert!(log.borrow().iter().any(|m| m == "starts high"));
 }
 
+/// A good table whose setters clamp into the declared bounds, as a setter may: the table rules
+/// must try a value inside them, and another than the start value (0.37 is the first value
+/// they try in [0, 1]).
+static CLAMPED: [Variable<Lag>; 4] = [
+    Variable::new(
+        "share",
+        None,
+        "a fraction, its start value where the rules look first",
+        Binding::Parameter {
+            get: |p: &LagParams| p.share,
+            set: |p: &mut LagParams, v| p.share = v.clamp(0.0, 1.0),
+        },
+    )
+    .bounded(Some(0.0), Some(1.0)),
+    Variable::new(
+        "floor",
+        Some("m"),
+        "bounded below only",
+        Binding::Parameter {
+            get: |p: &LagParams| p.floor,
+            set: |p: &mut LagParams, v| p.floor = v.max(0.0),
+        },
+    )
+    .bounded(Some(0.0), None),
+    Variable::new(
+        "ceiling",
+        Some("m"),
+        "bounded above only",
+        Binding::Parameter {
+            get: |p: &LagParams| p.ceiling,
+            set: |p: &mut LagParams, v| p.ceiling = v.min(0.0),
+        },
+    )
+    .bounded(None, Some(0.0)),
+    Variable::new(
+        "x_rad",
+        Some("rad"),
+        "a unit with a display unit, shown without one: allowed",
+        Binding::Output(|o: &LagOutput| o.value),
+    ),
+];
+
 /// A table with the mistakes [`variables::table_problems`] exists to catch.
-static BROKEN: [Variable<Lag>; 3] = [
+static BROKEN: [Variable<Lag>; 5] = [
     Variable::new(
         "tau",
         Some("s"),
@@ -482,17 +535,36 @@ static BROKEN: [Variable<Lag>; 3] = [
         "declared twice, in a unit nobody knows",
         Binding::Output(|o: &LagOutput| o.value),
     ),
+    Variable::new(
+        "gain",
+        None,
+        "bound to a field the saved state leaves out",
+        Binding::Parameter {
+            get: |p: &LagParams| p.unsaved,
+            set: |p: &mut LagParams, v| p.unsaved = v,
+        },
+    ),
+    Variable::new(
+        "y",
+        Some("m"),
+        "shown in a display unit of another unit",
+        Binding::Output(|o: &LagOutput| o.value),
+    )
+    .displayed("deg"),
 ];
 
 #[test]
 fn the_table_rules_hold_for_a_good_table_and_name_each_mistake_of_a_bad_one() {
     assert_eq!(variables::table_problems(&VARIABLES), Vec::<String>::new());
+    assert_eq!(variables::table_problems(&CLAMPED), Vec::<String>::new());
     let problems = variables::table_problems(&BROKEN);
     for expected in [
         "tau: its getter does not read what its setter wrote",
         "x depends on x_start, which is not a variable",
         "x is declared twice",
         "x: unit furlong is not in the catalogue",
+        "gain: its setter changes nothing",
+        "y: display unit Some(\"deg\") is not one of m",
     ] {
         assert!(
             problems.iter().any(|p| p == expected),
