@@ -127,18 +127,6 @@ impl<M: FmuModel> Snapshot<M> {
         }
     }
 
-    /// The life-cycle state this snapshot was taken in.
-    #[must_use]
-    pub fn life_state(&self) -> LifeState {
-        self.state
-    }
-
-    /// The communication point this snapshot was taken at (s).
-    #[must_use]
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-
     /// Whether the restored fields are consistent with each other and with the table.
     pub(crate) fn check(&self) -> Result<(), String> {
         if !(self.time.is_finite() && self.start_time.is_finite()) {

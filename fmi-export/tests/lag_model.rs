@@ -400,6 +400,75 @@ fn a_snapshot_with_values_outside_the_table_is_refused() {
     );
 }
 
+/// `bytes` with the first occurrence of `from` in them replaced by `to`, the length and the
+/// checksum made right again (a forged record that only the consistency checks can refuse).
+fn forged(bytes: &[u8], from: &[u8], to: &[u8]) -> Vec<u8> {
+    let at = bytes
+        .windows(from.len())
+        .position(|w| w == from)
+        .expect("the pattern is in the record");
+    let mut body = [&bytes[..at], to, &bytes[at + from.len()..bytes.len() - 8]].concat();
+    let length = (body.len() + 8) as u32;
+    body[12..16].copy_from_slice(&length.to_le_bytes());
+    let checksum = fmi_export::fmu_state::fnv1a_64(&body);
+    body.extend_from_slice(&checksum.to_le_bytes());
+    body
+}
+
+#[test]
+fn a_snapshot_with_a_non_finite_time_or_no_model_in_step_mode_is_refused() {
+    // Distinct values, to find each field in the record: start 0.125, stop 7.75, now 0.375.
+    let (mut i, _) = instance();
+    i.setup_experiment("setup", 0.125, Some(7.75)).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode("exit").unwrap();
+    i.do_step("step", 0.125, 0.25).unwrap();
+    let x = value(&mut i, "x");
+    let bytes = i.serialize(&i.snapshot());
+    let bits = |v: f64| v.to_le_bytes().to_vec();
+    // The model, Some(Lag { time_constant: 0.5, value: x }), in postcard: 1, then the fields.
+    let model = [vec![1], bits(0.5), bits(x)].concat();
+    for (what, from, to, reason) in [
+        (
+            "start time NaN",
+            bits(0.125),
+            bits(f64::NAN),
+            "the time is not finite",
+        ),
+        (
+            "time inf",
+            bits(0.375),
+            bits(f64::INFINITY),
+            "the time is not finite",
+        ),
+        (
+            "stop time NaN",
+            bits(7.75),
+            bits(f64::NAN),
+            "the stop time is not finite",
+        ),
+        ("no model", model, vec![0], "no model in state StepMode"),
+    ] {
+        let (other, log) = instance();
+        assert!(
+            other
+                .deserialize("deserialize", &forged(&bytes, &from, &to))
+                .is_err(),
+            "{what}"
+        );
+        assert!(
+            log.borrow().iter().any(|m| m.contains(reason)),
+            "{what}: {:?}",
+            log.borrow()
+        );
+    }
+    // The forging itself leaves a record that restores.
+    let (other, _) = instance();
+    assert!(other
+        .deserialize("deserialize", &forged(&bytes, &bits(7.75), &bits(7.75)))
+        .is_ok());
+}
+
 #[test]
 fn the_model_description_declares_what_the_table_says() {
     let xml = fmi_export::description::fmi2::model_description::<Lag>();
