@@ -204,18 +204,6 @@ impl<M: FmuModel> Instance<M> {
         self.now.time
     }
 
-    /// The parameters as they are set now.
-    #[must_use]
-    pub fn params(&self) -> &M::Parameters {
-        &self.now.params
-    }
-
-    /// The model, once it was initialized (or previewed in initialization mode).
-    #[must_use]
-    pub fn model(&self) -> Option<&M> {
-        self.now.model.as_ref()
-    }
-
     // ---- logging -------------------------------------------------------------------------
 
     /// Sends `message` to the master if its category is switched on.
@@ -678,12 +666,6 @@ impl<M: FmuModel> Instance<M> {
         } else {
             Err(self.not_a_state(function, argument, handle))
         }
-    }
-
-    /// How many FMU states the instance holds for the master.
-    #[must_use]
-    pub fn saved_states(&self) -> usize {
-        self.saved.len()
     }
 
     #[cold]

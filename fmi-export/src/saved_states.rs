@@ -71,16 +71,4 @@ impl<M: FmuModel> SavedStates<M> {
             None => false,
         }
     }
-
-    /// How many states are held.
-    #[must_use]
-    pub fn len(&self) -> usize {
-        self.states.len()
-    }
-
-    /// Whether no state is held.
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.states.is_empty()
-    }
 }

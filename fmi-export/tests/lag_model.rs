@@ -416,6 +416,34 @@ fn forged(bytes: &[u8], from: &[u8], to: &[u8]) -> Vec<u8> {
 }
 
 #[test]
+fn bad_step_sizes_are_refused_and_times_match_to_a_relative_tolerance() {
+    let (mut i, log) = instance();
+    assert_eq!(i.name(), "unit");
+    i.setup_experiment("setup", 100.0, Some(101.0)).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode("exit").unwrap();
+    for step in [0.0, -0.01, f64::INFINITY, f64::NAN] {
+        assert!(i.do_step("step", 100.0, step).is_err(), "{step}");
+        assert!(
+            log.borrow().iter().any(|m| m
+                == &format!("step: communicationStepSize = {step} must be a finite number > 0")),
+            "{step}: {:?}",
+            log.borrow()
+        );
+    }
+    assert_eq!(i.time(), 100.0);
+    // A master that accumulates t += h at t = 100 s is off by rounding: a communication point
+    // and a stop time within 1e-9 relative are the FMU's, and only beyond that a mismatch.
+    let rounding = 0.4e-9 * 100.0;
+    assert_eq!(i.do_step("step", 100.0 + rounding, 0.5), Ok(Status::Ok));
+    assert_eq!(i.time(), 100.5 + rounding);
+    assert!(i.do_step("step", 100.5 + 4.0 * rounding, 0.5).is_err());
+    // The last step may end past the stop time by as much.
+    assert_eq!(i.do_step("step", i.time(), 0.5 + rounding), Ok(Status::Ok));
+    assert!(i.time() > 101.0);
+}
+
+#[test]
 fn a_snapshot_with_a_non_finite_time_or_no_model_in_step_mode_is_refused() {
     // Distinct values, to find each field in the record: start 0.125, stop 7.75, now 0.375.
     let (mut i, _) = instance();
