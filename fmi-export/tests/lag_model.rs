@@ -17,6 +17,8 @@ struct LagParams {
     initial: f64,
     /// Not used by the lag: fields for the table-rule tests ([`CLAMPED`], [`BROKEN`]).
     share: f64,
+    level: f64,
+    offset: f64,
     floor: f64,
     ceiling: f64,
     /// Kept out of the serialized parameters, as a mistake the table rules catch.
@@ -30,6 +32,9 @@ impl Default for LagParams {
             time_constant: 0.5,
             initial: 1.0,
             share: 0.37,
+            level: 100.0,
+            // Where the rules look first in [100, 100.5], computed as they compute it.
+            offset: 100.0 + 0.37 * (100.5 - 100.0),
             floor: 0.0,
             ceiling: 0.0,
             unsaved: 0.0,
@@ -568,8 +573,9 @@ fn a_notice_to_log_reaches_the_log_and_leaves_the_status_ok() {
 
 /// A good table whose setters clamp into the declared bounds, as a setter may: the table rules
 /// must try a value inside them, and another than the start value (0.37 is the first value
-/// they try in [0, 1]).
-static CLAMPED: [Variable<Lag>; 4] = [
+/// they try in [0, 1]). A narrow range far from zero, [100, 100.5], is one that only the
+/// right formula stays inside.
+static CLAMPED: [Variable<Lag>; 6] = [
     Variable::new(
         "share",
         None,
@@ -580,6 +586,26 @@ static CLAMPED: [Variable<Lag>; 4] = [
         },
     )
     .bounded(Some(0.0), Some(1.0)),
+    Variable::new(
+        "level",
+        Some("m"),
+        "a narrow range far from zero",
+        Binding::Parameter {
+            get: |p: &LagParams| p.level,
+            set: |p: &mut LagParams, v| p.level = v.clamp(100.0, 100.5),
+        },
+    )
+    .bounded(Some(100.0), Some(100.5)),
+    Variable::new(
+        "offset",
+        Some("m"),
+        "the same range, its start value where the rules look first",
+        Binding::Parameter {
+            get: |p: &LagParams| p.offset,
+            set: |p: &mut LagParams, v| p.offset = v.clamp(100.0, 100.5),
+        },
+    )
+    .bounded(Some(100.0), Some(100.5)),
     Variable::new(
         "floor",
         Some("m"),
