@@ -3,13 +3,12 @@
 //! been allocated by the functions of the FMU interface"; fmi3FreeInstance alike): the bytes
 //! live on this thread's heap are the same before fmi2Instantiate and after fmi2FreeInstance.
 
+mod both_versions;
 mod master2;
 mod master3;
 
-use aeroelastic_wing_fmu::fmi2_exports::*;
-use aeroelastic_wing_fmu::fmi3_exports::*;
-use fmi_export::fmi2::fmi2Status;
-use fmi_export::fmi3::fmi3Status;
+use both_versions::{instantiate, State, Version, VERSIONS};
+use fmi_export::Status;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::ptr::null_mut;
@@ -42,92 +41,38 @@ fn live() -> isize {
     LIVE.with(Cell::get)
 }
 
-/// Heap bytes (held by the instance, measured before the free, and left after it) of an
-/// FMI 2.0 instance that saves three states and deserializes a fourth, and frees none of them.
-/// The master's log is emptied before each measurement: the messages are the master's bytes.
-fn fmi2_states_left_to_free_instance(master: &master2::Master) -> (isize, isize) {
-    master.clear();
+/// Heap bytes held (measured before the free) and left (after it) by an instance through
+/// `version`'s API that saves three states and deserializes a fourth, and frees none of them.
+/// The importer's side, its log included, is made and dropped within the measurement too.
+fn states_left_to_free_instance(version: Version) -> (isize, isize) {
     let before = live();
-    let c = master.instantiate();
-    assert_eq!(c.initialize(), fmi2Status::fmi2OK);
-    assert_eq!(c.step(0.0, 1e-3), fmi2Status::fmi2OK);
-    let mut states = [null_mut(); 4];
-    unsafe {
-        for state in &mut states[..3] {
-            assert_eq!(fmi2GetFMUstate(c.0, state), fmi2Status::fmi2OK);
-        }
-        let mut size = 0;
-        assert_eq!(
-            fmi2SerializedFMUstateSize(c.0, states[0], &mut size),
-            fmi2Status::fmi2OK
-        );
-        let mut bytes = vec![0; size];
-        assert_eq!(
-            fmi2SerializeFMUstate(c.0, states[0], bytes.as_mut_ptr(), size),
-            fmi2Status::fmi2OK
-        );
-        assert_eq!(
-            fmi2DeSerializeFMUstate(c.0, bytes.as_ptr(), size, &mut states[3]),
-            fmi2Status::fmi2OK
-        );
+    let c = instantiate(version);
+    assert_eq!(c.initialize(), Status::Ok);
+    assert_eq!(c.step(0.0, 1e-3), Status::Ok);
+    let mut states: [State; 4] = [null_mut(); 4];
+    for state in &mut states[..3] {
+        assert_eq!(c.get_state(state), Status::Ok);
     }
-    master.clear();
+    let mut size = 0;
+    assert_eq!(c.serialized_size(states[0], &mut size), Status::Ok);
+    let mut bytes = vec![0; size];
+    assert_eq!(c.serialize_into(states[0], &mut bytes), Status::Ok);
+    assert_eq!(c.deserialize(&bytes, &mut states[3]), Status::Ok);
+    drop(bytes);
     let held = live() - before;
-    drop(c); // fmi2FreeInstance, with the four states still unfreed
-    master.clear();
-    (held, live() - before)
-}
-
-/// As [`fmi2_states_left_to_free_instance`], through FMI 3.0.
-fn fmi3_states_left_to_free_instance(importer: &master3::Importer) -> (isize, isize) {
-    let clear = || importer.log.lock().unwrap().clear();
-    clear();
-    let before = live();
-    let c = importer.instantiate();
-    assert_eq!(c.initialize(), fmi3Status::fmi3OK);
-    assert_eq!(c.step(0.0, 1e-3).status, fmi3Status::fmi3OK);
-    let mut states = [null_mut(); 4];
-    unsafe {
-        for state in &mut states[..3] {
-            assert_eq!(fmi3GetFMUState(c.0, state), fmi3Status::fmi3OK);
-        }
-        let mut size = 0;
-        assert_eq!(
-            fmi3SerializedFMUStateSize(c.0, states[0], &mut size),
-            fmi3Status::fmi3OK
-        );
-        let mut bytes = vec![0; size];
-        assert_eq!(
-            fmi3SerializeFMUState(c.0, states[0], bytes.as_mut_ptr(), size),
-            fmi3Status::fmi3OK
-        );
-        assert_eq!(
-            fmi3DeserializeFMUState(c.0, bytes.as_ptr(), size, &mut states[3]),
-            fmi3Status::fmi3OK
-        );
-    }
-    clear();
-    let held = live() - before;
-    drop(c);
-    clear();
+    drop(c); // FreeInstance, with the four states still unfreed, then the importer's log
     (held, live() - before)
 }
 
 #[test]
 fn free_instance_frees_the_fmu_states_the_master_did_not() {
-    let master = master2::Master::new();
-    let importer = master3::Importer::new();
-    // Once to fill what is made once per process and thread (the token, the panic hook) and
-    // to let the logs' vectors grow to their size, then measured.
-    fmi2_states_left_to_free_instance(&master);
-    fmi3_states_left_to_free_instance(&importer);
-    for (version, (held, left)) in [
-        ("FMI 2.0", fmi2_states_left_to_free_instance(&master)),
-        ("FMI 3.0", fmi3_states_left_to_free_instance(&importer)),
-    ] {
+    for version in VERSIONS {
+        // Once to fill what is made once per process and thread (the token, the panic hook),
+        // then measured.
+        states_left_to_free_instance(version);
+        let (held, left) = states_left_to_free_instance(version);
         // The instrument sees the instance and its four states (each a copy of the wing).
-        assert!(held > 4 * 1000, "{version}: only {held} bytes held");
-        // The logs were emptied and keep their capacity: every byte left is the instance's.
-        assert_eq!(left, 0, "{version}: {left} of {held} bytes not freed");
+        assert!(held > 4 * 1000, "{version:?}: only {held} bytes held");
+        assert_eq!(left, 0, "{version:?}: {left} of {held} bytes not freed");
     }
 }
