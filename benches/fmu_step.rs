@@ -45,17 +45,17 @@ fn benches(c: &mut Criterion) {
     for _ in 0..WARM_UP_STEPS {
         integrator.step(&model, &mut state, &mut contacts, &inputs, h);
     }
-    group.bench_function("rk4_step_native", |b| {
-        b.iter(|| {
-            integrator.step(
-                &model,
-                &mut state,
-                &mut contacts,
-                black_box(&inputs),
-                black_box(h),
-            )
-        })
-    });
+    // One native RK4 step, the unit every ratio below is measured in.
+    let mut rk4_step = || {
+        integrator.step(
+            &model,
+            &mut state,
+            &mut contacts,
+            black_box(&inputs),
+            black_box(h),
+        )
+    };
+    group.bench_function("rk4_step_native", |b| b.iter(&mut rk4_step));
 
     for _ in 0..WARM_UP_STEPS {
         wing.advance(h, inputs).expect("finite");
@@ -99,15 +99,7 @@ fn benches(c: &mut Criterion) {
         });
         let mut failed = 0_usize;
         let (ratio, native, fmu) = paired::paired_ratio(
-            || {
-                integrator.step(
-                    &model,
-                    &mut state,
-                    &mut contacts,
-                    black_box(&inputs),
-                    black_box(h),
-                )
-            },
+            &mut rk4_step,
             || {
                 if instance.do_step(black_box(time), black_box(h)) != fmi2Status::fmi2OK {
                     failed += 1;
@@ -122,15 +114,7 @@ fn benches(c: &mut Criterion) {
             "paired blocks: fmi2DoStep / rk4 step = {ratio:.3} (fastest blocks {fmu:.1} ns / {native:.1} ns)"
         );
         let (ratio, native, integrate) = paired::paired_ratio(
-            || {
-                integrator.step(
-                    &model,
-                    &mut state,
-                    &mut contacts,
-                    black_box(&inputs),
-                    black_box(h),
-                )
-            },
+            &mut rk4_step,
             || {
                 black_box(wing.integrate(black_box(h), black_box(&inputs))).ok();
             },
