@@ -572,15 +572,20 @@ impl<M: FmuModel> Instance<M> {
     /// Makes `saved` the instance's state (fmi2SetFMUstate, fmi3SetFMUState).
     pub fn restore(&mut self, saved: &Snapshot<M>) -> CallResult {
         self.now.clone_from(saved);
+        Ok(self.restored())
+    }
+
+    /// Logs that the state now in place was restored.
+    fn restored(&self) -> Status {
         self.log(
             Status::Ok,
             Category::Events,
             &format!(
                 "FMU state restored: t = {}, state {:?}",
-                saved.time, saved.state
+                self.now.time, self.now.state
             ),
         );
-        Ok(Status::Ok)
+        Status::Ok
     }
 
     // ---- FMU states held for the master (see [`SavedStates`]) --------------------------------
@@ -640,15 +645,7 @@ impl<M: FmuModel> Instance<M> {
             return Err(self.not_a_state(function, argument, handle));
         };
         self.now.clone_from(saved);
-        self.log(
-            Status::Ok,
-            Category::Events,
-            &format!(
-                "FMU state restored: t = {}, state {:?}",
-                self.now.time, self.now.state
-            ),
-        );
-        Ok(Status::Ok)
+        Ok(self.restored())
     }
 
     /// FreeFMUState: frees the saved state behind `handle`.
