@@ -16,7 +16,7 @@ use aeroelastic_wing::model::Model;
 use aeroelastic_wing::solver::Integrator;
 use aeroelastic_wing::{Inputs, Params, Solver, Wing};
 use criterion::{criterion_group, criterion_main, Criterion};
-use fmi_export::fmi2::fmi2Status;
+use fmi_tandem::fmi2::fmi2Status;
 use std::hint::black_box;
 use std::path::PathBuf;
 

@@ -19,7 +19,7 @@
 mod fmu_ffi;
 
 use aeroelastic_wing::{analysis, Inputs, Params, Wing};
-use fmi_export::fmi2::fmi2Status;
+use fmi_tandem::fmi2::fmi2Status;
 use std::error::Error;
 use std::fmt::Write as _;
 use std::path::PathBuf;

@@ -8,7 +8,7 @@
 //! The crate is a plain Rust library ([`Wing`], [`Params`], [`analysis`], limit-cycle
 //! continuation in [`continuation`], parallel parameter sweeps in [`sweep`]) with no FMI in it
 //! and no C symbols; the `AeroelasticWing` FMUs are built from it by the `aeroelastic-wing-fmu`
-//! crate (`fmus/wing`) on the `fmi-export` layer.
+//! crate (`fmus/wing`) on the `fmi-tandem` layer.
 //!
 //! ```
 //! use aeroelastic_wing::{analysis, Inputs, Params, Wing};

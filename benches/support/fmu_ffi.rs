@@ -7,11 +7,11 @@
 #![allow(dead_code)]
 
 use aeroelastic_wing_fmu::WingFmu;
-use fmi_export::fmi2::{
+use fmi_tandem::fmi2::{
     fmi2CallbackFunctions, fmi2Component, fmi2Status, fmi2String, fmi2ValueReference,
     FMI2_CO_SIMULATION,
 };
-use fmi_export::variables;
+use fmi_tandem::variables;
 
 /// The FMU's model identifier: its archive's and binary's name.
 const MODEL_IDENTIFIER: &str = "AeroelasticWing";

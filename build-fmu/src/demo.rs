@@ -1,7 +1,7 @@
 //! A short run of the packaged binary through its C API, as a master would do it: proof that
 //! the FMU loads, instantiates with its GUID, initializes and steps.
 
-use fmi_export::fmi2::{
+use fmi_tandem::fmi2::{
     fmi2CallbackFunctions, fmi2Component, fmi2ComponentEnvironment, fmi2Status, fmi2String,
     fmi2ValueReference, FMI2_CO_SIMULATION,
 };

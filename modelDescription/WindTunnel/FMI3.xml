@@ -8,7 +8,7 @@
   version="0.1.0"
   copyright="AeroelasticWing contributors"
   license="MIT OR Apache-2.0"
-  generationTool="fmi-export 0.1.0"
+  generationTool="fmi-tandem 0.1.0"
   variableNamingConvention="flat">
   <CoSimulation
     modelIdentifier="WindTunnel"

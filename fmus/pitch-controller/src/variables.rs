@@ -1,11 +1,11 @@
-//! The PitchController FMU's variables: one table from which `fmi-export` produces the
+//! The PitchController FMU's variables: one table from which `fmi-tandem` produces the
 //! getters and setters, the modelDescription, the documentation and the instantiation token.
 //!
 //! The value reference of a variable is its position in [`VARIABLES`].
 
 use crate::control::{ControllerParams, Law, Measurements};
 use crate::{ControllerOutputs, PitchControllerFmu};
-use fmi_export::{Binding, Dependencies, Enumeration, Variable};
+use fmi_tandem::{Binding, Dependencies, Enumeration, Variable};
 
 /// The control law: values of the `law` parameter.
 pub static LAW_TYPE: Enumeration = Enumeration {
@@ -125,7 +125,7 @@ mod tests {
     #[test]
     fn the_table_keeps_the_layers_rules() {
         assert_eq!(
-            fmi_export::variables::table_problems(&VARIABLES),
+            fmi_tandem::variables::table_problems(&VARIABLES),
             Vec::<String>::new()
         );
     }

@@ -1,6 +1,6 @@
 //! The committed modelDescription/WindTunnel/ files are the ones the variable table produces.
 
-use fmi_export::description::files;
+use fmi_tandem::description::files;
 
 #[test]
 fn committed_model_description_is_not_stale() {

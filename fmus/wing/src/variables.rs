@@ -1,13 +1,13 @@
 //! The wing FMU's variables (SPEC section 4): one table from which the getters and setters of
 //! both FMI adapters, the modelDescription files, the documentation and the instantiation
-//! token are all produced (by `fmi-export`).
+//! token are all produced (by `fmi-tandem`).
 //!
 //! The value reference of a variable is its position in [`VARIABLES`], so a lookup is an index.
 
 use crate::{NoticePolicy, WingFmu, WingParams};
 use aeroelastic_wing::params::{limits, Limits};
 use aeroelastic_wing::{AeroModel, Inputs, Outputs, Params, Solver};
-use fmi_export::{Binding, Dependencies, Enumeration, Variable};
+use fmi_tandem::{Binding, Dependencies, Enumeration, Variable};
 use serde::{Deserialize, Serialize};
 
 /// The integrator choice: values of the `solver` parameter.
@@ -322,7 +322,7 @@ pub fn calculated_parameters(params: &Params) -> (Calculated, bool) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi_export::variables::{self, Causality, Kind};
+    use fmi_tandem::variables::{self, Causality, Kind};
 
     fn by_name(name: &str) -> Option<&'static Var> {
         variables::by_name::<WingFmu>(name)

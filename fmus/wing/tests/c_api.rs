@@ -5,8 +5,8 @@ mod master2;
 
 use aeroelastic_wing_fmu::fmi2_exports::*;
 use aeroelastic_wing_fmu::WingFmu;
-use fmi_export::fmi2::*;
-use fmi_export::variables;
+use fmi_tandem::fmi2::*;
+use fmi_tandem::variables;
 use master2::{vr, Instance, Master};
 use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};

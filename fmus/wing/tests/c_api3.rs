@@ -6,8 +6,8 @@ mod master3;
 
 use aeroelastic_wing_fmu::fmi3_exports::*;
 use aeroelastic_wing_fmu::WingFmu;
-use fmi_export::fmi3::*;
-use fmi_export::variables;
+use fmi_tandem::fmi3::*;
+use fmi_tandem::variables;
 use master3::{log_message, vr, Importer, Instance, Options, Step};
 use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};

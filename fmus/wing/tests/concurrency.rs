@@ -6,7 +6,7 @@ mod master2;
 mod master3;
 
 use aeroelastic_wing_fmu::fmi2_exports::*;
-use fmi_export::fmi2::*;
+use fmi_tandem::fmi2::*;
 use master2::{vr, Instance, Master};
 
 const RUNS: usize = 64;
@@ -67,7 +67,7 @@ fn step(c: &Instance, n: usize) -> [u64; 8] {
 /// Run `k` through FMI 3.0: the same parameters as [`start`].
 fn start3(importer: &master3::Importer, k: usize) -> master3::Instance {
     use aeroelastic_wing_fmu::fmi3_exports::fmi3SetInt64;
-    use fmi_export::fmi3::fmi3Status;
+    use fmi_tandem::fmi3::fmi3Status;
     let c = importer.instantiate();
     let reals = [
         ("xi", 0.09 * (k % 3) as f64),
@@ -91,7 +91,7 @@ fn start3(importer: &master3::Importer, k: usize) -> master3::Instance {
 
 fn step3(c: &master3::Instance, n: usize) -> [u64; 8] {
     use aeroelastic_wing_fmu::fmi3_exports::fmi3GetFloat64;
-    use fmi_export::fmi3::fmi3Status;
+    use fmi_tandem::fmi3::fmi3Status;
     let result = c.step(n as f64 * H, H);
     assert_ne!(result.status, fmi3Status::fmi3Error);
     let vrs = OUTPUTS.map(vr);

@@ -13,7 +13,7 @@ use fmi::fmi3::instance::InstanceCS;
 use fmi::fmi3::schema::{Causality, TypeDefinition};
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
 use fmi::traits::FmiImport;
-use fmi_export::variables::{self, Kind};
+use fmi_tandem::variables::{self, Kind};
 
 /// The outputs in table order.
 const OUTPUTS: [&str; 8] = [

@@ -8,7 +8,7 @@ use aeroelastic_wing_fmu::variables::VARIABLES;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
-use fmi_export::variables::{Causality, Kind};
+use fmi_tandem::variables::{Causality, Kind};
 
 /// The outputs in table order, as the FMU reports them.
 const OUTPUTS: [&str; 8] = [

@@ -10,8 +10,8 @@ mod master3;
 
 use aeroelastic_wing_fmu::WingFmu;
 use both_versions::{instantiate, Fmu, State, Version, VERSIONS};
-use fmi_export::fmu_state::{fnv1a_64, FORMAT_VERSION};
-use fmi_export::Status;
+use fmi_tandem::fmu_state::{fnv1a_64, FORMAT_VERSION};
+use fmi_tandem::Status;
 use master2::vr;
 use std::ptr::null_mut;
 
@@ -385,7 +385,7 @@ fn another_models_state_is_refused_with_a_message() {
 fn another_interfaces_state_is_refused_with_a_message() {
     for version in VERSIONS {
         let mut other = body(&saved_bytes(version));
-        let token = fmi_export::variables::token::<WingFmu>();
+        let token = fmi_tandem::variables::token::<WingFmu>();
         let at = other
             .windows(token.len())
             .position(|w| w == token.as_bytes())

@@ -8,7 +8,7 @@ mod master2;
 mod master3;
 
 use both_versions::{instantiate, State, Version, VERSIONS};
-use fmi_export::Status;
+use fmi_tandem::Status;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::ptr::null_mut;

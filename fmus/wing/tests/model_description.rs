@@ -2,7 +2,7 @@
 //! table produces.
 
 use aeroelastic_wing_fmu::WingFmu;
-use fmi_export::description::{fmi2, fmi3};
+use fmi_tandem::description::{fmi2, fmi3};
 
 fn assert_committed(file: &str, generated: &str) {
     let path = format!(
@@ -32,7 +32,7 @@ fn committed_fmi3_model_description_is_not_stale() {
 #[test]
 fn readme_lists_every_variable_with_its_causality_and_unit() {
     use aeroelastic_wing_fmu::variables::VARIABLES;
-    use fmi_export::variables::Kind;
+    use fmi_tandem::variables::Kind;
     let readme = include_str!("../../../README.md");
     let section = readme
         .split("\n## ")

@@ -4,9 +4,9 @@
 use aeroelastic_wing_fmu::fmi2_exports::*;
 use aeroelastic_wing_fmu::fmi3_exports::*;
 use aeroelastic_wing_fmu::WingFmu;
-use fmi_export::fmi2::*;
-use fmi_export::fmi3::*;
-use fmi_export::variables;
+use fmi_tandem::fmi2::*;
+use fmi_tandem::fmi3::*;
+use fmi_tandem::variables;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::ffi::CString;

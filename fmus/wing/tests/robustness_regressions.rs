@@ -6,7 +6,7 @@ mod master2;
 mod master3;
 
 use aeroelastic_wing_fmu::fmi2_exports::*;
-use fmi_export::fmi2::*;
+use fmi_tandem::fmi2::*;
 use master2::Master;
 
 const OK: fmi2Status = fmi2Status::fmi2OK;
@@ -54,7 +54,7 @@ fn a_huge_finite_input_is_refused_rather_than_making_infinite_outputs() {
 
 #[test]
 fn an_accepted_fmi3_step_does_not_repeat_an_old_termination_request() {
-    use fmi_export::fmi3::fmi3Status;
+    use fmi_tandem::fmi3::fmi3Status;
     let importer = master3::Importer::new();
     let c = importer.instantiate();
     assert_eq!(c.initialize(), fmi3Status::fmi3OK);

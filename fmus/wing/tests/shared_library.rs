@@ -6,7 +6,7 @@ mod master2;
 mod packaged;
 
 use aeroelastic_wing_fmu::WingFmu;
-use fmi_export::fmi2::*;
+use fmi_tandem::fmi2::*;
 use master2::{vr, Master};
 use std::ffi::{c_char, CString};
 use std::path::{Path, PathBuf};
@@ -95,7 +95,7 @@ fn load_and_run(path: &Path, guid: &CString, master: &Master) -> u64 {
 #[test]
 fn the_shared_library_loads_and_unloads_a_hundred_times() {
     let path = binary();
-    let guid = CString::new(fmi_export::variables::token::<WingFmu>()).unwrap();
+    let guid = CString::new(fmi_tandem::variables::token::<WingFmu>()).unwrap();
     let master = Master::new();
     let first = load_and_run(&path, &guid, &master);
     assert!(f64::from_bits(first).is_finite());

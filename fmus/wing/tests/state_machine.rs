@@ -1,7 +1,7 @@
 //! Every exported function in every life-cycle state an instance can reach, through both C
 //! APIs of the rlib (as the packaged binary), checked against the standards' tables written
 //! out here from the standards themselves, independently of the layer's table
-//! (`fmi-export/src/state_machine.rs`):
+//! (`fmi-tandem/src/state_machine.rs`):
 //!
 //! - a call the table allows is not refused as an illegal call sequence (it may still fail for
 //!   a reason of its own, such as a function this FMU does not offer);
@@ -17,8 +17,8 @@ mod master2;
 mod master3;
 
 use aeroelastic_wing_fmu::{fmi2_exports as f2, fmi3_exports as f3};
-use fmi_export::fmi2::{self, fmi2Status};
-use fmi_export::fmi3::{self, fmi3Status};
+use fmi_tandem::fmi2::{self, fmi2Status};
+use fmi_tandem::fmi3::{self, fmi3Status};
 use std::ffi::c_char;
 use std::ptr::{null, null_mut};
 

@@ -11,8 +11,8 @@ mod master3;
 
 use aeroelastic_wing_fmu::fmi2_exports::*;
 use aeroelastic_wing_fmu::fmi3_exports::*;
-use fmi_export::fmi2::fmi2Status;
-use fmi_export::fmi3::fmi3Status;
+use fmi_tandem::fmi2::fmi2Status;
+use fmi_tandem::fmi3::fmi3Status;
 
 /// 10 s in 1 ms steps, as in the paper's figures.
 const STOP_TIME: f64 = 10.0;

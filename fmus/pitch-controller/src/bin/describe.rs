@@ -6,5 +6,5 @@ fn main() -> std::io::Result<()> {
         .nth(1)
         .map(std::path::PathBuf::from)
         .ok_or_else(|| std::io::Error::other("usage: describe-pitch-controller DIR"))?;
-    fmi_export::description::write_files::<pitch_controller_fmu::PitchControllerFmu>(&dir)
+    fmi_tandem::description::write_files::<pitch_controller_fmu::PitchControllerFmu>(&dir)
 }

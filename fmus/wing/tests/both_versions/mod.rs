@@ -7,9 +7,9 @@ use crate::master2::{self, vr};
 use crate::master3;
 use aeroelastic_wing_fmu::fmi2_exports::*;
 use aeroelastic_wing_fmu::fmi3_exports::*;
-use fmi_export::fmi2::*;
-use fmi_export::fmi3::*;
-use fmi_export::Status;
+use fmi_tandem::fmi2::*;
+use fmi_tandem::fmi3::*;
+use fmi_tandem::Status;
 use std::ffi::c_void;
 
 /// A saved FMU state (`fmi2FMUstate`, `fmi3FMUState`).

@@ -23,10 +23,10 @@
 use crate::master2::Master;
 use aeroelastic_wing_fmu::fmi2_exports::*;
 use aeroelastic_wing_fmu::WingFmu;
-use fmi_export::fmi2::*;
-use fmi_export::fmu_state::fnv1a_64;
-use fmi_export::variables;
-use fmi_export::{Category, FmuModel, Kind, Variable};
+use fmi_tandem::fmi2::*;
+use fmi_tandem::fmu_state::fnv1a_64;
+use fmi_tandem::variables;
+use fmi_tandem::{Category, Kind, TandemModel, Variable};
 use std::cell::Cell;
 use std::collections::VecDeque;
 use std::ffi::{c_char, CString};
@@ -334,7 +334,7 @@ pub const KNOWN_BUGS: KnownBugs = KnownBugs {
 
 /// `value` for `v`, kept within +-1e12 for the inputs while [`KnownBugs::unbounded_inputs`].
 pub fn avoiding_known_bugs(v: Option<&Variable<WingFmu>>, value: f64) -> f64 {
-    let input = v.is_some_and(|v| v.causality == fmi_export::variables::Causality::Input);
+    let input = v.is_some_and(|v| v.causality == fmi_tandem::variables::Causality::Input);
     if KNOWN_BUGS.unbounded_inputs && input && value.is_finite() {
         value.clamp(-1e12, 1e12)
     } else {
@@ -583,7 +583,7 @@ impl Calls {
             }
             Op::GetInteger | Op::GetBoolean => {
                 let kind = if matches!(op, Op::GetInteger) {
-                    fmi_export::INTEGER
+                    fmi_tandem::INTEGER
                 } else {
                     Kind::Boolean
                 };
@@ -986,7 +986,7 @@ impl Calls {
         let kind = if boolean {
             Kind::Boolean
         } else {
-            fmi_export::INTEGER
+            fmi_tandem::INTEGER
         };
         let vrs = self.value_references(source, kind);
         let values: Vec<i32> = vrs
@@ -1680,7 +1680,7 @@ pub fn garbage(source: &mut Source) -> Vec<u8> {
     let n = source.pick(&[0, 1, 8, 16, 40, 300]);
     let mut bytes: Vec<u8> = (0..n).map(|_| source.word() as u8).collect();
     if n >= 8 && source.one_in(2) {
-        bytes[..8].copy_from_slice(&fmi_export::fmu_state::MAGIC);
+        bytes[..8].copy_from_slice(&fmi_tandem::fmu_state::MAGIC);
     }
     bytes
 }

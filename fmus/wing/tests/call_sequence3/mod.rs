@@ -14,9 +14,9 @@ use crate::call_sequence::{
 use crate::master3::{log_message, Importer};
 use aeroelastic_wing_fmu::fmi3_exports::*;
 use aeroelastic_wing_fmu::WingFmu;
-use fmi_export::fmi3::*;
-use fmi_export::variables;
-use fmi_export::{Category, FmuModel, Kind};
+use fmi_tandem::fmi3::*;
+use fmi_tandem::variables;
+use fmi_tandem::{Category, Kind, TandemModel};
 use std::collections::VecDeque;
 use std::ffi::{c_char, CString};
 use std::fmt::Write as _;

@@ -5,8 +5,8 @@
 
 use aeroelastic_wing_fmu::fmi2_exports::*;
 use aeroelastic_wing_fmu::WingFmu;
-use fmi_export::fmi2::*;
-use fmi_export::variables;
+use fmi_tandem::fmi2::*;
+use fmi_tandem::variables;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::ptr::null;
 use std::sync::Mutex;

@@ -6,8 +6,8 @@
 
 use aeroelastic_wing_fmu::fmi3_exports::*;
 use aeroelastic_wing_fmu::WingFmu;
-use fmi_export::fmi3::*;
-use fmi_export::variables;
+use fmi_tandem::fmi3::*;
+use fmi_tandem::variables;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr::null;
 use std::sync::Mutex;

@@ -1,8 +1,22 @@
-//! # fmi-export
+//! # fmi-tandem
 //!
-//! Exports a Rust model as FMI 2.0 and FMI 3.0 co-simulation FMUs. A model implements
-//! [`FmuModel`] (its variable table, initialization, one communication step, its outputs; its
-//! state through serde); the layer does the rest:
+//! Exports a Rust model as FMI 2.0 and FMI 3.0 co-simulation FMUs, in tandem: one variable table
+//! serves both standards from one binary. A model implements [`TandemModel`] (its variable table,
+//! initialization, one communication step, its outputs; its state through serde); the layer
+//! does the rest.
+//!
+//! Not to be confused with rust-fmi's published `fmi-export` crate (an FMI 3.0 exporter with
+//! a derive macro), whose trait and macro this crate's once shared names with. This one differs:
+//!
+//! - **both versions from one table**: the same [`Variable`] table gives the FMI 2.0 and 3.0
+//!   C APIs, both modelDescription files and the instantiation token, so neither can drift;
+//! - **the standards' state machines** ([`state_machine`]) as tables, checked first by every
+//!   exported function, so a call in the wrong state is refused with a logged message;
+//! - **a versioned, checksummed, serialisable FMU state** ([`fmu_state`]), owned by its
+//!   instance ([`saved_states`]);
+//! - every exported function catches panics and turns them into an error status.
+//!
+//! The modules:
 //!
 //! - [`variables`]: the table types, from which getters, setters, min/max and type checks, the
 //!   modelDescription files and the instantiation token all come;
@@ -12,12 +26,12 @@
 //!   checked first by every exported function;
 //! - [`fmu_state`]: the versioned, checksummed byte format of a serialized FMU state;
 //! - [`fmi2`], [`fmi3`]: the C APIs, generic over the model, exported for one model by
-//!   [`export_fmi2!`] and [`export_fmi3!`] (or both at once by [`export_fmu!`]); what they
+//!   [`export_fmi2!`] and [`export_fmi3!`] (or both at once by [`export_tandem_fmu!`]); what they
 //!   share beyond their signatures is in [`adapter`];
 //! - [`description`]: modelDescription.xml and documentation/index.html.
 //!
 //! The FMU crate of a model is then a table, a trait impl and one line:
-//! `fmi_export::export_fmu!(MyModel);`. All `unsafe` code lives in this crate's adapters.
+//! `fmi_tandem::export_tandem_fmu!(MyModel);`. All `unsafe` code lives in this crate's adapters.
 
 #![warn(missing_docs)]
 
@@ -36,7 +50,7 @@ pub mod variables;
 
 pub use instance::{Instance, LifeState, Snapshot};
 pub use logging::{CallResult, Category, Status};
-pub use model::{FmuModel, ModelInfo, Notice, StepFailure, StepReport};
+pub use model::{ModelInfo, Notice, StepFailure, StepReport, TandemModel};
 pub use state_machine::Function;
 pub use variables::{Binding, Dependencies, Enumeration, Kind, Variable};
 

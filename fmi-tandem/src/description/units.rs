@@ -65,7 +65,7 @@ pub fn find(name: &str) -> Option<&'static Unit> {
 /// A unit that is not in the catalogue, or a display unit it does not declare (a mistake in
 /// the model's table, caught by its tests).
 #[must_use]
-pub fn used<M: crate::FmuModel>() -> Vec<&'static Unit> {
+pub fn used<M: crate::TandemModel>() -> Vec<&'static Unit> {
     for v in M::variables() {
         if let Some(name) = v.unit {
             let unit = find(name)

@@ -2,11 +2,11 @@
 //! 13: the call returns Error, the log names the message and the location, the instance is in
 //! the Error state, and nothing reaches the host's stderr. A panic outside a call still prints.
 
-use fmi_export::fmi2::api::*;
-use fmi_export::fmi2::fmi2Status::{fmi2Error as ERROR, fmi2OK as OK};
-use fmi_export::instance::Version;
-use fmi_export::{
-    Binding, FmuModel, Instance, LifeState, ModelInfo, Notice, StepFailure, StepReport, Variable,
+use fmi_tandem::fmi2::api::*;
+use fmi_tandem::fmi2::fmi2Status::{fmi2Error as ERROR, fmi2OK as OK};
+use fmi_tandem::instance::Version;
+use fmi_tandem::{
+    Binding, Instance, LifeState, ModelInfo, Notice, StepFailure, StepReport, TandemModel, Variable,
 };
 use serde::{Deserialize, Serialize};
 use std::ffi::c_void;
@@ -52,7 +52,7 @@ fn unlucky(u: f64) -> ! {
     panic!("the input is {u}")
 }
 
-impl FmuModel for Panicky {
+impl TandemModel for Panicky {
     type Parameters = ();
     type Inputs = Input;
     type Outputs = Output;
@@ -99,7 +99,7 @@ fn stepping() -> (*mut c_void, Log) {
         true,
         Box::new(move |_, _, m: &str| sink.lock().unwrap().push(m.to_owned())),
     );
-    let c = fmi_export::ffi::into_handle(instance);
+    let c = fmi_tandem::ffi::into_handle(instance);
     unsafe {
         assert_eq!(fmi2SetupExperiment::<Panicky>(c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(fmi2EnterInitializationMode::<Panicky>(c), OK);
@@ -109,13 +109,13 @@ fn stepping() -> (*mut c_void, Log) {
 }
 
 fn state_of(c: *mut c_void) -> LifeState {
-    unsafe { fmi_export::ffi::instance_of::<Panicky>(c) }
+    unsafe { fmi_tandem::ffi::instance_of::<Panicky>(c) }
         .unwrap()
         .life_state()
 }
 
 /// Sets u and steps from `t` by 0.1.
-fn step_with(c: *mut c_void, u: f64, t: f64) -> fmi_export::fmi2::fmi2Status {
+fn step_with(c: *mut c_void, u: f64, t: f64) -> fmi_tandem::fmi2::fmi2Status {
     unsafe {
         assert_eq!(fmi2SetReal::<Panicky>(c, &0, 1, &u), OK);
         fmi2DoStep::<Panicky>(c, t, 0.1, 1)

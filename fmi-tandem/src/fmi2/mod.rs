@@ -1,4 +1,4 @@
-//! The FMI 2.0 co-simulation C API for any [`FmuModel`](crate::FmuModel): its C types, and
+//! The FMI 2.0 co-simulation C API for any [`TandemModel`](crate::TandemModel): its C types, and
 //! every function of `fmi2Functions.h` as a generic function in [`api`], each a thin
 //! translation into [`Instance`](crate::Instance); the
 //! [`export_fmi2!`](crate::export_fmi2) macro turns them into the exported C symbols of one

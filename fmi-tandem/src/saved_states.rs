@@ -14,22 +14,22 @@
 //! states at a time, so a linear search is the right container.
 
 use crate::instance::Snapshot;
-use crate::model::FmuModel;
+use crate::model::TandemModel;
 use std::ffi::c_void;
 
 /// The saved states of one instance, each boxed so that its address, the master's handle,
 /// stays the same while the list grows and shrinks.
-pub struct SavedStates<M: FmuModel> {
+pub struct SavedStates<M: TandemModel> {
     states: Vec<Box<Snapshot<M>>>,
 }
 
-impl<M: FmuModel> Default for SavedStates<M> {
+impl<M: TandemModel> Default for SavedStates<M> {
     fn default() -> Self {
         SavedStates { states: Vec::new() }
     }
 }
 
-impl<M: FmuModel> SavedStates<M> {
+impl<M: TandemModel> SavedStates<M> {
     /// The handle the master gets for a state.
     fn handle(state: &Snapshot<M>) -> *mut c_void {
         std::ptr::from_ref(state).cast_mut().cast()

@@ -15,13 +15,13 @@ use super::{
     default_experiment, dependency_positions, enumeration_items, escape, indices, initial_unknowns,
     log_categories, real_text, root_element, unit_definitions, units, variable_attributes,
 };
-use crate::model::FmuModel;
+use crate::model::TandemModel;
 use crate::variables::{self, Causality, Kind, Variable};
 use std::fmt::Write;
 
 /// The FMI 3.0 co-simulation modelDescription.xml of `M`, exactly as packaged.
 #[must_use]
-pub fn model_description<M: FmuModel>() -> String {
+pub fn model_description<M: TandemModel>() -> String {
     let mut xml = String::new();
     root_element::<M>(&mut xml, "3.0", "instantiationToken", "");
     co_simulation::<M>(&mut xml);
@@ -44,7 +44,7 @@ const TIME_TYPE: Float64Type = Float64Type {
     display_unit: None,
 };
 
-fn co_simulation<M: FmuModel>(xml: &mut String) {
+fn co_simulation<M: TandemModel>(xml: &mut String) {
     let _ = writeln!(
         xml,
         "  <CoSimulation\n    modelIdentifier=\"{}\"\n    \
@@ -61,7 +61,7 @@ fn co_simulation<M: FmuModel>(xml: &mut String) {
 }
 
 /// The units of the table and the unit of `time`, in catalogue order.
-fn used_units<M: FmuModel>() -> Vec<&'static units::Unit> {
+fn used_units<M: TandemModel>() -> Vec<&'static units::Unit> {
     let mut used = units::used::<M>();
     if !used.iter().any(|u| u.name == TIME_UNIT) {
         used.extend(units::find(TIME_UNIT));
@@ -79,7 +79,7 @@ struct Float64Type {
 
 impl Float64Type {
     /// The type of a variable with a unit (`None` for dimensionless ones).
-    fn of<M: FmuModel>(v: &Variable<M>) -> Option<Float64Type> {
+    fn of<M: TandemModel>(v: &Variable<M>) -> Option<Float64Type> {
         let unit = v.unit.filter(|_| v.kind == Kind::Real)?;
         Some(Float64Type {
             unit,
@@ -97,7 +97,7 @@ impl Float64Type {
 }
 
 /// The Float64 types the variables use, each once, in order of first use (`time`'s first).
-fn float64_types<M: FmuModel>() -> Vec<Float64Type> {
+fn float64_types<M: TandemModel>() -> Vec<Float64Type> {
     let mut types = vec![TIME_TYPE];
     for t in M::variables().iter().filter_map(Float64Type::of) {
         if !types.contains(&t) {
@@ -107,7 +107,7 @@ fn float64_types<M: FmuModel>() -> Vec<Float64Type> {
     types
 }
 
-fn type_definitions<M: FmuModel>(xml: &mut String) {
+fn type_definitions<M: TandemModel>(xml: &mut String) {
     xml.push_str("  <TypeDefinitions>\n");
     for t in float64_types::<M>() {
         let display = t
@@ -133,7 +133,7 @@ fn type_definitions<M: FmuModel>(xml: &mut String) {
     xml.push_str("  </TypeDefinitions>\n");
 }
 
-fn model_variables<M: FmuModel>(xml: &mut String) {
+fn model_variables<M: TandemModel>(xml: &mut String) {
     xml.push_str("  <ModelVariables>\n");
     let _ = writeln!(
         xml,
@@ -149,7 +149,7 @@ fn model_variables<M: FmuModel>(xml: &mut String) {
     xml.push_str("  </ModelVariables>\n");
 }
 
-fn variable<M: FmuModel>(xml: &mut String, vr: usize, v: &Variable<M>) {
+fn variable<M: TandemModel>(xml: &mut String, vr: usize, v: &Variable<M>) {
     let (element, declared_type, number): (_, _, fn(f64) -> String) = match v.kind {
         Kind::Real => ("Float64", Float64Type::of(v).map(|t| t.name()), real_text),
         Kind::Enumeration(e) => ("Enumeration", Some(e.name.to_owned()), |x| {
@@ -172,7 +172,7 @@ fn variable<M: FmuModel>(xml: &mut String, vr: usize, v: &Variable<M>) {
     );
 }
 
-fn model_structure<M: FmuModel>(xml: &mut String) {
+fn model_structure<M: TandemModel>(xml: &mut String) {
     xml.push_str("  <ModelStructure>\n");
     for i in indices::<M>(Causality::Output) {
         let deps = dependency_positions::<M>(M::variables()[i].dependencies);

@@ -10,7 +10,7 @@ use crate::adapter::{self, Arrays, Dialect, Request};
 use crate::ffi::{null_argument, unsupported};
 use crate::instance::{Instance, Version};
 use crate::logging::{CallResult, LogSink, Status};
-use crate::model::FmuModel;
+use crate::model::TandemModel;
 use crate::state_machine::Function;
 use crate::variables::Kind;
 use std::ffi::c_char;
@@ -31,7 +31,7 @@ const FMI2: Dialect = Dialect {
 /// The generic functions' safety contract, shared by all: `c` is NULL or a component returned
 /// by [`fmi2Instantiate`] for the same model and not yet freed; array pointers are NULL or hold
 /// the stated number of elements; string pointers are NULL or NUL-terminated.
-unsafe fn call<M: FmuModel>(
+unsafe fn call<M: TandemModel>(
     c: fmi2Component,
     function: Function,
     call: impl FnOnce(&mut Instance<M>) -> CallResult,
@@ -76,7 +76,7 @@ pub fn fmi2GetVersion() -> *const c_char {
 }
 
 /// `fmi2SetDebugLogging`.
-pub unsafe fn fmi2SetDebugLogging<M: FmuModel>(
+pub unsafe fn fmi2SetDebugLogging<M: TandemModel>(
     c: fmi2Component,
     loggingOn: fmi2Boolean,
     nCategories: usize,
@@ -94,7 +94,7 @@ pub unsafe fn fmi2SetDebugLogging<M: FmuModel>(
 
 /// `fmi2Instantiate`: a new instance, or NULL (with a logged reason) for a wrong GUID, a
 /// missing instance name or a request for model exchange.
-pub unsafe fn fmi2Instantiate<M: FmuModel>(
+pub unsafe fn fmi2Instantiate<M: TandemModel>(
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -117,13 +117,13 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
 }
 
 /// `fmi2FreeInstance`.
-pub unsafe fn fmi2FreeInstance<M: FmuModel>(c: fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: TandemModel>(c: fmi2Component) {
     crate::ffi::free_handle::<M>(c);
 }
 
 /// `fmi2SetupExperiment`: the start time is taken, and the stop time when it is defined; the
 /// tolerance does not matter to a fixed-step model.
-pub unsafe fn fmi2SetupExperiment<M: FmuModel>(
+pub unsafe fn fmi2SetupExperiment<M: TandemModel>(
     c: fmi2Component,
     _toleranceDefined: fmi2Boolean,
     _tolerance: fmi2Real,
@@ -137,7 +137,7 @@ pub unsafe fn fmi2SetupExperiment<M: FmuModel>(
 }
 
 /// `fmi2EnterInitializationMode`.
-pub unsafe fn fmi2EnterInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2EnterInitializationMode<M: TandemModel>(c: fmi2Component) -> fmi2Status {
     call::<M>(
         c,
         Function::fmi2EnterInitializationMode,
@@ -146,25 +146,25 @@ pub unsafe fn fmi2EnterInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2
 }
 
 /// `fmi2ExitInitializationMode`: validates the parameters and computes the calculated ones.
-pub unsafe fn fmi2ExitInitializationMode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2ExitInitializationMode<M: TandemModel>(c: fmi2Component) -> fmi2Status {
     const F: Function = Function::fmi2ExitInitializationMode;
     call::<M>(c, F, |i| i.exit_initialization_mode(F.name()))
 }
 
 /// `fmi2Terminate`.
-pub unsafe fn fmi2Terminate<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2Terminate<M: TandemModel>(c: fmi2Component) -> fmi2Status {
     call::<M>(c, Function::fmi2Terminate, Instance::terminate)
 }
 
 /// `fmi2Reset`.
-pub unsafe fn fmi2Reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2Reset<M: TandemModel>(c: fmi2Component) -> fmi2Status {
     call::<M>(c, Function::fmi2Reset, Instance::reset)
 }
 
 // ---- getting and setting values ----------------------------------------------------------
 
 /// Reads values of `kind` through `convert` into `value`.
-unsafe fn get_values<M: FmuModel, T>(
+unsafe fn get_values<M: TandemModel, T>(
     c: fmi2Component,
     function: Function,
     kind: Kind,
@@ -176,7 +176,7 @@ unsafe fn get_values<M: FmuModel, T>(
 }
 
 /// Sets values of `kind`, each converted by `convert`.
-unsafe fn set_values<M: FmuModel, T: Copy>(
+unsafe fn set_values<M: TandemModel, T: Copy>(
     c: fmi2Component,
     function: Function,
     kind: Kind,
@@ -188,7 +188,7 @@ unsafe fn set_values<M: FmuModel, T: Copy>(
 }
 
 /// `fmi2GetReal`.
-pub unsafe fn fmi2GetReal<M: FmuModel>(
+pub unsafe fn fmi2GetReal<M: TandemModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -204,7 +204,7 @@ pub unsafe fn fmi2GetReal<M: FmuModel>(
 }
 
 /// `fmi2GetInteger`: the enumerations.
-pub unsafe fn fmi2GetInteger<M: FmuModel>(
+pub unsafe fn fmi2GetInteger<M: TandemModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -220,7 +220,7 @@ pub unsafe fn fmi2GetInteger<M: FmuModel>(
 }
 
 /// `fmi2GetBoolean`.
-pub unsafe fn fmi2GetBoolean<M: FmuModel>(
+pub unsafe fn fmi2GetBoolean<M: TandemModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -236,7 +236,7 @@ pub unsafe fn fmi2GetBoolean<M: FmuModel>(
 }
 
 /// `fmi2GetString`: the layer has no String variables, so any value reference is an error.
-pub unsafe fn fmi2GetString<M: FmuModel>(
+pub unsafe fn fmi2GetString<M: TandemModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -246,7 +246,7 @@ pub unsafe fn fmi2GetString<M: FmuModel>(
 }
 
 /// `fmi2SetReal`.
-pub unsafe fn fmi2SetReal<M: FmuModel>(
+pub unsafe fn fmi2SetReal<M: TandemModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -262,7 +262,7 @@ pub unsafe fn fmi2SetReal<M: FmuModel>(
 }
 
 /// `fmi2SetInteger`: the enumerations.
-pub unsafe fn fmi2SetInteger<M: FmuModel>(
+pub unsafe fn fmi2SetInteger<M: TandemModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -278,7 +278,7 @@ pub unsafe fn fmi2SetInteger<M: FmuModel>(
 }
 
 /// `fmi2SetBoolean`.
-pub unsafe fn fmi2SetBoolean<M: FmuModel>(
+pub unsafe fn fmi2SetBoolean<M: TandemModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -294,7 +294,7 @@ pub unsafe fn fmi2SetBoolean<M: FmuModel>(
 }
 
 /// `fmi2SetString`: the layer has no String variables, so any value reference is an error.
-pub unsafe fn fmi2SetString<M: FmuModel>(
+pub unsafe fn fmi2SetString<M: TandemModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -303,7 +303,7 @@ pub unsafe fn fmi2SetString<M: FmuModel>(
     no_strings::<M>(c, Function::fmi2SetString, vr, nvr)
 }
 
-unsafe fn no_strings<M: FmuModel>(
+unsafe fn no_strings<M: TandemModel>(
     c: fmi2Component,
     function: Function,
     vr: *const fmi2ValueReference,
@@ -316,22 +316,28 @@ unsafe fn no_strings<M: FmuModel>(
 
 /// `fmi2GetFMUstate`: a new saved state in `*s`, or, when `*s` already holds one of this
 /// FMU's states, that state overwritten.
-pub unsafe fn fmi2GetFMUstate<M: FmuModel>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn fmi2GetFMUstate<M: TandemModel>(
+    c: fmi2Component,
+    s: *mut fmi2FMUstate,
+) -> fmi2Status {
     adapter::get_state::<M>(c, Function::fmi2GetFMUstate, &FMI2, s).into()
 }
 
 /// `fmi2SetFMUstate`.
-pub unsafe fn fmi2SetFMUstate<M: FmuModel>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+pub unsafe fn fmi2SetFMUstate<M: TandemModel>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
     adapter::set_state::<M>(c, Function::fmi2SetFMUstate, &FMI2, s).into()
 }
 
 /// `fmi2FreeFMUstate`: frees `*s` and sets it to NULL (a NULL `*s` is ignored).
-pub unsafe fn fmi2FreeFMUstate<M: FmuModel>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn fmi2FreeFMUstate<M: TandemModel>(
+    c: fmi2Component,
+    s: *mut fmi2FMUstate,
+) -> fmi2Status {
     adapter::free_state::<M>(c, Function::fmi2FreeFMUstate, &FMI2, s).into()
 }
 
 /// `fmi2SerializedFMUstateSize`.
-pub unsafe fn fmi2SerializedFMUstateSize<M: FmuModel>(
+pub unsafe fn fmi2SerializedFMUstateSize<M: TandemModel>(
     c: fmi2Component,
     s: fmi2FMUstate,
     size: *mut usize,
@@ -340,7 +346,7 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: FmuModel>(
 }
 
 /// `fmi2SerializeFMUstate`: writes the state's bytes into `serializedState` of `size` bytes.
-pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
+pub unsafe fn fmi2SerializeFMUstate<M: TandemModel>(
     c: fmi2Component,
     s: fmi2FMUstate,
     serializedState: *mut fmi2Byte,
@@ -351,7 +357,7 @@ pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
 }
 
 /// `fmi2DeSerializeFMUstate`: a new saved state in `*s` from `size` bytes.
-pub unsafe fn fmi2DeSerializeFMUstate<M: FmuModel>(
+pub unsafe fn fmi2DeSerializeFMUstate<M: TandemModel>(
     c: fmi2Component,
     serializedState: *const fmi2Byte,
     size: usize,
@@ -364,7 +370,7 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: FmuModel>(
 // ---- what this layer does not provide ----------------------------------------------------
 
 /// `fmi2GetDirectionalDerivative`: not supported (providesDirectionalDerivative = false).
-pub unsafe fn fmi2GetDirectionalDerivative<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2GetDirectionalDerivative<M: TandemModel>(c: fmi2Component) -> fmi2Status {
     const F: Function = Function::fmi2GetDirectionalDerivative;
     call::<M>(
         c,
@@ -374,18 +380,21 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: FmuModel>(c: fmi2Component) -> fmi
 }
 
 /// A model-exchange function: not supported.
-pub unsafe fn model_exchange_only<M: FmuModel>(c: fmi2Component, function: Function) -> fmi2Status {
+pub unsafe fn model_exchange_only<M: TandemModel>(
+    c: fmi2Component,
+    function: Function,
+) -> fmi2Status {
     call::<M>(c, function, unsupported(function, MODEL_EXCHANGE))
 }
 
 /// `fmi2SetRealInputDerivatives`: not supported (canInterpolateInputs = false).
-pub unsafe fn fmi2SetRealInputDerivatives<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2SetRealInputDerivatives<M: TandemModel>(c: fmi2Component) -> fmi2Status {
     const F: Function = Function::fmi2SetRealInputDerivatives;
     call::<M>(c, F, unsupported(F, "canInterpolateInputs = false"))
 }
 
 /// `fmi2GetRealOutputDerivatives`: not supported (maxOutputDerivativeOrder = 0).
-pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2GetRealOutputDerivatives<M: TandemModel>(c: fmi2Component) -> fmi2Status {
     const F: Function = Function::fmi2GetRealOutputDerivatives;
     call::<M>(c, F, unsupported(F, "maxOutputDerivativeOrder = 0"))
 }
@@ -393,7 +402,7 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(c: fmi2Component) -> fmi
 // ---- co-simulation -----------------------------------------------------------------------
 
 /// `fmi2DoStep`: integrates exactly the step the master gives.
-pub unsafe fn fmi2DoStep<M: FmuModel>(
+pub unsafe fn fmi2DoStep<M: TandemModel>(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
@@ -407,7 +416,7 @@ pub unsafe fn fmi2DoStep<M: FmuModel>(
 
 /// `fmi2CancelStep`: steps are synchronous, so there is nothing to cancel; the standard allows
 /// it only in stepInProgress, which the slave is never in, so the state machine refuses it.
-pub unsafe fn fmi2CancelStep<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2CancelStep<M: TandemModel>(c: fmi2Component) -> fmi2Status {
     const F: Function = Function::fmi2CancelStep;
     call::<M>(c, F, unsupported(F, "fmi2DoStep never returns fmi2Pending"))
 }
@@ -415,7 +424,7 @@ pub unsafe fn fmi2CancelStep<M: FmuModel>(c: fmi2Component) -> fmi2Status {
 /// Writes a status value after checking the call and the pointer. A status kind the FMU does
 /// not provide is answered with fmi2Discard, as FMI 2.0 section 4.2.3 says ("the slave is not
 /// able to return the required status information").
-unsafe fn status_value<M: FmuModel, T>(
+unsafe fn status_value<M: TandemModel, T>(
     c: fmi2Component,
     function: Function,
     value: *mut T,
@@ -447,7 +456,7 @@ fn no_such_status(kind: fmi2StatusKind) -> String {
 }
 
 /// `fmi2GetStatus`: not provided (steps never pend).
-pub unsafe fn fmi2GetStatus<M: FmuModel>(
+pub unsafe fn fmi2GetStatus<M: TandemModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Status,
@@ -458,7 +467,7 @@ pub unsafe fn fmi2GetStatus<M: FmuModel>(
 }
 
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the current communication point.
-pub unsafe fn fmi2GetRealStatus<M: FmuModel>(
+pub unsafe fn fmi2GetRealStatus<M: TandemModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Real,
@@ -473,7 +482,7 @@ pub unsafe fn fmi2GetRealStatus<M: FmuModel>(
 }
 
 /// `fmi2GetIntegerStatus`: no integer status is defined.
-pub unsafe fn fmi2GetIntegerStatus<M: FmuModel>(
+pub unsafe fn fmi2GetIntegerStatus<M: TandemModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Integer,
@@ -485,7 +494,7 @@ pub unsafe fn fmi2GetIntegerStatus<M: FmuModel>(
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated` says whether the model asked to end the simulation
 /// when it discarded a step.
-pub unsafe fn fmi2GetBooleanStatus<M: FmuModel>(
+pub unsafe fn fmi2GetBooleanStatus<M: TandemModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
@@ -500,7 +509,7 @@ pub unsafe fn fmi2GetBooleanStatus<M: FmuModel>(
 }
 
 /// `fmi2GetStringStatus`: not provided.
-pub unsafe fn fmi2GetStringStatus<M: FmuModel>(
+pub unsafe fn fmi2GetStringStatus<M: TandemModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2String,

@@ -19,7 +19,7 @@
 //! payload's decoding and the consistency of the decoded state. Every refusal says which.
 
 use crate::instance::Snapshot;
-use crate::model::FmuModel;
+use crate::model::TandemModel;
 use crate::variables;
 
 /// Identifies the record.
@@ -41,7 +41,7 @@ pub fn fnv1a_64(bytes: &[u8]) -> u64 {
 
 /// The record of `snapshot`.
 #[must_use]
-pub fn encode<M: FmuModel>(snapshot: &Snapshot<M>) -> Vec<u8> {
+pub fn encode<M: TandemModel>(snapshot: &Snapshot<M>) -> Vec<u8> {
     let identifier = M::INFO.model_identifier.as_bytes();
     let token = variables::token_str::<M>();
     let payload = postcard::to_allocvec(snapshot).expect("a snapshot always encodes");
@@ -101,7 +101,7 @@ impl<'a> Reader<'a> {
 ///
 /// # Errors
 /// Which check the bytes failed (see the module documentation).
-pub fn decode<M: FmuModel>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
+pub fn decode<M: TandemModel>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
     let mut reader = Reader { bytes, at: 0 };
     if reader.take(8, "magic")? != MAGIC {
         return Err("no FMU-state record (wrong magic number)".to_owned());

@@ -9,7 +9,7 @@
 use crate::ffi::{self, null_argument, slice, slice_mut, text};
 use crate::instance::{Instance, Version};
 use crate::logging::{CallResult, LogSink, Status};
-use crate::model::FmuModel;
+use crate::model::TandemModel;
 use crate::state_machine::Function;
 use crate::variables::{self, Kind};
 use std::ffi::{c_char, c_void, CStr};
@@ -40,7 +40,7 @@ pub struct Dialect {
 ///
 /// # Safety
 /// `c` is NULL or a handle made by [`instantiate`] for the same `M`, not yet freed.
-pub unsafe fn call<M: FmuModel>(
+pub unsafe fn call<M: TandemModel>(
     c: *mut c_void,
     function: Function,
     call: impl FnOnce(&mut Instance<M>) -> CallResult,
@@ -88,7 +88,7 @@ impl Request {
 /// A new instance, or NULL after logging why not: a missing instance name, `refusal` (what the
 /// version itself refuses, such as an interface type this FMU does not implement) or a token
 /// that is not this binary's. `sink` makes the instance's log sink for the name it logs under.
-pub fn instantiate<M: FmuModel>(
+pub fn instantiate<M: TandemModel>(
     function: Function,
     dialect: &Dialect,
     request: Request,
@@ -134,7 +134,7 @@ pub fn instantiate<M: FmuModel>(
 ///
 /// # Safety
 /// As [`call`]; `categories` is NULL or holds `n` pointers, each NULL or a C string.
-pub unsafe fn set_debug_logging<M: FmuModel>(
+pub unsafe fn set_debug_logging<M: TandemModel>(
     c: *mut c_void,
     function: Function,
     logging_on: bool,
@@ -193,7 +193,7 @@ impl<V> Arrays<V> {
 ///
 /// # Safety
 /// `arrays.vr` is NULL or holds `arrays.nvr` elements.
-unsafe fn value_references<'a, M: FmuModel, V>(
+unsafe fn value_references<'a, M: TandemModel, V>(
     instance: &Instance<M>,
     function: Function,
     dialect: &Dialect,
@@ -217,7 +217,7 @@ unsafe fn value_references<'a, M: FmuModel, V>(
 ///
 /// # Safety
 /// As [`call`]; the arrays are NULL or hold their stated number of elements.
-pub unsafe fn get_values<M: FmuModel, T>(
+pub unsafe fn get_values<M: TandemModel, T>(
     c: *mut c_void,
     function: Function,
     dialect: &Dialect,
@@ -242,7 +242,7 @@ pub unsafe fn get_values<M: FmuModel, T>(
 ///
 /// # Safety
 /// As [`get_values`].
-pub unsafe fn set_values<M: FmuModel, T: Copy>(
+pub unsafe fn set_values<M: TandemModel, T: Copy>(
     c: *mut c_void,
     function: Function,
     dialect: &Dialect,
@@ -273,7 +273,7 @@ pub unsafe fn set_values<M: FmuModel, T: Copy>(
 
 /// Where the first value reference of the independent variable stands in `vrs`, if the
 /// version declares one.
-fn time_position<M: FmuModel>(dialect: &Dialect, vrs: &[u32]) -> Option<usize> {
+fn time_position<M: TandemModel>(dialect: &Dialect, vrs: &[u32]) -> Option<usize> {
     let time = variables::time_value_reference::<M>();
     dialect
         .declares_time
@@ -283,7 +283,7 @@ fn time_position<M: FmuModel>(dialect: &Dialect, vrs: &[u32]) -> Option<usize> {
 
 /// A get whose value references include the independent variable: the runs between its
 /// occurrences go to [`Instance::get`], the time itself comes from the instance.
-fn get_with_time<M: FmuModel>(
+fn get_with_time<M: TandemModel>(
     instance: &mut Instance<M>,
     function: Function,
     kind: Kind,
@@ -318,7 +318,7 @@ fn get_with_time<M: FmuModel>(
 ///
 /// # Safety
 /// As [`call`]; `vr` is NULL or holds `nvr` elements.
-pub unsafe fn no_variables_of_type<M: FmuModel>(
+pub unsafe fn no_variables_of_type<M: TandemModel>(
     c: *mut c_void,
     function: Function,
     dialect: &Dialect,
@@ -346,7 +346,7 @@ pub unsafe fn no_variables_of_type<M: FmuModel>(
 ///
 /// # Safety
 /// As [`call`]; `s` is NULL or points to NULL or to a state of this FMU.
-pub unsafe fn get_state<M: FmuModel>(
+pub unsafe fn get_state<M: TandemModel>(
     c: *mut c_void,
     function: Function,
     dialect: &Dialect,
@@ -365,7 +365,7 @@ pub unsafe fn get_state<M: FmuModel>(
 ///
 /// # Safety
 /// As [`get_state`], `s` itself.
-pub unsafe fn set_state<M: FmuModel>(
+pub unsafe fn set_state<M: TandemModel>(
     c: *mut c_void,
     function: Function,
     dialect: &Dialect,
@@ -380,7 +380,7 @@ pub unsafe fn set_state<M: FmuModel>(
 ///
 /// # Safety
 /// As [`get_state`].
-pub unsafe fn free_state<M: FmuModel>(
+pub unsafe fn free_state<M: TandemModel>(
     c: *mut c_void,
     function: Function,
     dialect: &Dialect,
@@ -403,7 +403,7 @@ pub unsafe fn free_state<M: FmuModel>(
 ///
 /// # Safety
 /// As [`set_state`]; `size` is NULL or writable.
-pub unsafe fn serialized_size<M: FmuModel>(
+pub unsafe fn serialized_size<M: TandemModel>(
     c: *mut c_void,
     function: Function,
     dialect: &Dialect,
@@ -424,7 +424,7 @@ pub unsafe fn serialized_size<M: FmuModel>(
 ///
 /// # Safety
 /// As [`set_state`]; `bytes` is NULL or holds `size` writable bytes.
-pub unsafe fn serialize<M: FmuModel>(
+pub unsafe fn serialize<M: TandemModel>(
     c: *mut c_void,
     function: Function,
     dialect: &Dialect,
@@ -454,7 +454,7 @@ pub unsafe fn serialize<M: FmuModel>(
 ///
 /// # Safety
 /// As [`get_state`]; `bytes` is NULL or holds `size` bytes.
-pub unsafe fn deserialize<M: FmuModel>(
+pub unsafe fn deserialize<M: TandemModel>(
     c: *mut c_void,
     function: Function,
     dialect: &Dialect,

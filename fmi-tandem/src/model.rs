@@ -65,7 +65,7 @@ pub enum StepFailure {
 /// The model value, its parameters and its inputs are the complete dynamic state of an
 /// instance, so they must serialize losslessly (every `f64` bit for bit): the FMU state of both
 /// FMI versions is their serde encoding.
-pub trait FmuModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'static {
+pub trait TandemModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'static {
     /// The parameters the user sets before initialization (`Default`: the start values).
     type Parameters: Clone + Default + Send + Serialize + DeserializeOwned + 'static;
     /// The inputs the master sets at every communication point (`Default`: the start values).

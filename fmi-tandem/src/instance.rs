@@ -4,7 +4,7 @@
 
 use crate::fmu_state;
 use crate::logging::{CallResult, Category, LogFilter, LogSink, Status};
-use crate::model::{FmuModel, Notice, StepFailure};
+use crate::model::{Notice, StepFailure, TandemModel};
 use crate::saved_states::SavedStates;
 use crate::state_machine::Function;
 use crate::variables::{self, Binding, Causality, Kind, Variable};
@@ -68,7 +68,7 @@ pub enum Version {
 /// Everything an FMU state holds: the instance less its name and its logging.
 #[derive(Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct Snapshot<M: FmuModel> {
+pub struct Snapshot<M: TandemModel> {
     state: LifeState,
     params: M::Parameters,
     inputs: M::Inputs,
@@ -84,7 +84,7 @@ pub struct Snapshot<M: FmuModel> {
     terminate_requested: bool,
 }
 
-impl<M: FmuModel> Clone for Snapshot<M> {
+impl<M: TandemModel> Clone for Snapshot<M> {
     fn clone(&self) -> Self {
         Snapshot {
             state: self.state,
@@ -112,7 +112,7 @@ impl<M: FmuModel> Clone for Snapshot<M> {
     }
 }
 
-impl<M: FmuModel> Snapshot<M> {
+impl<M: TandemModel> Snapshot<M> {
     fn at_start() -> Self {
         Snapshot {
             state: LifeState::Instantiated,
@@ -161,7 +161,7 @@ impl<M: FmuModel> Snapshot<M> {
 ///
 /// Its methods do not check the life-cycle state: the adapters check every call against the
 /// standard's table first ([`Instance::check_call`]); each method says where it belongs.
-pub struct Instance<M: FmuModel> {
+pub struct Instance<M: TandemModel> {
     name: String,
     version: Version,
     sink: LogSink,
@@ -171,7 +171,7 @@ pub struct Instance<M: FmuModel> {
     saved: SavedStates<M>,
 }
 
-impl<M: FmuModel> Instance<M> {
+impl<M: TandemModel> Instance<M> {
     /// A new instance called `name`, answering FMI `version`, in the Instantiated state, with
     /// every variable at its start value.
     #[must_use]
@@ -695,7 +695,7 @@ impl<M: FmuModel> Instance<M> {
     }
 }
 
-fn not_settable<M: FmuModel>(function: &str, v: &Variable<M>) -> String {
+fn not_settable<M: TandemModel>(function: &str, v: &Variable<M>) -> String {
     match v.causality {
         Causality::Parameter => format!(
             "{function}: parameter {} has variability fixed and cannot be set after \

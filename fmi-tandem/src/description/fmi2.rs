@@ -4,13 +4,13 @@ use super::{
     default_experiment, dependency_positions, enumeration_items, escape, indices, initial_unknowns,
     log_categories, real_text, root_element, unit_definitions, units, variable_attributes,
 };
-use crate::model::FmuModel;
+use crate::model::TandemModel;
 use crate::variables::{self, Causality, Enumeration, Kind, Variable};
 use std::fmt::Write;
 
 /// The FMI 2.0 co-simulation modelDescription.xml of `M`, exactly as packaged.
 #[must_use]
-pub fn model_description<M: FmuModel>() -> String {
+pub fn model_description<M: TandemModel>() -> String {
     let mut xml = String::new();
     header::<M>(&mut xml);
     unit_definitions(&mut xml, &units::used::<M>());
@@ -23,7 +23,7 @@ pub fn model_description<M: FmuModel>() -> String {
     xml
 }
 
-fn header<M: FmuModel>(xml: &mut String) {
+fn header<M: TandemModel>(xml: &mut String) {
     let id = M::INFO.model_identifier;
     root_element::<M>(xml, "2.0", "guid", "\n  numberOfEventIndicators=\"0\"");
     let _ = writeln!(
@@ -35,7 +35,7 @@ fn header<M: FmuModel>(xml: &mut String) {
     );
 }
 
-fn type_definitions<M: FmuModel>(xml: &mut String) {
+fn type_definitions<M: TandemModel>(xml: &mut String) {
     let types = variables::enumerations::<M>();
     if types.is_empty() {
         return;
@@ -58,7 +58,7 @@ fn enumeration_type(xml: &mut String, e: &Enumeration) {
     xml.push_str("      </Enumeration>\n    </SimpleType>\n");
 }
 
-fn model_variables<M: FmuModel>(xml: &mut String) {
+fn model_variables<M: TandemModel>(xml: &mut String) {
     xml.push_str("  <ModelVariables>\n");
     for (vr, v) in M::variables().iter().enumerate() {
         let _ = writeln!(xml, "    <!-- index {} -->", vr + 1);
@@ -67,13 +67,13 @@ fn model_variables<M: FmuModel>(xml: &mut String) {
     xml.push_str("  </ModelVariables>\n");
 }
 
-fn scalar_variable<M: FmuModel>(xml: &mut String, vr: usize, v: &Variable<M>) {
+fn scalar_variable<M: TandemModel>(xml: &mut String, vr: usize, v: &Variable<M>) {
     let _ = writeln!(xml, "    <ScalarVariable {}>", variable_attributes(vr, v));
     let _ = writeln!(xml, "      {}", type_element(v));
     xml.push_str("    </ScalarVariable>\n");
 }
 
-fn type_element<M: FmuModel>(v: &Variable<M>) -> String {
+fn type_element<M: TandemModel>(v: &Variable<M>) -> String {
     let mut attrs = String::new();
     let start = v.start();
     match v.kind {
@@ -121,7 +121,7 @@ fn unknown(xml: &mut String, position: usize, deps: Option<Vec<usize>>) {
     };
 }
 
-fn model_structure<M: FmuModel>(xml: &mut String) {
+fn model_structure<M: TandemModel>(xml: &mut String) {
     xml.push_str("  <ModelStructure>\n    <Outputs>\n");
     for i in indices::<M>(Causality::Output) {
         unknown(

@@ -1,12 +1,12 @@
 //! `documentation/index.html`: what the model is and a table of its variables.
 
 use super::{escape, real_text};
-use crate::model::FmuModel;
+use crate::model::TandemModel;
 use crate::variables::{Binding, Kind, Variable};
 
 /// The documentation page of `M`.
 #[must_use]
-pub fn documentation<M: FmuModel>() -> String {
+pub fn documentation<M: TandemModel>() -> String {
     let info = M::INFO;
     let id = info.model_identifier;
     let mut html = format!(
@@ -29,7 +29,7 @@ pub fn documentation<M: FmuModel>() -> String {
     html
 }
 
-fn row<M: FmuModel>(vr: usize, v: &Variable<M>) -> String {
+fn row<M: TandemModel>(vr: usize, v: &Variable<M>) -> String {
     let kind = match v.kind {
         Kind::Real => "Real".to_owned(),
         Kind::Enumeration(e) => format!("Enumeration {}", e.name),

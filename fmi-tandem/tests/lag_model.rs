@@ -1,11 +1,11 @@
 //! The layer on a model of its own, a first-order lag x' = (u - x) / tau, so that the instance,
 //! the FMU-state format and the modelDescription are tested without the wing.
 
-use fmi_export::instance::Version;
-use fmi_export::variables::{self, Kind};
-use fmi_export::{
-    Binding, Dependencies, FmuModel, Function, Instance, LifeState, ModelInfo, Notice, Status,
-    StepFailure, StepReport, Variable,
+use fmi_tandem::instance::Version;
+use fmi_tandem::variables::{self, Kind};
+use fmi_tandem::{
+    Binding, Dependencies, Function, Instance, LifeState, ModelInfo, Notice, Status, StepFailure,
+    StepReport, TandemModel, Variable,
 };
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
@@ -97,7 +97,7 @@ static VARIABLES: [Variable<Lag>; 4] = [
     ),
 ];
 
-impl FmuModel for Lag {
+impl TandemModel for Lag {
     type Parameters = LagParams;
     type Inputs = LagInput;
     type Outputs = LagOutput;
@@ -186,19 +186,19 @@ fn value(i: &mut Instance<Lag>, name: &str) -> f64 {
 /// check the standard's state machine first).
 fn handle(version: Version) -> (*mut std::ffi::c_void, Log) {
     let (i, log) = instance_of(version);
-    (fmi_export::ffi::into_handle(i), log)
+    (fmi_tandem::ffi::into_handle(i), log)
 }
 
 fn state_of(c: *mut std::ffi::c_void) -> LifeState {
-    unsafe { fmi_export::ffi::instance_of::<Lag>(c) }
+    unsafe { fmi_tandem::ffi::instance_of::<Lag>(c) }
         .unwrap()
         .life_state()
 }
 
 #[test]
 fn each_transition_is_allowed_only_in_its_state() {
-    use fmi_export::fmi2::api::*;
-    use fmi_export::fmi2::fmi2Status::{fmi2Error as ERROR, fmi2OK as OK};
+    use fmi_tandem::fmi2::api::*;
+    use fmi_tandem::fmi2::fmi2Status::{fmi2Error as ERROR, fmi2OK as OK};
     let (c, log) = handle(Version::Fmi2);
     unsafe {
         assert_eq!(fmi2ExitInitializationMode::<Lag>(c), ERROR);
@@ -270,9 +270,9 @@ fn before_initialization_mode_fmi2_reads_nothing_and_fmi3_reads_start_values() {
     // FMI 2.0 section 4.2.4: no fmi2GetReal in the instantiated state.
     let (c, log) = handle(Version::Fmi2);
     unsafe {
-        let status = fmi_export::fmi2::api::fmi2GetReal::<Lag>(c, &u, 1, &mut value);
-        assert_eq!(status, fmi_export::fmi2::fmi2Status::fmi2Error);
-        fmi_export::fmi2::api::fmi2FreeInstance::<Lag>(c);
+        let status = fmi_tandem::fmi2::api::fmi2GetReal::<Lag>(c, &u, 1, &mut value);
+        assert_eq!(status, fmi_tandem::fmi2::fmi2Status::fmi2Error);
+        fmi_tandem::fmi2::api::fmi2FreeInstance::<Lag>(c);
     }
     assert!(log
         .borrow()
@@ -281,7 +281,7 @@ fn before_initialization_mode_fmi2_reads_nothing_and_fmi3_reads_start_values() {
     // FMI 3.0 section 2.3.2: start values, and nothing for what has none (initial = calculated).
     let (c, log) = handle(Version::Fmi3);
     unsafe {
-        use fmi_export::fmi3::{api::*, fmi3Status};
+        use fmi_tandem::fmi3::{api::*, fmi3Status};
         let status = fmi3GetFloat64::<Lag>(c, &u, 1, &mut value, 1);
         assert_eq!((status, value), (fmi3Status::fmi3OK, 0.0));
         let status = fmi3GetFloat64::<Lag>(c, &x, 1, &mut value, 1);
@@ -316,7 +316,7 @@ fn type_names_in_messages_are_each_versions() {
         );
     }
     let (mut i, log) = instance_of(Version::Fmi3);
-    assert!(i.set("set", fmi_export::INTEGER, &[x], |_| 1.0).is_err());
+    assert!(i.set("set", fmi_tandem::INTEGER, &[x], |_| 1.0).is_err());
     assert!(log
         .borrow()
         .iter()
@@ -392,7 +392,7 @@ fn a_snapshot_with_values_outside_the_table_is_refused() {
     let at = bytes.windows(8).position(|w| w == tau).unwrap();
     bytes[at..at + 8].copy_from_slice(&(-1.0f64).to_le_bytes());
     let n = bytes.len();
-    let checksum = fmi_export::fmu_state::fnv1a_64(&bytes[..n - 8]);
+    let checksum = fmi_tandem::fmu_state::fnv1a_64(&bytes[..n - 8]);
     bytes[n - 8..].copy_from_slice(&checksum.to_le_bytes());
     let (other, log) = instance();
     assert!(other.deserialize("deserialize", &bytes).is_err());
@@ -415,7 +415,7 @@ fn forged(bytes: &[u8], from: &[u8], to: &[u8]) -> Vec<u8> {
     let mut body = [&bytes[..at], to, &bytes[at + from.len()..bytes.len() - 8]].concat();
     let length = (body.len() + 8) as u32;
     body[12..16].copy_from_slice(&length.to_le_bytes());
-    let checksum = fmi_export::fmu_state::fnv1a_64(&body);
+    let checksum = fmi_tandem::fmu_state::fnv1a_64(&body);
     body.extend_from_slice(&checksum.to_le_bytes());
     body
 }
@@ -504,7 +504,7 @@ fn a_snapshot_with_a_non_finite_time_or_no_model_in_step_mode_is_refused() {
 
 #[test]
 fn the_model_description_declares_what_the_table_says() {
-    let xml = fmi_export::description::fmi2::model_description::<Lag>();
+    let xml = fmi_tandem::description::fmi2::model_description::<Lag>();
     assert!(xml.contains(&format!("guid=\"{}\"", variables::token::<Lag>())));
     assert!(xml.contains("<Unit name=\"m\">"));
     assert!(xml.contains("<Unit name=\"s\">"));

@@ -4,7 +4,7 @@
 
 use crate::instance::Instance;
 use crate::logging::{CallResult, Status};
-use crate::model::FmuModel;
+use crate::model::TandemModel;
 use crate::state_machine::Function;
 use std::borrow::Cow;
 use std::cell::Cell;
@@ -139,7 +139,7 @@ pub fn guarded<T>(call: impl FnOnce() -> T) -> Result<T, String> {
 /// # Safety
 /// `c` is NULL or a pointer made by [`into_handle`] for the same `M`, not yet freed.
 #[inline]
-pub unsafe fn with_instance<M: FmuModel>(
+pub unsafe fn with_instance<M: TandemModel>(
     c: *mut c_void,
     function: Function,
     call: impl FnOnce(&mut Instance<M>) -> CallResult,
@@ -165,13 +165,13 @@ pub unsafe fn with_instance<M: FmuModel>(
 /// # Safety
 /// As [`with_instance`].
 #[must_use]
-pub unsafe fn instance_of<'a, M: FmuModel>(c: *mut c_void) -> Option<&'a Instance<M>> {
+pub unsafe fn instance_of<'a, M: TandemModel>(c: *mut c_void) -> Option<&'a Instance<M>> {
     (!c.is_null()).then(|| &*c.cast::<Instance<M>>())
 }
 
 /// The handle a master holds for `instance`.
 #[must_use]
-pub fn into_handle<M: FmuModel>(instance: Instance<M>) -> *mut c_void {
+pub fn into_handle<M: TandemModel>(instance: Instance<M>) -> *mut c_void {
     Box::into_raw(Box::new(instance)).cast()
 }
 
@@ -179,7 +179,7 @@ pub fn into_handle<M: FmuModel>(instance: Instance<M>) -> *mut c_void {
 ///
 /// # Safety
 /// `c` is NULL or a live handle of [`into_handle`] for the same `M`; it is invalid afterwards.
-pub unsafe fn free_handle<M: FmuModel>(c: *mut c_void) {
+pub unsafe fn free_handle<M: TandemModel>(c: *mut c_void) {
     if !c.is_null() {
         let instance = Box::from_raw(c.cast::<Instance<M>>());
         let _ = guarded(|| drop(instance));
@@ -187,7 +187,7 @@ pub unsafe fn free_handle<M: FmuModel>(c: *mut c_void) {
 }
 
 /// Logs that `argument` of `function` is NULL and returns the error status.
-pub fn null_argument<M: FmuModel>(
+pub fn null_argument<M: TandemModel>(
     instance: &Instance<M>,
     function: Function,
     argument: &str,
@@ -196,7 +196,7 @@ pub fn null_argument<M: FmuModel>(
 }
 
 /// A call that always refuses with "`function`: not supported: `why`".
-pub fn unsupported<M: FmuModel>(
+pub fn unsupported<M: TandemModel>(
     function: Function,
     why: &'static str,
 ) -> impl FnOnce(&mut Instance<M>) -> CallResult {

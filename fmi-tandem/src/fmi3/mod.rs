@@ -1,4 +1,4 @@
-//! The FMI 3.0 co-simulation C API for any [`FmuModel`](crate::FmuModel): its C types, and
+//! The FMI 3.0 co-simulation C API for any [`TandemModel`](crate::TandemModel): its C types, and
 //! every function of `fmi3Functions.h` as a generic function in [`api`], each a thin
 //! translation into [`Instance`](crate::Instance) (through [`adapter`](crate::adapter) where
 //! FMI 2.0 does the same); the [`export_fmi3!`](crate::export_fmi3) macro turns them into the

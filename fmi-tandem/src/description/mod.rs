@@ -9,7 +9,7 @@ pub mod html;
 pub mod units;
 
 use crate::logging::{Category, LOG_ALL, LOG_ALL_DESCRIPTION};
-use crate::model::FmuModel;
+use crate::model::TandemModel;
 use crate::variables::{Causality, Dependencies, Enumeration, Initial, Variable};
 use std::fmt::Write;
 
@@ -29,7 +29,7 @@ pub fn real_text(x: f64) -> String {
 }
 
 /// 1-based indices (FMI 2.0 ModelStructure numbering) of the variables of one causality.
-pub(crate) fn indices<M: FmuModel>(causality: Causality) -> Vec<usize> {
+pub(crate) fn indices<M: TandemModel>(causality: Causality) -> Vec<usize> {
     M::variables()
         .iter()
         .enumerate()
@@ -42,7 +42,7 @@ pub(crate) fn indices<M: FmuModel>(causality: Causality) -> Vec<usize> {
 ///
 /// # Panics
 /// A name that is not in the table (a mistake in the model's table, caught by its tests).
-pub(crate) fn dependency_positions<M: FmuModel>(deps: Dependencies) -> Option<Vec<usize>> {
+pub(crate) fn dependency_positions<M: TandemModel>(deps: Dependencies) -> Option<Vec<usize>> {
     match deps {
         Dependencies::All => None,
         Dependencies::Nothing => Some(Vec::new()),
@@ -62,8 +62,8 @@ pub(crate) fn dependency_positions<M: FmuModel>(deps: Dependencies) -> Option<Ve
 }
 
 /// The variables that are initial unknowns: everything calculated at initialization.
-pub(crate) fn initial_unknowns<M: FmuModel>() -> impl Iterator<Item = (usize, &'static Variable<M>)>
-{
+pub(crate) fn initial_unknowns<M: TandemModel>(
+) -> impl Iterator<Item = (usize, &'static Variable<M>)> {
     M::variables()
         .iter()
         .enumerate()
@@ -72,7 +72,12 @@ pub(crate) fn initial_unknowns<M: FmuModel>() -> impl Iterator<Item = (usize, &'
 
 /// The XML declaration and the opening `<fmiModelDescription ...>` of FMI `version`, whose
 /// instantiation token is the attribute `token`, with the version's `extra` attributes last.
-pub(crate) fn root_element<M: FmuModel>(xml: &mut String, version: &str, token: &str, extra: &str) {
+pub(crate) fn root_element<M: TandemModel>(
+    xml: &mut String,
+    version: &str,
+    token: &str,
+    extra: &str,
+) {
     let info = M::INFO;
     xml.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
@@ -80,7 +85,7 @@ pub(crate) fn root_element<M: FmuModel>(xml: &mut String, version: &str, token: 
         "<fmiModelDescription\n  fmiVersion=\"{version}\"\n  modelName=\"{}\"\n  \
          {token}=\"{}\"\n  description=\"{}\"\n  author=\"AeroelasticWing contributors\"\n  \
          version=\"{}\"\n  copyright=\"AeroelasticWing contributors\"\n  \
-         license=\"MIT OR Apache-2.0\"\n  generationTool=\"fmi-export {LAYER_VERSION}\"\n  \
+         license=\"MIT OR Apache-2.0\"\n  generationTool=\"fmi-tandem {LAYER_VERSION}\"\n  \
          variableNamingConvention=\"flat\"{extra}>",
         info.model_identifier,
         crate::variables::token::<M>(),
@@ -91,7 +96,7 @@ pub(crate) fn root_element<M: FmuModel>(xml: &mut String, version: &str, token: 
 
 /// The attributes every variable element of both versions starts with: name, value reference,
 /// description, causality, variability and initial.
-pub(crate) fn variable_attributes<M: FmuModel>(vr: usize, v: &Variable<M>) -> String {
+pub(crate) fn variable_attributes<M: TandemModel>(vr: usize, v: &Variable<M>) -> String {
     let initial = match v.initial {
         Some(Initial::Exact) => " initial=\"exact\"",
         Some(Initial::Calculated) => " initial=\"calculated\"",
@@ -150,7 +155,7 @@ pub(crate) fn enumeration_items(xml: &mut String, e: &Enumeration, indent: &str)
 }
 
 /// `<LogCategories>` (the same in FMI 2.0 and 3.0).
-pub(crate) fn log_categories<M: FmuModel>(xml: &mut String) {
+pub(crate) fn log_categories<M: TandemModel>(xml: &mut String) {
     xml.push_str("  <LogCategories>\n");
     let categories = Category::ALL
         .iter()
@@ -166,7 +171,7 @@ pub(crate) fn log_categories<M: FmuModel>(xml: &mut String) {
 }
 
 /// `<DefaultExperiment>` (the same in FMI 2.0 and 3.0).
-pub(crate) fn default_experiment<M: FmuModel>(xml: &mut String) {
+pub(crate) fn default_experiment<M: TandemModel>(xml: &mut String) {
     let (start, stop, step) = M::INFO.default_experiment;
     let _ = writeln!(
         xml,
@@ -183,7 +188,7 @@ pub(crate) const LAYER_VERSION: &str = env!("CARGO_PKG_VERSION");
 /// The files a model's FMUs are packaged from, by their name: `FMI2.xml` and `FMI3.xml` (the
 /// modelDescriptions of FMI 2.0 and 3.0) and `index.html` (the documentation).
 #[must_use]
-pub fn files<M: FmuModel>() -> Vec<(&'static str, String)> {
+pub fn files<M: TandemModel>() -> Vec<(&'static str, String)> {
     vec![
         ("FMI2.xml", fmi2::model_description::<M>()),
         ("FMI3.xml", fmi3::model_description::<M>()),
@@ -195,7 +200,7 @@ pub fn files<M: FmuModel>() -> Vec<(&'static str, String)> {
 ///
 /// # Errors
 /// The directory or a file cannot be written.
-pub fn write_files<M: FmuModel>(dir: &std::path::Path) -> std::io::Result<()> {
+pub fn write_files<M: TandemModel>(dir: &std::path::Path) -> std::io::Result<()> {
     std::fs::create_dir_all(dir)?;
     for (name, text) in files::<M>() {
         std::fs::write(dir.join(name), text)?;

@@ -6,7 +6,7 @@
 //! index. Every value travels as `f64` inside the layer: enumerations as their item value,
 //! Booleans as 0 or 1 (exact for every value the tables use).
 
-use crate::model::FmuModel;
+use crate::model::TandemModel;
 use std::any::TypeId;
 use std::sync::{Mutex, PoisonError};
 
@@ -126,7 +126,7 @@ pub enum Dependencies {
 }
 
 /// Where a variable's value lives.
-pub enum Binding<M: FmuModel> {
+pub enum Binding<M: TandemModel> {
     /// A field of the model's parameters.
     Parameter {
         /// Reads the field.
@@ -147,15 +147,15 @@ pub enum Binding<M: FmuModel> {
     Calculated(fn(&M) -> f64),
 }
 
-impl<M: FmuModel> Clone for Binding<M> {
+impl<M: TandemModel> Clone for Binding<M> {
     fn clone(&self) -> Self {
         *self
     }
 }
 
-impl<M: FmuModel> Copy for Binding<M> {}
+impl<M: TandemModel> Copy for Binding<M> {}
 
-impl<M: FmuModel> std::fmt::Debug for Binding<M> {
+impl<M: TandemModel> std::fmt::Debug for Binding<M> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(match self {
             Binding::Parameter { .. } => "Parameter",
@@ -167,7 +167,7 @@ impl<M: FmuModel> std::fmt::Debug for Binding<M> {
 }
 
 /// One row of the table: everything FMI says about a scalar variable.
-pub struct Variable<M: FmuModel> {
+pub struct Variable<M: TandemModel> {
     /// Variable name, as the user sees it.
     pub name: &'static str,
     /// FMI causality.
@@ -196,15 +196,15 @@ pub struct Variable<M: FmuModel> {
     pub initial_dependencies: Dependencies,
 }
 
-impl<M: FmuModel> Clone for Variable<M> {
+impl<M: TandemModel> Clone for Variable<M> {
     fn clone(&self) -> Self {
         *self
     }
 }
 
-impl<M: FmuModel> Copy for Variable<M> {}
+impl<M: TandemModel> Copy for Variable<M> {}
 
-impl<M: FmuModel> std::fmt::Debug for Variable<M> {
+impl<M: TandemModel> std::fmt::Debug for Variable<M> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Variable")
             .field("name", &self.name)
@@ -215,7 +215,7 @@ impl<M: FmuModel> std::fmt::Debug for Variable<M> {
     }
 }
 
-impl<M: FmuModel> Variable<M> {
+impl<M: TandemModel> Variable<M> {
     /// A Real variable with the (variability, initial) pair FMI prescribes for its causality
     /// and the dependencies FMI assumes when none are stated.
     #[must_use]
@@ -358,7 +358,7 @@ const fn discrete_unless_fixed(v: Variability) -> Variability {
 
 /// The variable of model `M` with value reference `vr`.
 #[must_use]
-pub fn variable<M: FmuModel>(vr: u32) -> Option<&'static Variable<M>> {
+pub fn variable<M: TandemModel>(vr: u32) -> Option<&'static Variable<M>> {
     M::variables().get(vr as usize)
 }
 
@@ -369,19 +369,19 @@ pub const TIME: &str = "time";
 /// The value reference of the independent variable [`TIME`] in FMI 3.0: the first after the
 /// table's, so that the table's value references stay their positions.
 #[must_use]
-pub fn time_value_reference<M: FmuModel>() -> u32 {
+pub fn time_value_reference<M: TandemModel>() -> u32 {
     M::variables().len() as u32
 }
 
 /// The variable of model `M` called `name`.
 #[must_use]
-pub fn by_name<M: FmuModel>(name: &str) -> Option<&'static Variable<M>> {
+pub fn by_name<M: TandemModel>(name: &str) -> Option<&'static Variable<M>> {
     M::variables().iter().find(|v| v.name == name)
 }
 
 /// The value reference of the variable of `M` called `name`.
 #[must_use]
-pub fn value_reference<M: FmuModel>(name: &str) -> Option<u32> {
+pub fn value_reference<M: TandemModel>(name: &str) -> Option<u32> {
     M::variables()
         .iter()
         .position(|v| v.name == name)
@@ -390,7 +390,7 @@ pub fn value_reference<M: FmuModel>(name: &str) -> Option<u32> {
 
 /// Every enumeration type the table of `M` uses, each once, in order of first use.
 #[must_use]
-pub fn enumerations<M: FmuModel>() -> Vec<&'static Enumeration> {
+pub fn enumerations<M: TandemModel>() -> Vec<&'static Enumeration> {
     let mut types: Vec<&'static Enumeration> = Vec::new();
     for v in M::variables() {
         if let Kind::Enumeration(e) = v.kind {
@@ -405,7 +405,7 @@ pub fn enumerations<M: FmuModel>() -> Vec<&'static Enumeration> {
 /// The interface of `M` as canonical text: one line per variable with every attribute the
 /// master sees, plus the enumeration types. The instantiation token is its hash.
 #[must_use]
-pub fn canonical_text<M: FmuModel>() -> String {
+pub fn canonical_text<M: TandemModel>() -> String {
     let mut text = format!("{}\n", M::INFO.model_identifier);
     for (vr, v) in M::variables().iter().enumerate() {
         text += &format!(
@@ -442,7 +442,7 @@ pub fn fnv1a_128(bytes: &[u8]) -> u128 {
 /// hash of [`canonical_text`], so it changes whenever a variable, its attributes or its value
 /// reference change. A copy of [`token_str`].
 #[must_use]
-pub fn token<M: FmuModel>() -> String {
+pub fn token<M: TandemModel>() -> String {
     token_str::<M>().to_owned()
 }
 
@@ -450,7 +450,7 @@ pub fn token<M: FmuModel>() -> String {
 /// process: instantiation and every FMU-state record need it, and building the canonical text
 /// takes tens of microseconds.
 #[must_use]
-pub fn token_str<M: FmuModel>() -> &'static str {
+pub fn token_str<M: TandemModel>() -> &'static str {
     // One entry per model type in the binary (usually one): a scan is as fast as a map.
     static TOKENS: Mutex<Vec<(TypeId, &'static str)>> = Mutex::new(Vec::new());
     let model = TypeId::of::<M>();
@@ -463,7 +463,7 @@ pub fn token_str<M: FmuModel>() -> &'static str {
     token
 }
 
-fn computed_token<M: FmuModel>() -> String {
+fn computed_token<M: TandemModel>() -> String {
     let h = fnv1a_128(canonical_text::<M>().as_bytes());
     let hex = format!("{h:032x}");
     format!(
@@ -478,7 +478,7 @@ fn computed_token<M: FmuModel>() -> String {
 
 /// Another value `v` may take than `current`: within its bounds, an item of its enumeration,
 /// the other Boolean.
-fn other_value<M: FmuModel>(v: &Variable<M>, current: f64) -> f64 {
+fn other_value<M: TandemModel>(v: &Variable<M>, current: f64) -> f64 {
     match v.kind {
         Kind::Boolean => 1.0 - current,
         Kind::Enumeration(e) => e
@@ -515,7 +515,7 @@ fn differ<T: serde::Serialize>(a: &T, b: &T) -> bool {
 /// reads (and changes something); every dependency names a variable; every unit is in the
 /// catalogue with the display unit it is shown in. A model's tests call it with its table.
 #[must_use]
-pub fn table_problems<M: FmuModel>(table: &[Variable<M>]) -> Vec<String> {
+pub fn table_problems<M: TandemModel>(table: &[Variable<M>]) -> Vec<String> {
     let mut problems = Vec::new();
     for (i, v) in table.iter().enumerate() {
         if table[..i].iter().any(|w| w.name == v.name) {

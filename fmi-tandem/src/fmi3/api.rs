@@ -17,7 +17,7 @@ use crate::adapter::{self, Arrays, Dialect, Request};
 use crate::ffi::{null_argument, unsupported};
 use crate::instance::{Instance, Version};
 use crate::logging::{CallResult, LogSink};
-use crate::model::FmuModel;
+use crate::model::TandemModel;
 use crate::state_machine::Function;
 use crate::variables::Kind;
 use std::ffi::c_char;
@@ -49,7 +49,7 @@ pub const NO_STRUCTURAL_PARAMETERS: &str = "this FMU has no structural parameter
 /// The generic functions' safety contract, shared by all: `c` is NULL or an instance returned
 /// by [`fmi3InstantiateCoSimulation`] for the same model and not yet freed; array pointers are
 /// NULL or hold the stated number of elements; string pointers are NULL or NUL-terminated.
-unsafe fn call<M: FmuModel>(
+unsafe fn call<M: TandemModel>(
     c: fmi3Instance,
     function: Function,
     call: impl FnOnce(&mut Instance<M>) -> CallResult,
@@ -82,7 +82,7 @@ pub fn fmi3GetVersion() -> *const c_char {
 }
 
 /// `fmi3SetDebugLogging`.
-pub unsafe fn fmi3SetDebugLogging<M: FmuModel>(
+pub unsafe fn fmi3SetDebugLogging<M: TandemModel>(
     c: fmi3Instance,
     loggingOn: fmi3Boolean,
     nCategories: usize,
@@ -103,7 +103,7 @@ pub unsafe fn fmi3SetDebugLogging<M: FmuModel>(
 /// does not do (Event Mode, early return, intermediate variables). The intermediateUpdate
 /// callback is never called (providesIntermediateUpdate = false).
 #[allow(clippy::too_many_arguments)]
-pub unsafe fn fmi3InstantiateCoSimulation<M: FmuModel>(
+pub unsafe fn fmi3InstantiateCoSimulation<M: TandemModel>(
     instanceName: fmi3String,
     instantiationToken: fmi3String,
     _resourcePath: fmi3String,
@@ -143,7 +143,7 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: FmuModel>(
 }
 
 /// `fmi3InstantiateModelExchange`: always NULL, with the reason logged.
-pub unsafe fn fmi3InstantiateModelExchange<M: FmuModel>(
+pub unsafe fn fmi3InstantiateModelExchange<M: TandemModel>(
     instanceName: fmi3String,
     instantiationToken: fmi3String,
     loggingOn: fmi3Boolean,
@@ -159,7 +159,7 @@ pub unsafe fn fmi3InstantiateModelExchange<M: FmuModel>(
 }
 
 /// `fmi3InstantiateScheduledExecution`: always NULL, with the reason logged.
-pub unsafe fn fmi3InstantiateScheduledExecution<M: FmuModel>(
+pub unsafe fn fmi3InstantiateScheduledExecution<M: TandemModel>(
     instanceName: fmi3String,
     instantiationToken: fmi3String,
     loggingOn: fmi3Boolean,
@@ -174,7 +174,7 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: FmuModel>(
     )
 }
 
-fn refuse_interface<M: FmuModel>(
+fn refuse_interface<M: TandemModel>(
     function: Function,
     request: Request,
     sink: LogSink,
@@ -185,14 +185,14 @@ fn refuse_interface<M: FmuModel>(
 }
 
 /// `fmi3FreeInstance`.
-pub unsafe fn fmi3FreeInstance<M: FmuModel>(c: fmi3Instance) {
+pub unsafe fn fmi3FreeInstance<M: TandemModel>(c: fmi3Instance) {
     crate::ffi::free_handle::<M>(c);
 }
 
 /// `fmi3EnterInitializationMode`: takes the experiment (start time, and the stop time when it
 /// is defined; the tolerance does not matter to a fixed-step model) and enters
 /// Initialization Mode.
-pub unsafe fn fmi3EnterInitializationMode<M: FmuModel>(
+pub unsafe fn fmi3EnterInitializationMode<M: TandemModel>(
     c: fmi3Instance,
     _toleranceDefined: fmi3Boolean,
     _tolerance: fmi3Float64,
@@ -210,25 +210,25 @@ pub unsafe fn fmi3EnterInitializationMode<M: FmuModel>(
 
 /// `fmi3ExitInitializationMode`: validates the parameters, computes the calculated ones and
 /// enters Step Mode.
-pub unsafe fn fmi3ExitInitializationMode<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn fmi3ExitInitializationMode<M: TandemModel>(c: fmi3Instance) -> fmi3Status {
     const F: Function = Function::fmi3ExitInitializationMode;
     call::<M>(c, F, |i| i.exit_initialization_mode(F.name()))
 }
 
 /// `fmi3Terminate`.
-pub unsafe fn fmi3Terminate<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn fmi3Terminate<M: TandemModel>(c: fmi3Instance) -> fmi3Status {
     call::<M>(c, Function::fmi3Terminate, Instance::terminate)
 }
 
 /// `fmi3Reset`.
-pub unsafe fn fmi3Reset<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
+pub unsafe fn fmi3Reset<M: TandemModel>(c: fmi3Instance) -> fmi3Status {
     call::<M>(c, Function::fmi3Reset, Instance::reset)
 }
 
 // ---- getting and setting values ----------------------------------------------------------
 
 /// Reads values of `kind` through `convert`.
-unsafe fn get_values<M: FmuModel, T>(
+unsafe fn get_values<M: TandemModel, T>(
     c: fmi3Instance,
     function: Function,
     kind: Kind,
@@ -239,7 +239,7 @@ unsafe fn get_values<M: FmuModel, T>(
 }
 
 /// Sets values of `kind`, each converted by `convert`.
-unsafe fn set_values<M: FmuModel, T: Copy>(
+unsafe fn set_values<M: TandemModel, T: Copy>(
     c: fmi3Instance,
     function: Function,
     kind: Kind,
@@ -250,7 +250,7 @@ unsafe fn set_values<M: FmuModel, T: Copy>(
 }
 
 /// `fmi3GetFloat64`: the Real variables and `time`.
-pub unsafe fn fmi3GetFloat64<M: FmuModel>(
+pub unsafe fn fmi3GetFloat64<M: TandemModel>(
     c: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
     nValueReferences: usize,
@@ -262,7 +262,7 @@ pub unsafe fn fmi3GetFloat64<M: FmuModel>(
 }
 
 /// `fmi3SetFloat64`.
-pub unsafe fn fmi3SetFloat64<M: FmuModel>(
+pub unsafe fn fmi3SetFloat64<M: TandemModel>(
     c: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
     nValueReferences: usize,
@@ -274,7 +274,7 @@ pub unsafe fn fmi3SetFloat64<M: FmuModel>(
 }
 
 /// `fmi3GetInt64`: the enumerations (FMI 3.0 passes enumerations as Int64).
-pub unsafe fn fmi3GetInt64<M: FmuModel>(
+pub unsafe fn fmi3GetInt64<M: TandemModel>(
     c: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
     nValueReferences: usize,
@@ -289,7 +289,7 @@ pub unsafe fn fmi3GetInt64<M: FmuModel>(
 
 /// `fmi3SetInt64`: the enumerations. A value far outside every item's value may round on its
 /// way to f64, but it cannot round onto an item, so it is refused all the same.
-pub unsafe fn fmi3SetInt64<M: FmuModel>(
+pub unsafe fn fmi3SetInt64<M: TandemModel>(
     c: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
     nValueReferences: usize,
@@ -303,7 +303,7 @@ pub unsafe fn fmi3SetInt64<M: FmuModel>(
 }
 
 /// `fmi3GetBoolean`.
-pub unsafe fn fmi3GetBoolean<M: FmuModel>(
+pub unsafe fn fmi3GetBoolean<M: TandemModel>(
     c: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
     nValueReferences: usize,
@@ -317,7 +317,7 @@ pub unsafe fn fmi3GetBoolean<M: FmuModel>(
 }
 
 /// `fmi3SetBoolean`.
-pub unsafe fn fmi3SetBoolean<M: FmuModel>(
+pub unsafe fn fmi3SetBoolean<M: TandemModel>(
     c: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
     nValueReferences: usize,
@@ -338,7 +338,7 @@ macro_rules! no_variables_of_type {
     ($($function:ident: $type_name:literal;)*) => {$(
         #[doc = concat!("`", stringify!($function), "`: this FMU has no ", $type_name,
                         " variables.")]
-        pub unsafe fn $function<M: FmuModel>(
+        pub unsafe fn $function<M: TandemModel>(
             c: fmi3Instance,
             valueReferences: *const fmi3ValueReference,
             nValueReferences: usize,
@@ -381,22 +381,25 @@ no_variables_of_type! {
 
 /// `fmi3GetFMUState`: a new saved state in `*s`, or, when `*s` already holds one of this
 /// FMU's states, that state overwritten.
-pub unsafe fn fmi3GetFMUState<M: FmuModel>(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn fmi3GetFMUState<M: TandemModel>(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
     adapter::get_state::<M>(c, Function::fmi3GetFMUState, &FMI3, s).into()
 }
 
 /// `fmi3SetFMUState`.
-pub unsafe fn fmi3SetFMUState<M: FmuModel>(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status {
+pub unsafe fn fmi3SetFMUState<M: TandemModel>(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status {
     adapter::set_state::<M>(c, Function::fmi3SetFMUState, &FMI3, s).into()
 }
 
 /// `fmi3FreeFMUState`: frees `*s` and sets it to NULL (a NULL `*s` is ignored).
-pub unsafe fn fmi3FreeFMUState<M: FmuModel>(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
+pub unsafe fn fmi3FreeFMUState<M: TandemModel>(
+    c: fmi3Instance,
+    s: *mut fmi3FMUState,
+) -> fmi3Status {
     adapter::free_state::<M>(c, Function::fmi3FreeFMUState, &FMI3, s).into()
 }
 
 /// `fmi3SerializedFMUStateSize`.
-pub unsafe fn fmi3SerializedFMUStateSize<M: FmuModel>(
+pub unsafe fn fmi3SerializedFMUStateSize<M: TandemModel>(
     c: fmi3Instance,
     s: fmi3FMUState,
     size: *mut usize,
@@ -405,7 +408,7 @@ pub unsafe fn fmi3SerializedFMUStateSize<M: FmuModel>(
 }
 
 /// `fmi3SerializeFMUState`: writes the state's bytes into `serializedState` of `size` bytes.
-pub unsafe fn fmi3SerializeFMUState<M: FmuModel>(
+pub unsafe fn fmi3SerializeFMUState<M: TandemModel>(
     c: fmi3Instance,
     s: fmi3FMUState,
     serializedState: *mut fmi3Byte,
@@ -416,7 +419,7 @@ pub unsafe fn fmi3SerializeFMUState<M: FmuModel>(
 }
 
 /// `fmi3DeserializeFMUState`: a saved state in `*s` from `size` bytes.
-pub unsafe fn fmi3DeserializeFMUState<M: FmuModel>(
+pub unsafe fn fmi3DeserializeFMUState<M: TandemModel>(
     c: fmi3Instance,
     serializedState: *const fmi3Byte,
     size: usize,
@@ -435,7 +438,7 @@ pub unsafe fn fmi3DeserializeFMUState<M: FmuModel>(
 /// Mode at that time (FMI 3.0 section 4.2.1), so the importer may retry a shorter step or
 /// restore a state.
 #[allow(clippy::too_many_arguments)]
-pub unsafe fn fmi3DoStep<M: FmuModel>(
+pub unsafe fn fmi3DoStep<M: TandemModel>(
     c: fmi3Instance,
     currentCommunicationPoint: fmi3Float64,
     communicationStepSize: fmi3Float64,
@@ -486,7 +489,7 @@ pub unsafe fn fmi3DoStep<M: FmuModel>(
 macro_rules! refused {
     ($($function:ident: $why:expr;)*) => {$(
         #[doc = concat!("`", stringify!($function), "`: not supported.")]
-        pub unsafe fn $function<M: FmuModel>(c: fmi3Instance) -> fmi3Status {
+        pub unsafe fn $function<M: TandemModel>(c: fmi3Instance) -> fmi3Status {
             call::<M>(c, Function::$function, unsupported(Function::$function, $why))
         }
     )*};
