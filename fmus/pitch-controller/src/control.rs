@@ -197,7 +197,9 @@ impl ControllerParams {
 /// With tau = 0 the actuator follows at once (exp(-inf) = 0).
 #[must_use]
 pub fn lag(moment: f64, target: f64, interval: f64, time_constant: f64) -> f64 {
-    target + (moment - target) * (-interval / time_constant).exp()
+    // libm::exp, not f64::exp: the platform's exp differs by 1 ulp in about 0.1 % of
+    // arguments between glibc and MinGW, and the FMU must give the same bits everywhere.
+    target + (moment - target) * libm::exp(-interval / time_constant)
 }
 
 /// The number of equal substeps, n = ceil(H / h), and their length for a step `interval`

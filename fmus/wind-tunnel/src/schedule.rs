@@ -217,7 +217,8 @@ pub fn lag_on_piece(speed: f64, value: f64, slope: f64, interval: f64, time_cons
     }
     let lagging = slope * time_constant;
     value + slope * interval - lagging
-        + (speed - value + lagging) * (-interval / time_constant).exp()
+        // libm::exp, not f64::exp: the same bits on every platform (README, "Platforms").
+        + (speed - value + lagging) * libm::exp(-interval / time_constant)
 }
 
 /// The tunnel: its parameters, its clock and the test-section speed.
