@@ -1,5 +1,6 @@
 //! The FMU archive: its entries, a reproducible zip of them, and the check of the result.
 
+use crate::platforms::{fmi2_folders, fmi3_folders, Folder, Platform};
 use std::error::Error;
 use std::io::{Cursor, Write};
 use std::path::Path;
@@ -15,31 +16,30 @@ pub struct Version {
     pub name: &'static str,
     /// The file of `modelDescription/<model>/` that becomes `modelDescription.xml`.
     pub model_description: &'static str,
-    /// The folder of the Linux x86-64 binary inside the archive.
-    pub binaries: &'static str,
+    /// The folders under `binaries/` of the platforms built.
+    pub folders: fn(&[&'static Platform]) -> Vec<Folder>,
 }
 
-/// The versions every FMU is packaged for, each with the same binary (it exports both APIs)
-/// under the platform folder its standard names.
+/// The versions every FMU is packaged for, each with the same binaries (each exports both
+/// APIs) under the platform folders its standard names.
 pub const VERSIONS: [Version; 2] = [
     Version {
         name: "2.0",
         model_description: "FMI2.xml",
-        binaries: "binaries/linux64",
+        folders: fmi2_folders,
     },
     Version {
         name: "3.0",
         model_description: "FMI3.xml",
-        binaries: "binaries/x86_64-linux",
+        folders: fmi3_folders,
     },
 ];
 
-/// The files of one FMU archive, sorted by path.
+/// The files of one FMU archive, sorted by path: the modelDescription, the documentation and
+/// `binaries`, each given as (folder under `binaries/`, file name, bytes).
 pub fn entries(
-    version: &Version,
-    identifier: &str,
     model_description: &str,
-    binary: &[u8],
+    binaries: Vec<(&str, String, Vec<u8>)>,
     documentation: &str,
 ) -> Vec<Entry> {
     let mut entries = vec![
@@ -48,14 +48,15 @@ pub fn entries(
             model_description.as_bytes().to_vec(),
         ),
         (
-            format!("{}/{identifier}.so", version.binaries),
-            binary.to_vec(),
-        ),
-        (
             "documentation/index.html".to_owned(),
             documentation.as_bytes().to_vec(),
         ),
     ];
+    entries.extend(
+        binaries
+            .into_iter()
+            .map(|(folder, file, bytes)| (format!("binaries/{folder}/{file}"), bytes)),
+    );
     entries.sort();
     entries
 }
@@ -98,15 +99,28 @@ pub fn check(fmu: &Path, entries: &[Entry]) -> Result<(), Box<dyn Error>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::platforms::PLATFORMS;
 
-    fn entries_of(version: &Version, xml: &str, binary: &[u8]) -> Vec<Entry> {
-        entries(version, "AeroelasticWing", xml, binary, "<html/>")
+    /// The entries of a version's archive with a fake binary per folder.
+    fn entries_of(version: &Version, xml: &str, platforms: &[&'static Platform]) -> Vec<Entry> {
+        let binaries = (version.folders)(platforms)
+            .into_iter()
+            .map(|f| {
+                let file = f.platforms[0].archive_file("AeroelasticWing");
+                (f.name, file, f.name.as_bytes().to_vec())
+            })
+            .collect();
+        entries(xml, binaries, "<html/>")
+    }
+
+    fn linux() -> Vec<&'static Platform> {
+        vec![Platform::by_tuple("x86_64-linux").unwrap()]
     }
 
     #[test]
     fn the_same_sources_give_the_same_bytes() {
         for version in &VERSIONS {
-            let entries = entries_of(version, "<xml/>", b"binary");
+            let entries = entries_of(version, "<xml/>", &PLATFORMS.iter().collect::<Vec<_>>());
             let first = zip(&entries).unwrap();
             std::thread::sleep(std::time::Duration::from_millis(1100));
             assert_eq!(zip(&entries).unwrap(), first, "FMI {}", version.name);
@@ -115,14 +129,14 @@ mod tests {
 
     #[test]
     fn entries_are_sorted_and_laid_out_as_fmi_requires() {
-        let layout = |version: &Version| -> Vec<String> {
-            entries_of(version, "<xml/>", b"binary")
+        let layout = |version: &Version, platforms: &[&'static Platform]| -> Vec<String> {
+            entries_of(version, "<xml/>", platforms)
                 .into_iter()
                 .map(|(p, _)| p)
                 .collect()
         };
         assert_eq!(
-            layout(&VERSIONS[0]),
+            layout(&VERSIONS[0], &linux()),
             [
                 "binaries/linux64/AeroelasticWing.so",
                 "documentation/index.html",
@@ -131,9 +145,34 @@ mod tests {
         );
         // FMI 3.0 section 2.5.1: platform tuples name the binary folders.
         assert_eq!(
-            layout(&VERSIONS[1]),
+            layout(&VERSIONS[1], &linux()),
             [
                 "binaries/x86_64-linux/AeroelasticWing.so",
+                "documentation/index.html",
+                "modelDescription.xml"
+            ]
+        );
+        let all: Vec<&'static Platform> = PLATFORMS.iter().collect();
+        assert_eq!(
+            layout(&VERSIONS[0], &all),
+            [
+                "binaries/aarch64-darwin/AeroelasticWing.dylib",
+                "binaries/aarch64-linux/AeroelasticWing.so",
+                "binaries/darwin64/AeroelasticWing.dylib",
+                "binaries/linux64/AeroelasticWing.so",
+                "binaries/win64/AeroelasticWing.dll",
+                "documentation/index.html",
+                "modelDescription.xml"
+            ]
+        );
+        assert_eq!(
+            layout(&VERSIONS[1], &all),
+            [
+                "binaries/aarch64-darwin/AeroelasticWing.dylib",
+                "binaries/aarch64-linux/AeroelasticWing.so",
+                "binaries/x86_64-darwin/AeroelasticWing.dylib",
+                "binaries/x86_64-linux/AeroelasticWing.so",
+                "binaries/x86_64-windows/AeroelasticWing.dll",
                 "documentation/index.html",
                 "modelDescription.xml"
             ]
@@ -147,12 +186,12 @@ mod tests {
     #[test]
     fn other_sources_give_other_bytes() {
         for version in &VERSIONS {
-            let a = zip(&entries_of(version, "<xml/>", b"binary")).unwrap();
-            let b = zip(&entries_of(version, "<xml/>", b"binarz")).unwrap();
+            let a = zip(&entries_of(version, "<xml/>", &linux())).unwrap();
+            let b = zip(&entries_of(version, "<xmm/>", &linux())).unwrap();
             assert_ne!(a, b, "FMI {}", version.name);
         }
-        let fmi2 = zip(&entries_of(&VERSIONS[0], "<xml/>", b"binary")).unwrap();
-        let fmi3 = zip(&entries_of(&VERSIONS[1], "<xml/>", b"binary")).unwrap();
+        let fmi2 = zip(&entries_of(&VERSIONS[0], "<xml/>", &linux())).unwrap();
+        let fmi3 = zip(&entries_of(&VERSIONS[1], "<xml/>", &linux())).unwrap();
         assert_ne!(fmi2, fmi3);
     }
 }

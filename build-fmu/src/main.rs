@@ -1,58 +1,131 @@
-//! `cargo build-fmu [-- --no-demo]`: builds every FMU crate of the workspace in release mode,
-//! writes their modelDescription files under `modelDescription/<model>/`, lays out and zips
-//! each FMU reproducibly for FMI 2.0 and FMI 3.0 (one binary exports both APIs), checks the
-//! archives and their binaries, and runs a short demonstration of the wing through its packaged
-//! FMI 2.0 binary's C API.
+//! `cargo build-fmu [OPTIONS]` (`--help` lists them): builds every FMU crate of the workspace in
+//! release mode for the host or for every platform (`--all-platforms`), writes their
+//! modelDescription files under `modelDescription/<model>/`, lays out and zips each FMU
+//! reproducibly for FMI 2.0 and FMI 3.0 (each binary exports both APIs), checks the archives
+//! and every binary in them, runs a short demonstration of the wing through its packaged FMI
+//! 2.0 binary's C API, and with `--release DIR` writes a release.
 
 mod archive;
+mod cli;
 mod demo;
 mod fmus;
+mod inspect;
+mod platforms;
+mod release;
+mod universal;
 
 use fmus::{Fmu, FMUS};
+use platforms::{Folder, Platform};
+use std::collections::BTreeMap;
 use std::error::Error;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, ExitCode};
 
-/// Libraries an FMU's binary may need: the C runtime, which every Linux master has.
-const ALLOWED_LIBRARIES: [&str; 7] = [
-    "linux-vdso",
-    "libc.so",
-    "libm.so",
-    "libgcc_s.so",
-    "libpthread.so",
-    "libdl.so",
-    "ld-linux",
-];
+fn main() -> ExitCode {
+    let options = match cli::parse(std::env::args().skip(1)) {
+        Ok(cli::Command::Build(options)) => options,
+        Ok(cli::Command::Print(text)) => {
+            print!("{text}");
+            return ExitCode::SUCCESS;
+        }
+        Err(message) => {
+            eprintln!("error: {message}");
+            return ExitCode::from(2);
+        }
+    };
+    match run(&options) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("error: {error}");
+            ExitCode::FAILURE
+        }
+    }
+}
 
-fn main() -> Result<(), Box<dyn Error>> {
-    let demo = !std::env::args().any(|a| a == "--no-demo");
+fn run(options: &cli::Options) -> Result<(), Box<dyn Error>> {
     let root = workspace_root();
     let target = target_dir(&root);
-    build(&root, FMUS)?;
+    let host = Platform::host();
+    // The host build also gives the describe tools that write the modelDescription files.
+    build(&root, FMUS, None)?;
+    let foreign: Vec<&Platform> = options
+        .platforms
+        .iter()
+        .copied()
+        .filter(|p| Some(*p) != host)
+        .collect();
+    let (zig, plain): (Vec<&Platform>, Vec<&Platform>) =
+        foreign.iter().partition(|p| p.needs_zig());
+    if !plain.is_empty() {
+        build(&root, FMUS, Some(&plain))?;
+    }
+    // One build per macOS target: each has its own minimum version.
+    for platform in zig {
+        build(&root, FMUS, Some(&[platform]))?;
+    }
+    let mut written = Vec::new();
     for fmu in FMUS {
-        let paths = package(fmu, &root, &target)?;
-        if demo && fmu.demonstrate {
+        let paths = package(fmu, &root, &target, &options.platforms)?;
+        if options.demo && fmu.demonstrate && host.is_some_and(|h| options.platforms.contains(&h)) {
             demo::run(&paths[0], &target.join("fmu/2.0/demo"))?;
         }
+        written.push((fmu, paths));
+    }
+    if let Some(dir) = &options.release {
+        release::write(dir, &root, &written, &options.platforms)?;
     }
     Ok(())
 }
 
-/// Packages one FMU whose crate is built: its archives, in the order FMI 2.0, FMI 3.0.
-fn package(fmu: &Fmu, root: &Path, target: &Path) -> Result<Vec<PathBuf>, Box<dyn Error>> {
-    let binary = target.join(format!("release/lib{}.so", fmu.lib));
-    if !binary.is_file() {
-        return Err(format!("the build did not produce {}", binary.display()).into());
+/// Where cargo puts a platform's build of the FMU crates.
+fn build_dir(target: &Path, platform: &Platform) -> PathBuf {
+    if Some(platform) == Platform::host() {
+        target.join("release")
+    } else {
+        target.join(platform.rust_target).join("release")
     }
-    check_dependencies(&binary)?;
+}
+
+/// Packages one FMU whose crate is built for `platforms`: its archives, in the order FMI 2.0,
+/// FMI 3.0.
+fn package(
+    fmu: &Fmu,
+    root: &Path,
+    target: &Path,
+    platforms: &[&'static Platform],
+) -> Result<Vec<PathBuf>, Box<dyn Error>> {
+    let exports: Vec<&str> = fmi_tandem::Function::ALL.iter().map(|f| f.name()).collect();
+    let mut thin = BTreeMap::new();
+    for &platform in platforms {
+        let path = build_dir(target, platform).join(platform.cargo_file(fmu.lib));
+        let bytes = std::fs::read(&path)
+            .map_err(|e| format!("the build did not produce {}: {e}", path.display()))?;
+        thin.insert(platform.tuple, bytes);
+    }
     let described = root.join("modelDescription").join(fmu.identifier);
     describe(fmu, target, &described)?;
-    let binary = std::fs::read(&binary)?;
     let mut written = Vec::new();
     for version in &archive::VERSIONS {
+        let mut binaries = Vec::new();
+        for Folder { name, platforms } in (version.folders)(platforms) {
+            let slices: Vec<&[u8]> = platforms.iter().map(|p| thin[p.tuple].as_slice()).collect();
+            let bytes = match slices.as_slice() {
+                [one] => one.to_vec(),
+                several => universal::merge(several)?,
+            };
+            let findings = inspect::check(&bytes, &platforms, &exports)
+                .map_err(|e| format!("{} FMI {} {name}: {e}", fmu.identifier, version.name))?;
+            println!(
+                "  {name:<15} {}; imports {}; {}",
+                findings.format,
+                findings.imports.join(", "),
+                findings.notes.join("; ")
+            );
+            binaries.push((name, platforms[0].archive_file(fmu.identifier), bytes));
+        }
         let xml = std::fs::read_to_string(described.join(version.model_description))?;
         let html = std::fs::read_to_string(described.join("index.html"))?;
-        let entries = archive::entries(version, fmu.identifier, &xml, &binary, &html);
+        let entries = archive::entries(&xml, binaries, &html);
         let bytes = archive::zip(&entries)?;
         let path = target
             .join("fmu")
@@ -61,7 +134,7 @@ fn package(fmu: &Fmu, root: &Path, target: &Path) -> Result<Vec<PathBuf>, Box<dy
         std::fs::create_dir_all(path.parent().expect("a directory"))?;
         std::fs::write(&path, &bytes)?;
         archive::check(&path, &entries)?;
-        println!("FMU: {}", path.display());
+        println!("FMU: {} ({} bytes)", path.display(), bytes.len());
         written.push(path);
     }
     Ok(written)
@@ -78,19 +151,64 @@ fn target_dir(root: &Path) -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
 }
 
-/// `cargo build --release -p <each FMU crate>`: their shared libraries and describe tools.
-fn build(root: &Path, fmus: &[Fmu]) -> Result<(), Box<dyn Error>> {
+/// `cargo build --release -p <each FMU crate>` for the host (their shared libraries and
+/// describe tools), or the shared libraries alone for `foreign` platforms: through
+/// `cargo zigbuild` for macOS, plain cargo with Debian's cross linkers (`.cargo/config.toml`)
+/// for the others.
+fn build(root: &Path, fmus: &[Fmu], foreign: Option<&[&Platform]>) -> Result<(), Box<dyn Error>> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut command = Command::new(cargo);
-    command.current_dir(root).args(["build", "--release"]);
+    command.current_dir(root);
+    match foreign {
+        None => {
+            command.args(["build", "--release"]);
+        }
+        Some(platforms) => {
+            let zig = platforms.iter().any(|p| p.needs_zig());
+            command.args([if zig { "zigbuild" } else { "build" }, "--release", "--lib"]);
+            if zig {
+                prefer_venv(&mut command, root);
+            }
+            if let [Platform {
+                minimum_macos: Some((major, minor)),
+                ..
+            }] = platforms
+            {
+                command.env("MACOSX_DEPLOYMENT_TARGET", format!("{major}.{minor}"));
+            }
+            for p in platforms {
+                command.args(["--target", p.rust_target]);
+            }
+        }
+    }
     for fmu in fmus {
         command.args(["-p", fmu.package]);
     }
-    let status = command.status()?;
+    let status = command
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
-        return Err(format!("cargo build of the FMU crates failed: {status}").into());
+        let hint = if foreign.is_some() {
+            " (are the cross toolchains installed? scripts/install-toolchains.sh)"
+        } else {
+            ""
+        };
+        return Err(format!("cargo build of the FMU crates failed: {status}{hint}").into());
     }
     Ok(())
+}
+
+/// Puts the project's venv first on the PATH, where scripts/install-toolchains.sh installs the
+/// zig toolchain (PyPI's `ziglang`) that cargo-zigbuild runs as `python3 -m ziglang`.
+fn prefer_venv(command: &mut Command, root: &Path) {
+    let venv = root.join(".venv").join("bin");
+    if venv.is_dir() {
+        let path = std::env::var_os("PATH").unwrap_or_default();
+        let paths = std::iter::once(venv).chain(std::env::split_paths(&path));
+        if let Ok(joined) = std::env::join_paths(paths) {
+            command.env("PATH", joined);
+        }
+    }
 }
 
 /// Runs the FMU crate's describe tool, which writes its modelDescription files into `dir`.
@@ -101,24 +219,4 @@ fn describe(fmu: &Fmu, target: &Path, dir: &Path) -> Result<(), Box<dyn Error>> 
         return Err(format!("{} failed: {status}", tool.display()).into());
     }
     Ok(())
-}
-
-/// Fails if `ldd` lists a library beyond the C runtime: the FMU must load on any Linux.
-fn check_dependencies(binary: &Path) -> Result<(), Box<dyn Error>> {
-    let out = Command::new("ldd").arg(binary).output()?;
-    if !out.status.success() {
-        return Err(format!("ldd {} failed", binary.display()).into());
-    }
-    let listing = String::from_utf8_lossy(&out.stdout);
-    let foreign: Vec<&str> = listing
-        .lines()
-        .map(str::trim)
-        .filter(|line| !line.is_empty())
-        .filter(|line| !ALLOWED_LIBRARIES.iter().any(|lib| line.contains(lib)))
-        .collect();
-    if foreign.is_empty() {
-        Ok(())
-    } else {
-        Err(format!("the FMU binary needs more than the C runtime: {foreign:?}").into())
-    }
 }

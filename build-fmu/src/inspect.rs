@@ -1,0 +1,341 @@
+//! Checks of a built binary that need no machine of its platform: that it is a shared library
+//! of the right format and architecture, exports every FMI 2.0 and 3.0 function, and needs no
+//! library a user's machine may lack; for macOS also its install name and minimum version.
+//!
+//! They run on every binary of every archive, so a Mach-O binary, which cannot be run here,
+//! is at least checked for what would make it fail to load on a Mac.
+
+use crate::platforms::{Arch, Os, Platform};
+use goblin::elf::Elf;
+use goblin::mach::load_command::CommandVariant;
+use goblin::mach::{Mach, MachO, SingleArch};
+use goblin::pe::PE;
+use goblin::Object;
+use std::error::Error;
+
+/// The C runtime every glibc Linux has (`DT_NEEDED` names).
+const LINUX_LIBRARIES: [&str; 6] = [
+    "libc.so.6",
+    "libm.so.6",
+    "libgcc_s.so.1",
+    "libpthread.so.0",
+    "libdl.so.2",
+    "ld-linux",
+];
+
+/// DLLs of Windows itself, lower case: no MinGW runtime (`libgcc_s_seh-1.dll`,
+/// `libwinpthread-1.dll`), nothing a user would have to install.
+const WINDOWS_LIBRARIES: [&str; 7] = [
+    "kernel32.dll",
+    "ntdll.dll",
+    "msvcrt.dll",
+    "bcryptprimitives.dll",
+    "userenv.dll",
+    "ws2_32.dll",
+    "api-ms-win-core-synch-l1-2-0.dll",
+];
+
+/// macOS's one system library, which holds the C runtime.
+const DARWIN_LIBRARIES: [&str; 1] = ["/usr/lib/libSystem.B.dylib"];
+
+/// What the check found, for the packager's listing.
+#[derive(Debug, PartialEq, Eq)]
+pub struct Findings {
+    /// Format and architecture(s), e.g. "Mach-O x86_64 + arm64".
+    pub format: String,
+    /// The libraries it imports.
+    pub imports: Vec<String>,
+    /// Further facts: the glibc version it needs, the install name and minimum macOS version.
+    pub notes: Vec<String>,
+}
+
+/// Checks `bytes`, the binary built for `platforms` (two for a universal binary), against
+/// `exports`, the C names every binary must export.
+pub fn check(
+    bytes: &[u8],
+    platforms: &[&Platform],
+    exports: &[&str],
+) -> Result<Findings, Box<dyn Error>> {
+    let first = platforms.first().ok_or("no platform to check against")?;
+    match (Object::parse(bytes)?, first.os) {
+        (Object::Elf(elf), Os::Linux) if platforms.len() == 1 => check_elf(&elf, first, exports),
+        (Object::PE(pe), Os::Windows) if platforms.len() == 1 => check_pe(&pe, first, exports),
+        (Object::Mach(Mach::Binary(macho)), Os::Darwin) if platforms.len() == 1 => {
+            check_macho(&macho, first, exports)
+        }
+        (Object::Mach(Mach::Fat(fat)), Os::Darwin) => {
+            let mut slices = Vec::new();
+            for (index, platform) in platforms.iter().enumerate() {
+                match fat.get(index)? {
+                    SingleArch::MachO(macho) => {
+                        slices.push(check_macho(&macho, platform, exports)?)
+                    }
+                    SingleArch::Archive(_) => {
+                        return Err("a static archive in a universal binary".into())
+                    }
+                }
+            }
+            if fat.narches != platforms.len() {
+                return Err(format!(
+                    "the universal binary holds {} architectures, not {}",
+                    fat.narches,
+                    platforms.len()
+                )
+                .into());
+            }
+            let mut merged = Findings {
+                format: format!(
+                    "Mach-O universal {}",
+                    platforms
+                        .iter()
+                        .map(|p| mach_arch(p.arch))
+                        .collect::<Vec<_>>()
+                        .join(" + ")
+                ),
+                imports: Vec::new(),
+                notes: Vec::new(),
+            };
+            for slice in slices {
+                merged.imports.extend(slice.imports);
+                merged.notes.extend(slice.notes);
+            }
+            for list in [&mut merged.imports, &mut merged.notes] {
+                let mut seen = Vec::new();
+                list.retain(|item| {
+                    let first = !seen.contains(item);
+                    seen.push(item.clone());
+                    first
+                });
+            }
+            Ok(merged)
+        }
+        (_, os) => Err(format!(
+            "not a {os:?} shared library for {}",
+            platforms
+                .iter()
+                .map(|p| p.tuple)
+                .collect::<Vec<_>>()
+                .join(" + ")
+        )
+        .into()),
+    }
+}
+
+fn check_elf(elf: &Elf, platform: &Platform, exports: &[&str]) -> Result<Findings, Box<dyn Error>> {
+    let machine = match platform.arch {
+        Arch::X86_64 => goblin::elf::header::EM_X86_64,
+        Arch::Aarch64 => goblin::elf::header::EM_AARCH64,
+    };
+    if elf.header.e_machine != machine || !elf.is_64 || !elf.is_lib {
+        return Err(format!("not a 64-bit shared object for {}", platform.tuple).into());
+    }
+    let defined: Vec<&str> = elf
+        .dynsyms
+        .iter()
+        .filter(|sym| !sym.is_import() && sym.st_bind() == goblin::elf::sym::STB_GLOBAL)
+        .filter_map(|sym| elf.dynstrtab.get_at(sym.st_name))
+        .collect();
+    require_exports(&defined, exports, platform)?;
+    let imports: Vec<String> = elf.libraries.iter().map(|l| (*l).to_owned()).collect();
+    require_imports(&imports, &LINUX_LIBRARIES, platform, |l, a| {
+        l.starts_with(a)
+    })?;
+    let mut glibc = (0u32, 0u32);
+    if let Some(verneed) = &elf.verneed {
+        for need in verneed.iter() {
+            for aux in need.iter() {
+                let name = elf.dynstrtab.get_at(aux.vna_name).unwrap_or("");
+                if let Some(version) = name.strip_prefix("GLIBC_").and_then(parse_version) {
+                    glibc = glibc.max(version);
+                }
+            }
+        }
+    }
+    Ok(Findings {
+        format: format!("ELF {}", platform.tuple),
+        imports,
+        notes: vec![format!("needs glibc >= {}.{}", glibc.0, glibc.1)],
+    })
+}
+
+fn parse_version(text: &str) -> Option<(u32, u32)> {
+    let mut parts = text.split('.');
+    let major = parts.next()?.parse().ok()?;
+    let minor = parts.next().map_or(Some(0), |m| m.parse().ok())?;
+    Some((major, minor))
+}
+
+fn check_pe(pe: &PE, platform: &Platform, exports: &[&str]) -> Result<Findings, Box<dyn Error>> {
+    if pe.header.coff_header.machine != goblin::pe::header::COFF_MACHINE_X86_64 || !pe.is_lib {
+        return Err(format!("not an x86-64 DLL for {}", platform.tuple).into());
+    }
+    // A link time in the header would make every build's bytes differ.
+    let stamp = pe.header.coff_header.time_date_stamp;
+    if stamp != 0 {
+        return Err(format!("the DLL carries a link time ({stamp}); it must be 0").into());
+    }
+    let defined: Vec<&str> = pe.exports.iter().filter_map(|e| e.name).collect();
+    require_exports(&defined, exports, platform)?;
+    let mut imports: Vec<String> = pe
+        .libraries
+        .iter()
+        .map(|l| l.to_ascii_lowercase())
+        .collect();
+    imports.sort();
+    require_imports(&imports, &WINDOWS_LIBRARIES, platform, |l, a| l == a)?;
+    Ok(Findings {
+        format: format!("PE DLL {}", platform.tuple),
+        imports,
+        notes: Vec::new(),
+    })
+}
+
+fn mach_arch(arch: Arch) -> &'static str {
+    match arch {
+        Arch::X86_64 => "x86_64",
+        Arch::Aarch64 => "arm64",
+    }
+}
+
+fn check_macho(
+    macho: &MachO,
+    platform: &Platform,
+    exports: &[&str],
+) -> Result<Findings, Box<dyn Error>> {
+    let cpu = match platform.arch {
+        Arch::X86_64 => goblin::mach::cputype::CPU_TYPE_X86_64,
+        Arch::Aarch64 => goblin::mach::cputype::CPU_TYPE_ARM64,
+    };
+    if macho.header.cputype != cpu || macho.header.filetype != goblin::mach::header::MH_DYLIB {
+        return Err(format!(
+            "not a {} dylib for {}",
+            mach_arch(platform.arch),
+            platform.tuple
+        )
+        .into());
+    }
+    let names: Vec<String> = macho.exports()?.into_iter().map(|e| e.name).collect();
+    // Mach-O symbols carry C's leading underscore.
+    let defined: Vec<&str> = names.iter().filter_map(|n| n.strip_prefix('_')).collect();
+    require_exports(&defined, exports, platform)?;
+    // libs[0] is goblin's "self".
+    let imports: Vec<String> = macho.libs.iter().skip(1).map(|l| (*l).to_owned()).collect();
+    require_imports(&imports, &DARWIN_LIBRARIES, platform, |l, a| l == a)?;
+    let install_name = macho
+        .name
+        .ok_or("the dylib has no install name (LC_ID_DYLIB)")?;
+    if install_name.starts_with('/') || install_name.contains("/target/") {
+        return Err(
+            format!("the install name {install_name} is a path of the build machine").into(),
+        );
+    }
+    let minimum = macho
+        .load_commands
+        .iter()
+        .find_map(|c| match &c.command {
+            CommandVariant::BuildVersion(v) => Some(v.minos),
+            CommandVariant::VersionMinMacosx(v) => Some(v.version),
+            _ => None,
+        })
+        .ok_or("the dylib names no minimum macOS version")?;
+    let version = (minimum >> 16, (minimum >> 8) & 0xff);
+    if Some(version) != platform.minimum_macos {
+        return Err(format!(
+            "the {} dylib needs macOS {}.{}, not {:?}",
+            platform.tuple, version.0, version.1, platform.minimum_macos
+        )
+        .into());
+    }
+    Ok(Findings {
+        format: format!("Mach-O {}", mach_arch(platform.arch)),
+        imports,
+        notes: vec![
+            format!("install name {install_name}"),
+            format!(
+                "{}: macOS >= {}.{}",
+                mach_arch(platform.arch),
+                version.0,
+                version.1
+            ),
+        ],
+    })
+}
+
+fn require_exports(
+    defined: &[&str],
+    exports: &[&str],
+    platform: &Platform,
+) -> Result<(), Box<dyn Error>> {
+    let missing: Vec<&&str> = exports.iter().filter(|e| !defined.contains(e)).collect();
+    if missing.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("the {} binary does not export {missing:?}", platform.tuple).into())
+    }
+}
+
+fn require_imports(
+    imports: &[String],
+    allowed: &[&str],
+    platform: &Platform,
+    matches: impl Fn(&str, &str) -> bool,
+) -> Result<(), Box<dyn Error>> {
+    let foreign: Vec<&String> = imports
+        .iter()
+        .filter(|l| !allowed.iter().any(|a| matches(l, a)))
+        .collect();
+    if foreign.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "the {} binary needs libraries beyond the system's: {foreign:?}",
+            platform.tuple
+        )
+        .into())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn glibc_versions_parse_with_and_without_a_minor() {
+        assert_eq!(parse_version("2.34"), Some((2, 34)));
+        assert_eq!(parse_version("2.2.5"), Some((2, 2)));
+        assert_eq!(parse_version("3"), Some((3, 0)));
+        assert_eq!(parse_version("PRIVATE"), None);
+    }
+
+    #[test]
+    fn a_binary_of_another_format_is_refused() {
+        let linux = Platform::by_tuple("x86_64-linux").unwrap();
+        let windows = Platform::by_tuple("x86_64-windows").unwrap();
+        let this = std::fs::read(std::env::current_exe().unwrap()).unwrap();
+        // The test binary is an ELF executable of the host, not a DLL nor a shared object.
+        assert!(check(&this, &[windows], &[]).is_err());
+        let err = check(&this, &[linux], &[]).unwrap_err().to_string();
+        assert!(err.contains("shared object"), "{err}");
+        assert!(check(b"not a binary at all", &[linux], &[]).is_err());
+    }
+
+    #[test]
+    fn a_foreign_import_is_named() {
+        let linux = Platform::by_tuple("x86_64-linux").unwrap();
+        let imports = ["libc.so.6".to_owned(), "libssl.so.3".to_owned()];
+        let err = require_imports(&imports, &LINUX_LIBRARIES, linux, |l, a| l.starts_with(a))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("libssl.so.3") && !err.contains("libc"),
+            "{err}"
+        );
+        let missing = require_exports(&["fmi2DoStep"], &["fmi2DoStep", "fmi3DoStep"], linux)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            missing.contains("fmi3DoStep") && !missing.contains("fmi2DoStep"),
+            "{missing}"
+        );
+    }
+}
