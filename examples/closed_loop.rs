@@ -14,7 +14,8 @@
 //! cargo run --release --example closed_loop -- --set controller.law=2  # feedback linearisation
 //! ```
 //!
-//! Options: `--fmi 2` or `--fmi 3` (the FMI version of the FMUs under `target/fmu/<version>.0/`), `--step H`
+//! Options: `--fmi 2` or `--fmi 3` (the FMI version of the FMUs under `target/fmu/<version>.0/`),
+//! `--fmu-dir DIR` (another folder than `target/fmu`, with the same `<version>.0/` layout), `--step H`
 //! (s, default 2^-10), `--stop T` (s, default 30), `--set component.variable=value` (repeatable;
 //! parameters, applied before initialization; enumerations and Booleans as numbers).
 
@@ -479,6 +480,7 @@ pub fn default_fmu_dir() -> PathBuf {
 
 struct Options {
     version: u32,
+    fmu_dir: PathBuf,
     step: f64,
     stop: f64,
     overrides: Vec<(String, f64)>,
@@ -487,6 +489,7 @@ struct Options {
 fn options() -> Result<Options, Box<dyn Error>> {
     let mut o = Options {
         version: 2,
+        fmu_dir: default_fmu_dir(),
         step: STEP,
         stop: 30.0,
         overrides: Vec::new(),
@@ -496,6 +499,7 @@ fn options() -> Result<Options, Box<dyn Error>> {
         let value = args.next().ok_or_else(|| format!("{flag} needs a value"))?;
         match flag.as_str() {
             "--fmi" => o.version = value.parse()?,
+            "--fmu-dir" => o.fmu_dir = PathBuf::from(value),
             "--step" => o.step = value.parse()?,
             "--stop" => o.stop = value.parse()?,
             "--set" => {
@@ -512,7 +516,7 @@ fn options() -> Result<Options, Box<dyn Error>> {
 
 fn main() -> Result<(), Box<dyn Error>> {
     let o = options()?;
-    let mut slaves = load(&default_fmu_dir(), o.version)?;
+    let mut slaves = load(&o.fmu_dir, o.version)?;
     let result = run(&mut slaves, o.step, o.stop, &fig8_with(&o.overrides))?;
     let mut out = BufWriter::new(std::io::stdout().lock());
     writeln!(out, "time,{}", OUTPUTS.join(","))?;

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs every test of AeroelasticWing on a fresh Debian machine with a Rust toolchain:
 # installs what the tests need (libclang for the `fmi` crate's bindgen step, a Python venv with
-# fmpy), checks formatting and lints, builds the FMUs, then runs the Rust and the Python tests.
+# fmpy), checks formatting and lints, builds the FMUs, then runs the Rust and the Python tests,
+# and last the FMUs' Windows and aarch64 Linux binaries under wine and qemu and the checks of the
+# macOS ones (scripts/foreign-platforms.sh, which installs the cross toolchains).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -44,3 +46,6 @@ step "Python tests (fmpy)"
 AEROELASTIC_FMU="$PWD/target/fmu/2.0/AeroelasticWing.fmu" \
   AEROELASTIC_FMU3="$PWD/target/fmu/3.0/AeroelasticWing.fmu" \
   "$venv/bin/python" -m pytest tests/python -q
+
+step "Windows, aarch64 Linux and macOS binaries (scripts/foreign-platforms.sh)"
+scripts/foreign-platforms.sh

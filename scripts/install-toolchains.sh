@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Installs what `cargo build-fmu --all-platforms` and the tests of the foreign binaries
+# (scripts/foreign-platforms.sh) need, from the package registries only:
+#   - the Rust standard libraries of the four other targets (rustup);
+#   - Debian's mingw-w64 (the Windows linker), gcc-aarch64-linux-gnu with libc6-dev-arm64-cross
+#     (the aarch64 Linux linker and C library), wine64 and qemu-user (to run those binaries),
+#     llvm (its Mach-O tools check the macOS binaries);
+#   - for macOS: the zig toolchain (PyPI's `ziglang`, which carries macOS's libSystem stubs) in
+#     the project's venv, and cargo-zigbuild (crates.io), which links with it.
+# Idempotent: what is there already is not installed again.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+step() { printf '\n==> %s\n' "$*"; }
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
+
+targets=(x86_64-pc-windows-gnu aarch64-unknown-linux-gnu x86_64-apple-darwin aarch64-apple-darwin)
+installed=$(rustup target list --installed)
+missing=()
+for t in "${targets[@]}"; do
+  grep -qx "$t" <<<"$installed" || missing+=("$t")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  step "rustup target add ${missing[*]}"
+  rustup target add "${missing[@]}"
+fi
+
+packages=()
+command -v x86_64-w64-mingw32-gcc >/dev/null || packages+=(mingw-w64)
+command -v aarch64-linux-gnu-gcc >/dev/null || packages+=(gcc-aarch64-linux-gnu)
+[ -e /usr/aarch64-linux-gnu/lib/libc.so.6 ] || packages+=(libc6-dev-arm64-cross)
+command -v wine64 >/dev/null || [ -x /usr/lib/wine/wine64 ] || packages+=(wine64)
+command -v qemu-aarch64 >/dev/null || packages+=(qemu-user)
+# LLVM's lipo, nm and objdump read Mach-O: the macOS binaries' independent checks.
+compgen -G '/usr/bin/llvm-lipo*' >/dev/null || packages+=(llvm)
+if [ ${#packages[@]} -gt 0 ]; then
+  step "apt-get install ${packages[*]}"
+  as_root apt-get update -qq
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${packages[@]}" >/dev/null
+fi
+
+venv=.venv
+[ -x "$venv/bin/python" ] || python3 -m venv "$venv"
+if ! "$venv/bin/python" -c 'import ziglang' 2>/dev/null; then
+  step "pip install ziglang (the zig toolchain, for macOS)"
+  "$venv/bin/python" -m pip install -q --disable-pip-version-check 'ziglang==0.17.1'
+fi
+if ! command -v cargo-zigbuild >/dev/null; then
+  step "cargo install cargo-zigbuild"
+  cargo install --locked cargo-zigbuild --version 0.25.0
+fi
