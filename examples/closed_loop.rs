@@ -15,7 +15,8 @@
 //! ```
 //!
 //! Options: `--fmi 2` or `--fmi 3` (the FMI version of the FMUs under `target/fmu/<version>.0/`),
-//! `--fmu-dir DIR` (another folder than `target/fmu`, with the same `<version>.0/` layout), `--step H`
+//! `--fmu-dir DIR` (another folder than `target/fmu`, with the same `<version>.0/` layout),
+//! `--calculated FILE` (also write the wing's calculated parameters there after the run), `--step H`
 //! (s, default 2^-10), `--stop T` (s, default 30), `--set component.variable=value` (repeatable;
 //! parameters, applied before initialization; enumerations and Booleans as numbers).
 
@@ -57,6 +58,15 @@ pub const OUTPUTS: [&str; 8] = [
     "wing.alpha_dot",
     "controller.M_cmd",
     "controller.M_demand",
+];
+
+/// The wing's calculated parameters, from its linear analysis: `--calculated` writes them.
+pub const CALCULATED: [&str; 5] = [
+    "wing.f_alpha",
+    "wing.f_y",
+    "wing.V_flutter",
+    "wing.f_flutter",
+    "wing.V_divergence",
 ];
 
 /// The communication step of the examples (s): 2^-10, exact in binary, so that t = k H is
@@ -481,6 +491,7 @@ pub fn default_fmu_dir() -> PathBuf {
 struct Options {
     version: u32,
     fmu_dir: PathBuf,
+    calculated: Option<PathBuf>,
     step: f64,
     stop: f64,
     overrides: Vec<(String, f64)>,
@@ -490,6 +501,7 @@ fn options() -> Result<Options, Box<dyn Error>> {
     let mut o = Options {
         version: 2,
         fmu_dir: default_fmu_dir(),
+        calculated: None,
         step: STEP,
         stop: 30.0,
         overrides: Vec::new(),
@@ -500,6 +512,7 @@ fn options() -> Result<Options, Box<dyn Error>> {
         match flag.as_str() {
             "--fmi" => o.version = value.parse()?,
             "--fmu-dir" => o.fmu_dir = PathBuf::from(value),
+            "--calculated" => o.calculated = Some(PathBuf::from(value)),
             "--step" => o.step = value.parse()?,
             "--stop" => o.stop = value.parse()?,
             "--set" => {
@@ -527,6 +540,16 @@ fn main() -> Result<(), Box<dyn Error>> {
             write!(out, ",{value:e}")?;
         }
         writeln!(out)?;
+    }
+    if let Some(path) = &o.calculated {
+        let mut file = BufWriter::new(std::fs::File::create(path)?);
+        for name in CALCULATED {
+            let (index, variable) = locate(name)?;
+            let (vr, _) = slaves[index].variable(variable)?;
+            let mut value = [0.0];
+            slaves[index].get_reals(&[vr], &mut value)?;
+            writeln!(file, "{name},{:e}", value[0])?;
+        }
     }
     Ok(())
 }

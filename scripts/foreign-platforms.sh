@@ -115,10 +115,13 @@ fig8() {
     --init-values xi=0.09 --init-values zeta=50 --init-values V_inf=15 >"${csv%.csv}.log" 2>&1 ||
     { tail -5 "${csv%.csv}.log"; return 1; }
 }
+# The closed loop's outputs after every step, then the wing's calculated parameters (its
+# linear analysis at initialization: frequencies, flutter and divergence speeds).
 loop_run() {
   local target=$1 version=$2 csv=$3
   run_on "$target" "$(closed_loop "$target")" --fmi "${version%%.*}" \
-    --fmu-dir "$(fmu_dir "$target" "$version")" >"$csv"
+    --fmu-dir "$(fmu_dir "$target" "$version")" --calculated "${csv%.csv}.calculated" >"$csv" &&
+    cat "${csv%.csv}.calculated" >>"$csv"
 }
 
 passed=0
