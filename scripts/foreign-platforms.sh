@@ -2,7 +2,8 @@
 # The FMUs' binaries for other platforms than x86-64 Linux, run where they can be run here and
 # compared bit for bit with the x86-64 Linux run (issue 14):
 #   - x86-64 Windows under wine (Debian's wine64), aarch64 Linux under qemu-user;
-#   - two masters each: rust-fmi's fmi-sim (crates.io; a master this project did not write),
+#   - two masters each: rust-fmi's fmi-sim (crates.io, installed by install-toolchains.sh; a
+#     master this project did not write),
 #     on the paper's Fig. 8 case through FMI 2.0 and FMI 3.0, and our examples/closed_loop.rs,
 #     on the closed loop tunnel -> wing -> controller, through FMI 2.0 and FMI 3.0;
 #   - every master is built for the platform it runs on and loads the packaged archives of
@@ -37,10 +38,11 @@ for variant in "$release"/*-fmi2-aarch64-linux.fmu; do
   cp "$variant" "$aarch64_fmi2/2.0/${model%%-*}.fmu"
 done
 
-# bindgen (in fmi-sys, under the `fmi` crate) parses the FMI headers with libclang for the
-# target; for MinGW it needs GCC's own include folder (mm_malloc.h), for aarch64 the sysroot.
+# bindgen (in fmi-sys) for the masters' targets: as in scripts/install-toolchains.sh.
 export BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu="-isystem $(x86_64-w64-mingw32-gcc -print-file-name=include)"
 export BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu="--sysroot=/usr/aarch64-linux-gnu"
+# shellcheck source=fmi-sim.env
+source scripts/fmi-sim.env
 
 host=x86_64-unknown-linux-gnu
 targets=("$host" x86_64-pc-windows-gnu aarch64-unknown-linux-gnu)
@@ -53,11 +55,7 @@ masters() {
   CARGO_TARGET_DIR=$tools CARGO_PROFILE_RELEASE_OPT_LEVEL=1 CARGO_PROFILE_RELEASE_LTO=false \
     CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_DEBUG=false "$@"
 }
-fmi_sim_version=0.7.0
 for target in "${targets[@]}"; do
-  step "fmi-sim $fmi_sim_version for $target"
-  masters cargo install --quiet fmi-sim --version "$fmi_sim_version" --locked \
-    --no-default-features --features fmi2,fmi3,cs --target "$target" --root "$tools/$target"
   step "examples/closed_loop.rs for $target"
   if [ "$target" = "$host" ]; then
     # The tests built it already (cargo test builds the examples).
@@ -71,7 +69,7 @@ done
 # executables, where Windows looks first for the DLLs of a process and of what it loads.
 x86_64-w64-mingw32-gcc -O2 -Wall -Wextra -Werror -shared -o "$out/bcryptprimitives.dll" \
   support/bcryptprimitives.c -lbcrypt
-cp "$out/bcryptprimitives.dll" "$tools/x86_64-pc-windows-gnu/bin/"
+cp "$out/bcryptprimitives.dll" "$(dirname "$(fmi_sim_exe x86_64-pc-windows-gnu)")/"
 cp "$out/bcryptprimitives.dll" "$tools/x86_64-pc-windows-gnu/release/examples/"
 
 export WINEPREFIX=$out/wine WINEDEBUG=-all WINEDLLOVERRIDES="mscoree,mshtml="
@@ -91,7 +89,6 @@ run_on() {
     aarch64-unknown-linux-gnu) qemu-aarch64 -L /usr/aarch64-linux-gnu "$@" ;;
   esac
 }
-fmi_sim() { echo "$tools/$1/bin/fmi-sim$([ "$1" = x86_64-pc-windows-gnu ] && echo .exe)"; }
 closed_loop() {
   local dir=$tools/$1/release/examples
   [ "$1" = "$host" ] && dir=target/release/examples
@@ -109,7 +106,7 @@ fmu_dir() {
 # The paper's Fig. 8 case: xi = 0.09, zeta = 50, 15 m/s, 10 s in 1 ms steps, every step kept.
 fig8() {
   local target=$1 version=$2 csv=$3
-  run_on "$target" "$(fmi_sim "$target")" \
+  run_on "$target" "$(fmi_sim_exe "$target")" \
     --model "$(fmu_dir "$target" "$version")/$version/AeroelasticWing.fmu" \
     -o "$csv" co-simulation -n 0 --step 0.001 -s 0 -f 10 \
     --init-values xi=0.09 --init-values zeta=50 --init-values V_inf=15 >"${csv%.csv}.log" 2>&1 ||

@@ -6,7 +6,9 @@
 #     (the aarch64 Linux linker and C library), wine64 and qemu-user (to run those binaries),
 #     llvm (its Mach-O tools check the macOS binaries);
 #   - for macOS: the zig toolchain (PyPI's `ziglang`, which carries macOS's libSystem stubs) in
-#     the project's venv, and cargo-zigbuild (crates.io), which links with it.
+#     the project's venv, and cargo-zigbuild (crates.io), which links with it;
+#   - rust-fmi's fmi-sim (crates.io) for x86-64 Linux, Windows and aarch64 Linux, the
+#     independent master of scripts/foreign-platforms.sh (scripts/fmi-sim.env).
 # Idempotent: what is there already is not installed again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -51,3 +53,19 @@ if ! command -v cargo-zigbuild >/dev/null; then
   step "cargo install cargo-zigbuild"
   cargo install --locked cargo-zigbuild --version 0.25.0
 fi
+
+# bindgen (in fmi-sys, under the `fmi` crate) parses the FMI headers with libclang for the
+# target; for MinGW it needs GCC's own include folder (mm_malloc.h), for aarch64 the sysroot.
+export BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu="-isystem $(x86_64-w64-mingw32-gcc -print-file-name=include)"
+export BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu="--sysroot=/usr/aarch64-linux-gnu"
+# shellcheck source=fmi-sim.env
+source scripts/fmi-sim.env
+for target in "${fmi_sim_targets[@]}"; do
+  [ -x "$(fmi_sim_exe "$target")" ] && continue
+  step "cargo install fmi-sim $fmi_sim_version --target $target"
+  # opt-level 1 and no LTO: a master's speed does not matter here, its build time does.
+  CARGO_PROFILE_RELEASE_OPT_LEVEL=1 CARGO_PROFILE_RELEASE_LTO=false \
+    CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_DEBUG=false \
+    cargo install --quiet fmi-sim --version "$fmi_sim_version" --locked \
+    --no-default-features --features fmi2,fmi3,cs --target "$target" --root "$fmi_sim_root/$target"
+done
