@@ -38,9 +38,6 @@ for variant in "$release"/*-fmi2-aarch64-linux.fmu; do
   cp "$variant" "$aarch64_fmi2/2.0/${model%%-*}.fmu"
 done
 
-# bindgen (in fmi-sys) for the masters' targets: as in scripts/install-toolchains.sh.
-export BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu="-isystem $(x86_64-w64-mingw32-gcc -print-file-name=include)"
-export BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu="--sysroot=/usr/aarch64-linux-gnu"
 # shellcheck source=fmi-sim.env
 source scripts/fmi-sim.env
 
@@ -48,13 +45,9 @@ host=x86_64-unknown-linux-gnu
 targets=("$host" x86_64-pc-windows-gnu aarch64-unknown-linux-gnu)
 tools=$root/target/tools
 
-# The masters pass values and add up time, nothing else, so they need not be built as the FMUs
-# are: opt-level 1 and no LTO in a target folder of their own (which leaves the FMUs' builds
-# under target/<triple>/release alone), since their speed does not matter and their build time does.
-masters() {
-  CARGO_TARGET_DIR=$tools CARGO_PROFILE_RELEASE_OPT_LEVEL=1 CARGO_PROFILE_RELEASE_LTO=false \
-    CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_DEBUG=false "$@"
-}
+# The masters' profile (fmi-sim.env) in a target folder of their own, which leaves the FMUs'
+# builds under target/<triple>/release alone.
+masters() { CARGO_TARGET_DIR=$tools masters_build "$@"; }
 for target in "${targets[@]}"; do
   step "examples/closed_loop.rs for $target"
   if [ "$target" = "$host" ]; then

@@ -54,18 +54,11 @@ if ! command -v cargo-zigbuild >/dev/null; then
   cargo install --locked cargo-zigbuild --version 0.25.0
 fi
 
-# bindgen (in fmi-sys, under the `fmi` crate) parses the FMI headers with libclang for the
-# target; for MinGW it needs GCC's own include folder (mm_malloc.h), for aarch64 the sysroot.
-export BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu="-isystem $(x86_64-w64-mingw32-gcc -print-file-name=include)"
-export BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu="--sysroot=/usr/aarch64-linux-gnu"
 # shellcheck source=fmi-sim.env
 source scripts/fmi-sim.env
 for target in "${fmi_sim_targets[@]}"; do
   [ -x "$(fmi_sim_exe "$target")" ] && continue
   step "cargo install fmi-sim $fmi_sim_version --target $target"
-  # opt-level 1 and no LTO: a master's speed does not matter here, its build time does.
-  CARGO_PROFILE_RELEASE_OPT_LEVEL=1 CARGO_PROFILE_RELEASE_LTO=false \
-    CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_DEBUG=false \
-    cargo install --quiet fmi-sim --version "$fmi_sim_version" --locked \
+  masters_build cargo install --quiet fmi-sim --version "$fmi_sim_version" --locked \
     --no-default-features --features fmi2,fmi3,cs --target "$target" --root "$fmi_sim_root/$target"
 done
