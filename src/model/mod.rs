@@ -27,7 +27,7 @@ use aero::{Aerodynamics, Loads};
 use friction::Contacts;
 use nalgebra::{Matrix2, Vector2};
 use servo::Servo;
-pub use state::{Inputs, State, StateRate, PITCH, PLUNGE};
+pub use state::{Inputs, State, StateRate, INPUT_COUNT, PITCH, PLUNGE, STATE_COUNT};
 
 /// The wing's equations of motion with every coefficient computed once from its [`Params`].
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -9,6 +9,12 @@ pub const PLUNGE: usize = 0;
 /// Index of the pitch degree of freedom in every two-component vector.
 pub const PITCH: usize = 1;
 
+/// How many inputs there are ([`Inputs::to_array`]).
+pub const INPUT_COUNT: usize = 5;
+
+/// How many continuous states there are ([`State::to_array`]).
+pub const STATE_COUNT: usize = 10;
+
 /// The inputs of SPEC section 4, held constant over a communication step.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Inputs {
@@ -28,6 +34,31 @@ pub struct Inputs {
 }
 
 impl Inputs {
+    /// The inputs as one vector, in the order of [`Inputs::from_array`]: (V_inf, F_ext, M_ext,
+    /// beta_cmd, w_gust).
+    #[must_use]
+    pub fn to_array(&self) -> [f64; INPUT_COUNT] {
+        [
+            self.airspeed,
+            self.external_force,
+            self.external_moment,
+            self.flap_command,
+            self.gust_velocity,
+        ]
+    }
+
+    /// The inputs of a vector in the order of [`Inputs::to_array`].
+    #[must_use]
+    pub fn from_array(u: [f64; INPUT_COUNT]) -> Self {
+        Inputs {
+            airspeed: u[0],
+            external_force: u[1],
+            external_moment: u[2],
+            flap_command: u[3],
+            gust_velocity: u[4],
+        }
+    }
+
     /// Inputs with the given freestream velocity and no external loads.
     #[must_use]
     pub fn with_airspeed(airspeed: f64) -> Self {
@@ -81,6 +112,37 @@ impl State {
             aero_lag: Vector2::zeros(),
             servo: Vector2::zeros(),
             gust_lag: Vector2::zeros(),
+        }
+    }
+
+    /// The state as one vector: (y, alpha, y', alpha', the two Wagner lags, beta, beta', the two
+    /// Küssner lags). The order of the continuous states of the Model Exchange FMU and of the
+    /// linear model's A matrix.
+    #[must_use]
+    pub fn to_array(&self) -> [f64; STATE_COUNT] {
+        [
+            self.displacement[PLUNGE],
+            self.displacement[PITCH],
+            self.velocity[PLUNGE],
+            self.velocity[PITCH],
+            self.aero_lag[0],
+            self.aero_lag[1],
+            self.servo[0],
+            self.servo[1],
+            self.gust_lag[0],
+            self.gust_lag[1],
+        ]
+    }
+
+    /// The state of a vector in the order of [`State::to_array`].
+    #[must_use]
+    pub fn from_array(x: [f64; STATE_COUNT]) -> Self {
+        State {
+            displacement: Vector2::new(x[0], x[1]),
+            velocity: Vector2::new(x[2], x[3]),
+            aero_lag: Vector2::new(x[4], x[5]),
+            servo: Vector2::new(x[6], x[7]),
+            gust_lag: Vector2::new(x[8], x[9]),
         }
     }
 
@@ -162,6 +224,21 @@ pub struct StateRate {
     pub gust_lag: Vector2<f64>,
 }
 
+impl StateRate {
+    /// The rate as one vector, in the order of [`State::to_array`].
+    #[must_use]
+    pub fn to_array(&self) -> [f64; STATE_COUNT] {
+        State {
+            displacement: self.velocity,
+            velocity: self.acceleration,
+            aero_lag: self.aero_lag,
+            servo: self.servo,
+            gust_lag: self.gust_lag,
+        }
+        .to_array()
+    }
+}
+
 impl Add for StateRate {
     type Output = StateRate;
     fn add(self, other: StateRate) -> StateRate {
@@ -191,6 +268,19 @@ impl Mul<f64> for StateRate {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_vectors_keep_every_component_in_place() {
+        let x: [f64; STATE_COUNT] = std::array::from_fn(|i| i as f64 + 0.5);
+        let state = State::from_array(x);
+        assert_eq!(state.to_array(), x);
+        assert_eq!((state.pitch(), state.flap_rate()), (1.5, 7.5));
+        assert_eq!(state.gust_lag[1], 9.5);
+        let u = [1.0, 2.0, 3.0, 4.0, 5.0];
+        let inputs = Inputs::from_array(u);
+        assert_eq!((inputs.external_moment, inputs.gust_velocity), (3.0, 5.0));
+        assert_eq!(inputs.to_array(), u);
+    }
 
     #[test]
     fn is_within_bounds_every_component_and_never_holds_for_nan() {
