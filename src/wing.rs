@@ -8,6 +8,9 @@ use crate::solver::{self, Integrator};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+mod hybrid;
+pub use hybrid::{FrictionEvents, EVENT_INDICATORS};
+
 /// What the wing reports at one instant (SPEC section 4, outputs).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Outputs {
@@ -149,6 +152,7 @@ pub struct Wing {
     state: State,
     contacts: Contacts,
     integrator: Integrator,
+    events: FrictionEvents,
 }
 
 /// What a [`Wing`] serializes to: everything that is not computed from the parameters.
@@ -159,6 +163,8 @@ struct WingRecord {
     state: State,
     contacts: Contacts,
     integrator: Integrator,
+    #[serde(default)]
+    events: FrictionEvents,
 }
 
 impl From<Wing> for WingRecord {
@@ -169,6 +175,7 @@ impl From<Wing> for WingRecord {
             state: wing.state,
             contacts: wing.contacts,
             integrator: wing.integrator,
+            events: wing.events,
         }
     }
 }
@@ -182,6 +189,7 @@ impl TryFrom<WingRecord> for Wing {
         wing.state = record.state;
         wing.contacts = record.contacts;
         wing.integrator = record.integrator;
+        wing.events = record.events;
         Ok(wing)
     }
 }
@@ -206,6 +214,7 @@ impl Wing {
             contacts: contacts_from_velocity(&state.velocity),
             state,
             integrator: Integrator::new(params.solver),
+            events: FrictionEvents::default(),
         })
     }
 
@@ -304,22 +313,25 @@ impl Wing {
         }
         // Only these change while stepping; the model (half the wing's bytes) stays as it is.
         // RK4 keeps no history, so only Houbolt's (a few hundred bytes) is copied.
-        let before = (self.state, self.contacts);
+        let before = (self.state, self.contacts, self.events);
         let history = match self.integrator {
             Integrator::Rk4 => None,
             houbolt @ Integrator::Houbolt(_) => Some(houbolt),
         };
         let (n, h) = solver::substeps(interval, self.max_step);
         for _ in 0..n {
+            let modes = self.contacts;
             self.integrator
                 .step(&self.model, &mut self.state, &mut self.contacts, inputs, h);
+            self.events
+                .count(self.model.friction_limits(), &modes, &self.contacts);
         }
         // A state can still be finite where the accelerations and loads it implies are not
         // (cubic springs at |y| ~ 1e100): past DIVERGED the step has diverged too. A bound on
         // the state costs nothing, where evaluating the outputs would cost a quarter of a step;
         // it also catches NaN and inf.
         if !self.state.is_within(DIVERGED) {
-            (self.state, self.contacts) = before;
+            (self.state, self.contacts, self.events) = before;
             if let Some(history) = history {
                 self.integrator = history;
             }
@@ -355,10 +367,17 @@ impl Wing {
 
     /// The state derivative now, with the friction modes the loads would settle into.
     fn rate(&self, inputs: &Inputs) -> StateRate {
+        self.model
+            .derivative(&self.state, inputs, &self.settled_contacts(inputs))
+    }
+
+    /// The friction modes the present loads settle into (what the outputs are computed with).
+    #[must_use]
+    pub fn settled_contacts(&self, inputs: &Inputs) -> Contacts {
         let mut contacts = self.contacts;
         self.model
             .settle_contacts(&self.state, inputs, &mut contacts);
-        self.model.derivative(&self.state, inputs, &contacts)
+        contacts
     }
 
     /// Total mechanical energy now (J), see [`Model::energy`].

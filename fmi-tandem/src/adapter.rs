@@ -7,7 +7,7 @@
 //! [`Status`], which each adapter converts into its own status enum.
 
 use crate::ffi::{self, null_argument, slice, slice_mut, text};
-use crate::instance::{Instance, Version};
+use crate::instance::{Instance, Interface, Version};
 use crate::logging::{CallResult, LogSink, Status};
 use crate::model::TandemModel;
 use crate::state_machine::Function;
@@ -85,12 +85,14 @@ impl Request {
     }
 }
 
-/// A new instance, or NULL after logging why not: a missing instance name, `refusal` (what the
-/// version itself refuses, such as an interface type this FMU does not implement) or a token
-/// that is not this binary's. `sink` makes the instance's log sink for the name it logs under.
+/// A new instance for `interface`, or NULL after logging why not: a missing instance name,
+/// `refusal` (what the version itself refuses, such as an interface type this FMU does not
+/// implement) or a token that is not this binary's. `sink` makes the instance's log sink for
+/// the name it logs under.
 pub fn instantiate<M: TandemModel>(
     function: Function,
     dialect: &Dialect,
+    interface: Interface,
     request: Request,
     sink: impl FnOnce(&str) -> LogSink,
     refusal: Option<String>,
@@ -103,7 +105,8 @@ pub fn instantiate<M: TandemModel>(
         } = request;
         let given = name.filter(|n| !n.trim().is_empty());
         let shown = given.as_deref().unwrap_or(M::INFO.model_identifier);
-        let instance = Instance::<M>::new(shown, dialect.version, logging_on, sink(shown));
+        let instance =
+            Instance::<M>::new(shown, dialect.version, interface, logging_on, sink(shown));
         let expected = variables::token_str::<M>();
         let refusal = if given.is_none() {
             Some(format!("{function}: missing instance name"))
@@ -471,5 +474,112 @@ pub unsafe fn deserialize<M: TandemModel>(
         let snapshot = instance.deserialize(function.name(), record)?;
         *s = instance.keep_state(*s, snapshot);
         Ok(Status::Ok)
+    })
+}
+
+// ---- Model Exchange and derivatives --------------------------------------------------------
+
+/// A Model Exchange call that fills the `n` values at `values` through `fill` (states,
+/// derivatives, event indicators, nominals), after the pointer check.
+///
+/// # Safety
+/// As [`call`]; `values` is NULL or holds `n` writable elements.
+pub unsafe fn fill_values<M: TandemModel>(
+    c: *mut c_void,
+    function: Function,
+    (values, n): (*mut f64, usize),
+    argument: &str,
+    fill: impl FnOnce(&mut Instance<M>, &str, &mut [f64]) -> CallResult,
+) -> Status {
+    call::<M>(c, function, |instance| {
+        let Some(values) = slice_mut(values, n) else {
+            return Err(null_argument(instance, function, argument));
+        };
+        fill(instance, function.name(), values)
+    })
+}
+
+/// SetContinuousStates: the `n` states at `x`.
+///
+/// # Safety
+/// As [`call`]; `x` is NULL or holds `n` elements.
+pub unsafe fn set_continuous_states<M: crate::model::ModelExchange>(
+    c: *mut c_void,
+    function: Function,
+    (x, n): (*const f64, usize),
+) -> Status {
+    call::<M>(c, function, |instance| {
+        let Some(x) = slice(x, n) else {
+            return Err(null_argument(instance, function, "x"));
+        };
+        instance.set_continuous_states(function.name(), x)
+    })
+}
+
+/// The arrays of a derivative request: value references of the unknowns and of the knowns,
+/// the seed and the sensitivity, each with its count.
+pub struct Derivative {
+    /// The unknowns' value references.
+    pub unknowns: (*const u32, usize),
+    /// The knowns' value references.
+    pub knowns: (*const u32, usize),
+    /// The seed.
+    pub seed: (*const f64, usize),
+    /// The sensitivity, written.
+    pub sensitivity: (*mut f64, usize),
+}
+
+/// GetDirectionalDerivative (`adjoint` false: seed per known, sensitivity per unknown) or
+/// fmi3GetAdjointDerivative (`adjoint` true: seed per unknown, sensitivity per known).
+///
+/// # Safety
+/// As [`call`]; every array is NULL or holds its stated number of elements.
+pub unsafe fn derivative<M: TandemModel>(
+    c: *mut c_void,
+    function: Function,
+    arrays: Derivative,
+    adjoint: bool,
+) -> Status {
+    call::<M>(c, function, |instance| {
+        let name = function.name();
+        let pointers = [
+            (slice(arrays.unknowns.0, arrays.unknowns.1), "unknowns"),
+            (slice(arrays.knowns.0, arrays.knowns.1), "knowns"),
+        ];
+        let mut references = [&[][..]; 2];
+        for (k, (array, argument)) in pointers.into_iter().enumerate() {
+            match array {
+                Some(a) => references[k] = a,
+                None => return Err(null_argument(instance, function, argument)),
+            }
+        }
+        let [unknowns, knowns] = references;
+        let Some(seed) = slice(arrays.seed.0, arrays.seed.1) else {
+            return Err(null_argument(instance, function, "seed"));
+        };
+        let Some(sensitivity) = slice_mut(arrays.sensitivity.0, arrays.sensitivity.1) else {
+            return Err(null_argument(instance, function, "sensitivity"));
+        };
+        let (seeds, results) = if adjoint {
+            (unknowns.len(), knowns.len())
+        } else {
+            (knowns.len(), unknowns.len())
+        };
+        if seed.len() != seeds || sensitivity.len() != results {
+            return Err(instance.fail(&format!(
+                "{function}: {} seed values and {} sensitivities for {} unknowns and {}                  knowns (the variables are scalars: one seed per {}, one sensitivity per {})",
+                seed.len(),
+                sensitivity.len(),
+                unknowns.len(),
+                knowns.len(),
+                if adjoint { "unknown" } else { "known" },
+                if adjoint { "known" } else { "unknown" },
+            )));
+        }
+        if adjoint {
+            instance.adjoint_derivative(name, unknowns, knowns, seed, sensitivity)
+        } else {
+            instance.directional_derivative(name, unknowns, knowns, seed, sensitivity)
+        }
     })
 }

@@ -11,6 +11,8 @@ use crate::variables::{self, Binding, Causality, Kind, Variable};
 use serde::{Deserialize, Serialize};
 use std::ffi::c_void;
 
+pub mod exchange;
+
 /// The life-cycle states of a co-simulation instance (FMI 2.0 section 4.2.4, FMI 3.0 section
 /// 4.2), the ones this layer implements; [`crate::state_machine`] maps them onto each
 /// standard's states and says which function is allowed in which.
@@ -32,17 +34,24 @@ pub enum LifeState {
     Terminated,
     /// After an error: reading (for debugging), FMU state, reset and free.
     Error,
+    /// Model Exchange: at an event (and right after initialization), where the discrete
+    /// states are updated (FMI 2.0 section 3.2.3, FMI 3.0 section 3.2).
+    EventMode,
+    /// Model Exchange: between events, while the importer integrates the continuous states.
+    ContinuousTimeMode,
 }
 
 impl LifeState {
     /// Every state, in the order of the columns of the [`crate::state_machine`] tables.
-    pub const ALL: [LifeState; 6] = [
+    pub const ALL: [LifeState; 8] = [
         LifeState::Instantiated,
         LifeState::InitializationMode,
         LifeState::StepMode,
         LifeState::StepFailed,
         LifeState::Terminated,
         LifeState::Error,
+        LifeState::EventMode,
+        LifeState::ContinuousTimeMode,
     ];
 
     /// The state's bit in a [`crate::state_machine::Allowed`] set.
@@ -65,11 +74,21 @@ pub enum Version {
     Fmi3,
 }
 
+/// The interface an instance was instantiated for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Interface {
+    /// Co-simulation: the FMU integrates with its own solver (DoStep).
+    CoSimulation,
+    /// Model Exchange: the importer integrates the continuous states.
+    ModelExchange,
+}
+
 /// Everything an FMU state holds: the instance less its name and its logging.
 #[derive(Serialize, Deserialize)]
 #[serde(bound = "")]
 pub struct Snapshot<M: TandemModel> {
     state: LifeState,
+    interface: Interface,
     params: M::Parameters,
     inputs: M::Inputs,
     /// The model, from the first preview or initialization on.
@@ -88,6 +107,7 @@ impl<M: TandemModel> Clone for Snapshot<M> {
     fn clone(&self) -> Self {
         Snapshot {
             state: self.state,
+            interface: self.interface,
             params: self.params.clone(),
             inputs: self.inputs,
             model: self.model.clone(),
@@ -101,6 +121,7 @@ impl<M: TandemModel> Clone for Snapshot<M> {
 
     fn clone_from(&mut self, source: &Self) {
         self.state = source.state;
+        self.interface = source.interface;
         self.params.clone_from(&source.params);
         self.inputs = source.inputs;
         self.model.clone_from(&source.model);
@@ -113,9 +134,10 @@ impl<M: TandemModel> Clone for Snapshot<M> {
 }
 
 impl<M: TandemModel> Snapshot<M> {
-    fn at_start() -> Self {
+    fn at_start(interface: Interface) -> Self {
         Snapshot {
             state: LifeState::Instantiated,
+            interface,
             params: M::Parameters::default(),
             inputs: M::Inputs::default(),
             model: None,
@@ -139,7 +161,7 @@ impl<M: TandemModel> Snapshot<M> {
             let value = match v.binding {
                 Binding::Parameter { get, .. } => get(&self.params),
                 Binding::Input { get, .. } => get(&self.inputs),
-                Binding::Output(_) | Binding::Calculated(_) => continue,
+                Binding::Output(_) | Binding::Calculated(_) | Binding::Local(_) => continue,
             };
             if let Some(problem) = v.check_range(value) {
                 return Err(problem);
@@ -147,8 +169,25 @@ impl<M: TandemModel> Snapshot<M> {
         }
         let needs_model = matches!(
             self.state,
-            LifeState::StepMode | LifeState::StepFailed | LifeState::Terminated
+            LifeState::StepMode
+                | LifeState::StepFailed
+                | LifeState::Terminated
+                | LifeState::EventMode
+                | LifeState::ContinuousTimeMode
         );
+        let states_of = |interface| match self.state {
+            LifeState::StepMode | LifeState::StepFailed => interface == Interface::CoSimulation,
+            LifeState::EventMode | LifeState::ContinuousTimeMode => {
+                interface == Interface::ModelExchange
+            }
+            _ => true,
+        };
+        if !states_of(self.interface) {
+            return Err(format!(
+                "state {:?} is not a state of {:?}",
+                self.state, self.interface
+            ));
+        }
         match &self.model {
             Some(model) => model.check_restored(),
             None if needs_model => Err(format!("no model in state {:?}", self.state)),
@@ -164,6 +203,7 @@ impl<M: TandemModel> Snapshot<M> {
 pub struct Instance<M: TandemModel> {
     name: String,
     version: Version,
+    interface: Interface,
     sink: LogSink,
     filter: LogFilter,
     now: Snapshot<M>,
@@ -172,18 +212,31 @@ pub struct Instance<M: TandemModel> {
 }
 
 impl<M: TandemModel> Instance<M> {
-    /// A new instance called `name`, answering FMI `version`, in the Instantiated state, with
-    /// every variable at its start value.
+    /// A new instance called `name`, answering FMI `version` for `interface`, in the
+    /// Instantiated state, with every variable at its start value.
     #[must_use]
-    pub fn new(name: &str, version: Version, logging_on: bool, sink: LogSink) -> Self {
+    pub fn new(
+        name: &str,
+        version: Version,
+        interface: Interface,
+        logging_on: bool,
+        sink: LogSink,
+    ) -> Self {
         Instance {
             name: name.to_owned(),
             version,
+            interface,
             sink,
             filter: LogFilter::at_instantiation(logging_on),
-            now: Snapshot::at_start(),
+            now: Snapshot::at_start(interface),
             saved: SavedStates::default(),
         }
+    }
+
+    /// The interface the instance was instantiated for.
+    #[must_use]
+    pub fn interface(&self) -> Interface {
+        self.interface
     }
 
     /// The instance name given at instantiation.
@@ -246,11 +299,31 @@ impl<M: TandemModel> Instance<M> {
     /// The call is not allowed in the current state.
     #[inline]
     pub fn check_call(&self, function: Function) -> Result<(), Status> {
+        if !function.serves(self.interface) {
+            return Err(self.other_interface(function));
+        }
         if function.allowed().contains(self.now.state) {
             Ok(())
         } else {
             Err(self.illegal_call(function))
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn other_interface(&self, function: Function) -> Status {
+        let what = match self.interface {
+            Interface::CoSimulation => "co-simulation",
+            Interface::ModelExchange => "Model Exchange",
+        };
+        let offered = if M::MODEL_EXCHANGE {
+            ""
+        } else {
+            " (this FMU implements co-simulation only)"
+        };
+        self.fail(&format!(
+            "{function}: not supported: the instance was instantiated for {what}{offered}"
+        ))
     }
 
     #[cold]
@@ -315,7 +388,10 @@ impl<M: TandemModel> Instance<M> {
                 return Err(self.fail(&format!("{function}: {message}")));
             }
         };
-        self.now.state = LifeState::StepMode;
+        self.now.state = match self.interface {
+            Interface::CoSimulation => LifeState::StepMode,
+            Interface::ModelExchange => LifeState::EventMode,
+        };
         self.log(Status::Ok, Category::Events, "Exited initialization mode");
         Ok(self.notify(notice))
     }
@@ -356,7 +432,7 @@ impl<M: TandemModel> Instance<M> {
     /// Reset: back to the state right after instantiation, every variable at its start
     /// value (the logging settings stay).
     pub fn reset(&mut self) -> CallResult {
-        self.now = Snapshot::at_start();
+        self.now = Snapshot::at_start(self.interface);
         self.log(Status::Ok, Category::Events, "Reset");
         Ok(Status::Ok)
     }
@@ -499,6 +575,7 @@ impl<M: TandemModel> Instance<M> {
                 (Binding::Input { get, .. }, _, _) => get(&self.now.inputs),
                 (Binding::Output(get), _, Some(outputs)) => get(outputs),
                 (Binding::Calculated(get), Some(model), _) => get(model),
+                (Binding::Local(get), Some(model), _) => get(model, &self.now.inputs),
                 _ => {
                     return Err(self.fail(&format!(
                         "{function}: {} has no value yet: the FMU computes it from valid \
@@ -538,7 +615,12 @@ impl<M: TandemModel> Instance<M> {
         }
         match v.binding {
             Binding::Input { set, .. } => set(&mut self.now.inputs, value),
-            Binding::Parameter { set, .. } if self.now.state != LifeState::StepMode => {
+            Binding::Parameter { set, .. }
+                if matches!(
+                    self.now.state,
+                    LifeState::Instantiated | LifeState::InitializationMode
+                ) =>
+            {
                 set(&mut self.now.params, value);
                 self.now.fresh = false;
             }
@@ -571,6 +653,12 @@ impl<M: TandemModel> Instance<M> {
 
     /// Makes `saved` the instance's state (fmi2SetFMUstate, fmi3SetFMUState).
     pub fn restore(&mut self, saved: &Snapshot<M>) -> CallResult {
+        if saved.interface != self.interface {
+            return Err(self.fail(&format!(
+                "the FMU state was saved by a {:?} instance, this one is {:?}",
+                saved.interface, self.interface
+            )));
+        }
         self.now.clone_from(saved);
         Ok(self.restored())
     }
@@ -644,6 +732,12 @@ impl<M: TandemModel> Instance<M> {
         let Some(saved) = self.saved.get(handle) else {
             return Err(self.not_a_state(function, argument, handle));
         };
+        if saved.interface != self.interface {
+            return Err(self.fail(&format!(
+                "{function}: the {argument} was saved by a {:?} instance, this one is {:?}",
+                saved.interface, self.interface
+            )));
+        }
         self.now.clone_from(saved);
         Ok(self.restored())
     }

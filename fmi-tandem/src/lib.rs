@@ -48,9 +48,12 @@ pub mod saved_states;
 pub mod state_machine;
 pub mod variables;
 
+pub use instance::Interface;
 pub use instance::{Instance, LifeState, Snapshot};
 pub use logging::{CallResult, Category, Status};
-pub use model::{ModelInfo, Notice, StepFailure, StepReport, TandemModel};
+pub use model::{
+    EventUpdate, ModelExchange, ModelInfo, Notice, StepFailure, StepReport, TandemModel,
+};
 pub use state_machine::Function;
 pub use variables::{Binding, Dependencies, Enumeration, Kind, Variable};
 

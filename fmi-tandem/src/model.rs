@@ -76,6 +76,15 @@ pub trait TandemModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'st
     /// The model's identity for the modelDescription.
     const INFO: ModelInfo;
 
+    /// Whether the FMUs offer Model Exchange besides co-simulation: true exactly for the
+    /// models that implement [`ModelExchange`] and are exported with
+    /// `export_tandem_fmu!(Model, model_exchange)` (which checks it).
+    const MODEL_EXCHANGE: bool = false;
+
+    /// Whether the model computes exact directional derivatives
+    /// ([`TandemModel::directional_derivative`]).
+    const DIRECTIONAL_DERIVATIVES: bool = false;
+
     /// The variable table; a variable's value reference is its index.
     fn variables() -> &'static [Variable<Self>];
 
@@ -97,6 +106,26 @@ pub trait TandemModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'st
     /// The outputs now, under `inputs`.
     fn outputs(&self, inputs: &Self::Inputs) -> Self::Outputs;
 
+    /// The directional derivative `sensitivity = J seed` of the variables `unknowns` with
+    /// respect to the variables `knowns` (value references, which the layer has checked:
+    /// knowns are inputs or, in Model Exchange, continuous states; unknowns are outputs or,
+    /// in Model Exchange, state derivatives), at the model's present state under `inputs`.
+    /// Exact, not a difference quotient. Only called when [`TandemModel::DIRECTIONAL_DERIVATIVES`]
+    /// is true.
+    ///
+    /// # Errors
+    /// Why it cannot be given.
+    fn directional_derivative(
+        &self,
+        _inputs: &Self::Inputs,
+        _knowns: &[u32],
+        _seed: &[f64],
+        _unknowns: &[u32],
+        _sensitivity: &mut [f64],
+    ) -> Result<(), String> {
+        Err("this model provides no directional derivatives".to_owned())
+    }
+
     /// Whether a model restored from FMU-state bytes is consistent (the bytes passed the
     /// checksum, but they may come from a corrupted or hand-made file).
     ///
@@ -105,4 +134,51 @@ pub trait TandemModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'st
     fn check_restored(&self) -> Result<(), String> {
         Ok(())
     }
+}
+
+/// What an event-mode update (fmi2NewDiscreteStates, fmi3UpdateDiscreteStates) reports.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct EventUpdate {
+    /// The update changed continuous states (a velocity stopped, a flap put on its stop): the
+    /// integrator must restart from them (valuesOfContinuousStatesChanged).
+    pub continuous_states_changed: bool,
+    /// The model asks the importer to end the simulation (terminateSimulation).
+    pub terminate: bool,
+    /// A notice for the user.
+    pub notice: Option<Notice>,
+}
+
+/// A model that also runs as a Model Exchange FMU: the importer integrates its continuous
+/// states with its own solver, and the model handles its discrete states at events.
+///
+/// The continuous states and their derivatives are variables of the table: each derivative
+/// names its state ([`Variable::derivative_of`](crate::Variable::derivative_of)), and the state
+/// vector is in the table's order of the derivatives; the event indicators are the variables
+/// marked [`Variable::event_indicator`](crate::Variable::event_indicator), in the table's order.
+/// The layer checks counts, pointers and finiteness before it calls these.
+pub trait ModelExchange: TandemModel {
+    /// The continuous states into `x` (one per state, in the state vector's order).
+    fn continuous_states(&self, x: &mut [f64]);
+
+    /// Makes `x` (finite, one per state) the continuous states.
+    fn set_continuous_states(&mut self, x: &[f64]);
+
+    /// The importer's time, set before the model is evaluated at it.
+    fn set_time(&mut self, time: f64);
+
+    /// The state derivatives into `dx` under `inputs`, with the discrete states as they are.
+    fn derivatives(&self, inputs: &Self::Inputs, dx: &mut [f64]);
+
+    /// The event indicators into `z` under `inputs`: a state event happens where one changes
+    /// sign (FMI: from z > 0 to z <= 0 or back).
+    fn event_indicators(&self, inputs: &Self::Inputs, z: &mut [f64]);
+
+    /// Nominal magnitudes of the continuous states, for the importer's error control.
+    fn nominals(&self, nominal: &mut [f64]) {
+        nominal.fill(1.0);
+    }
+
+    /// Event Mode: updates the discrete states for the present continuous states and inputs
+    /// (one call settles them completely, so newDiscreteStatesNeeded is false).
+    fn update_discrete_states(&mut self, inputs: &Self::Inputs) -> EventUpdate;
 }

@@ -1,4 +1,4 @@
-//! The standards' co-simulation state machines, one table per FMI version: in which life-cycle
+//! The standards' state machines of co-simulation and Model Exchange, one table per FMI version: in which life-cycle
 //! state each function of `fmi2Functions.h` and `fmi3Functions.h` may be called. Every exported
 //! function that takes an instance is checked against its row before anything else
 //! ([`crate::ffi::with_instance`]); a call outside its states returns fmi2Error / fmi3Error,
@@ -34,21 +34,30 @@
 //! | StepFailed | stepFailed | never entered (Discard leaves Step Mode as it was); as Step Mode |
 //! | Terminated | terminated | Terminated |
 //! | Error | error | Terminated (entered through fmi3Error) |
+//! | EventMode | Event Mode (Model Exchange) | Event Mode (Model Exchange) |
+//! | ContinuousTimeMode | Continuous-Time Mode | Continuous-Time Mode |
+//!
+//! The Model Exchange columns follow FMI 2.0 section 3.2.3 (the table of functions against
+//! *instantiated*, *Initialization Mode*, *Event Mode*, *Continuous-Time Mode*, *terminated*,
+//! *error*) and FMI 3.0 section 3.2 (*Event Mode* 3.2.2, *Continuous-Time Mode* 3.2.3);
+//! fmi2Set{Integer, Boolean, String} and fmi3Set of the non-Float types are not allowed in
+//! Continuous-Time Mode (only continuous inputs change there). Each function also belongs to
+//! one interface or both ([`Function::serves`]): an instance refuses the other interface's
+//! functions as not supported before its state is looked at.
 //!
 //! The other states of the standards are never entered: *start, end* has no instance
 //! (fmi2Instantiate and fmi2FreeInstance are not checked), *stepInProgress* and *stepCanceled*
-//! need an asynchronous fmi2DoStep, *fatal* is never returned; this FMU has no Event Mode,
-//! Configuration Mode, Reconfiguration Mode or Intermediate Update Mode.
+//! need an asynchronous fmi2DoStep, *fatal* is never returned; co-simulation has no Event
+//! Mode, and there is no Configuration Mode, Reconfiguration Mode or Intermediate Update Mode.
 //!
-//! Functions of what this layer does not offer (model exchange, scheduled execution, clocks,
+//! Functions of what this layer does not offer (scheduled execution, clocks, co-simulation's
 //! Event Mode, Configuration Mode) are allowed in every state, so that they answer with the
-//! reason ("not supported: this FMU implements co-simulation only") rather than with an
-//! illegal call sequence.
+//! reason ("not supported: this FMU has no clocks") rather than with an illegal call sequence.
 //!
 //! The lookup is one constant per function: each adapter passes its [`Function`] as a
 //! constant, so `F.allowed()` folds to a bit mask and the check is one AND.
 
-use crate::instance::LifeState;
+use crate::instance::{Interface, LifeState};
 
 /// A set of life-cycle states: where one function may be called.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -101,7 +110,7 @@ macro_rules! cell {
 
 /// The table: one row per function, named as in the C headers, with one cell per column of
 /// [`LifeState::ALL`] (Instantiated, InitializationMode, StepMode, StepFailed, Terminated,
-/// Error). It defines [`Function`], [`Function::name`] and [`Function::allowed`].
+/// Error, EventMode, ContinuousTimeMode). It defines [`Function`], [`Function::name`] and [`Function::allowed`].
 macro_rules! state_machine {
     ($($function:ident [$($cell:tt)*])*) => {
         /// Every function of `fmi2Functions.h` and `fmi3Functions.h`, named as in the headers.
@@ -147,56 +156,58 @@ state_machine! {
     //                                 |   |   |   StepFailed
     //                                 |   |   |   |   Terminated
     //                                 |   |   |   |   |   Error
-    fmi2GetTypesPlatform              [x   x   x   x   x   x]
-    fmi2GetVersion                    [x   x   x   x   x   x]
-    fmi2SetDebugLogging               [x   x   x   x   x   x]
+    //                                 |   |   |   |   |   |   EventMode (Model Exchange)
+    //                                 |   |   |   |   |   |   |   ContinuousTimeMode
+    fmi2GetTypesPlatform              [x   x   x   x   x   x   x   x]
+    fmi2GetVersion                    [x   x   x   x   x   x   x   x]
+    fmi2SetDebugLogging               [x   x   x   x   x   x   x   x]
     // Only in "start, end", where there is no instance.
-    fmi2Instantiate                   [.   .   .   .   .   .]
-    fmi2FreeInstance                  [x   x   x   x   x   x]
-    fmi2SetupExperiment               [x   .   .   .   .   .]
-    fmi2EnterInitializationMode       [x   .   .   .   .   .]
-    fmi2ExitInitializationMode        [.   x   .   .   .   .]
-    fmi2Terminate                     [.   .   x   x   .   .]
-    fmi2Reset                         [x   x   x   x   x   x]
+    fmi2Instantiate                   [.   .   .   .   .   .   .   .]
+    fmi2FreeInstance                  [x   x   x   x   x   x   x   x]
+    fmi2SetupExperiment               [x   .   .   .   .   .   .   .]
+    fmi2EnterInitializationMode       [x   .   .   .   .   .   .   .]
+    fmi2ExitInitializationMode        [.   x   .   .   .   .   .   .]
+    fmi2Terminate                     [.   .   x   x   .   .   x   x]
+    fmi2Reset                         [x   x   x   x   x   x   x   x]
     // Initialization Mode: condition 2; stepFailed: 8; error: 7 (values for debugging only).
-    fmi2GetReal                       [.   x   x   x   x   x]
-    fmi2GetInteger                    [.   x   x   x   x   x]
-    fmi2GetBoolean                    [.   x   x   x   x   x]
-    fmi2GetString                     [.   x   x   x   x   x]
+    fmi2GetReal                       [.   x   x   x   x   x   x   x]
+    fmi2GetInteger                    [.   x   x   x   x   x   x   x]
+    fmi2GetBoolean                    [.   x   x   x   x   x   x   x]
+    fmi2GetString                     [.   x   x   x   x   x   x   x]
     // Conditions 1, 3 and 6: in stepComplete only inputs and tunable parameters.
-    fmi2SetReal                       [x   x   x   .   .   .]
-    fmi2SetInteger                    [x   x   x   .   .   .]
-    fmi2SetBoolean                    [x   x   x   .   .   .]
-    fmi2SetString                     [x   x   x   .   .   .]
-    fmi2GetFMUstate                   [x   x   x   x   x   x]
-    fmi2SetFMUstate                   [x   x   x   x   x   x]
-    fmi2FreeFMUstate                  [x   x   x   x   x   x]
-    fmi2SerializedFMUstateSize        [x   x   x   x   x   x]
-    fmi2SerializeFMUstate             [x   x   x   x   x   x]
-    fmi2DeSerializeFMUstate           [x   x   x   x   x   x]
-    fmi2GetDirectionalDerivative      [.   x   x   x   x   x]
+    fmi2SetReal                       [x   x   x   .   .   .   x   x]
+    fmi2SetInteger                    [x   x   x   .   .   .   x   .]
+    fmi2SetBoolean                    [x   x   x   .   .   .   x   .]
+    fmi2SetString                     [x   x   x   .   .   .   x   .]
+    fmi2GetFMUstate                   [x   x   x   x   x   x   x   x]
+    fmi2SetFMUstate                   [x   x   x   x   x   x   x   x]
+    fmi2FreeFMUstate                  [x   x   x   x   x   x   x   x]
+    fmi2SerializedFMUstateSize        [x   x   x   x   x   x   x   x]
+    fmi2SerializeFMUstate             [x   x   x   x   x   x   x   x]
+    fmi2DeSerializeFMUstate           [x   x   x   x   x   x   x   x]
+    fmi2GetDirectionalDerivative      [.   x   x   x   x   x   x   x]
     // Model exchange (not in the co-simulation table; not offered).
-    fmi2EnterEventMode                [x   x   x   x   x   x]
-    fmi2NewDiscreteStates             [x   x   x   x   x   x]
-    fmi2EnterContinuousTimeMode       [x   x   x   x   x   x]
-    fmi2CompletedIntegratorStep       [x   x   x   x   x   x]
-    fmi2SetTime                       [x   x   x   x   x   x]
-    fmi2SetContinuousStates           [x   x   x   x   x   x]
-    fmi2GetDerivatives                [x   x   x   x   x   x]
-    fmi2GetEventIndicators            [x   x   x   x   x   x]
-    fmi2GetContinuousStates           [x   x   x   x   x   x]
-    fmi2GetNominalsOfContinuousStates [x   x   x   x   x   x]
+    fmi2EnterEventMode                [.   .   .   .   .   .   x   x]
+    fmi2NewDiscreteStates             [.   .   .   .   .   .   x   .]
+    fmi2EnterContinuousTimeMode       [.   .   .   .   .   .   x   .]
+    fmi2CompletedIntegratorStep       [.   .   .   .   .   .   .   x]
+    fmi2SetTime                       [.   .   .   .   .   .   x   x]
+    fmi2SetContinuousStates           [.   .   .   .   .   .   .   x]
+    fmi2GetDerivatives                [.   .   .   .   x   x   x   x]
+    fmi2GetEventIndicators            [.   x   .   .   x   x   x   x]
+    fmi2GetContinuousStates           [.   x   .   .   x   x   x   x]
+    fmi2GetNominalsOfContinuousStates [x   .   .   .   x   x   x   x]
     // Co-simulation.
-    fmi2SetRealInputDerivatives       [x   x   x   .   .   .]
-    fmi2GetRealOutputDerivatives      [.   .   x   x   x   x]
-    fmi2DoStep                        [.   .   x   .   .   .]
+    fmi2SetRealInputDerivatives       [x   x   x   .   .   .   .   .]
+    fmi2GetRealOutputDerivatives      [.   .   x   x   x   x   .   .]
+    fmi2DoStep                        [.   .   x   .   .   .   .   .]
     // Only in stepInProgress, which a synchronous fmi2DoStep never leaves the slave in.
-    fmi2CancelStep                    [.   .   .   .   .   .]
-    fmi2GetStatus                     [.   .   x   x   x   .]
-    fmi2GetRealStatus                 [.   .   x   x   x   .]
-    fmi2GetIntegerStatus              [.   .   x   x   x   .]
-    fmi2GetBooleanStatus              [.   .   x   x   x   .]
-    fmi2GetStringStatus               [.   .   x   x   x   .]
+    fmi2CancelStep                    [.   .   .   .   .   .   .   .]
+    fmi2GetStatus                     [.   .   x   x   x   .   .   .]
+    fmi2GetRealStatus                 [.   .   x   x   x   .   .   .]
+    fmi2GetIntegerStatus              [.   .   x   x   x   .   .   .]
+    fmi2GetBooleanStatus              [.   .   x   x   x   .   .   .]
+    fmi2GetStringStatus               [.   .   x   x   x   .   .   .]
 
     // ---- FMI 3.0, sections 2.3 and 4.2 --------------------------------------------------------
     //                                 Instantiated
@@ -205,98 +216,156 @@ state_machine! {
     //                                 |   |   |   StepFailed (never entered; as Step Mode)
     //                                 |   |   |   |   Terminated
     //                                 |   |   |   |   |   Error (Terminated after fmi3Error)
-    fmi3GetVersion                    [x   x   x   x   x   x]
+    //                                 |   |   |   |   |   |   EventMode (Model Exchange)
+    //                                 |   |   |   |   |   |   |   ContinuousTimeMode
+    fmi3GetVersion                    [x   x   x   x   x   x   x   x]
     // Super state FMU State Settable (2.3.1).
-    fmi3SetDebugLogging               [x   x   x   x   x   x]
+    fmi3SetDebugLogging               [x   x   x   x   x   x   x   x]
     // No instance yet.
-    fmi3InstantiateModelExchange      [.   .   .   .   .   .]
-    fmi3InstantiateCoSimulation       [.   .   .   .   .   .]
-    fmi3InstantiateScheduledExecution [.   .   .   .   .   .]
-    fmi3FreeInstance                  [x   x   x   x   x   x]
-    fmi3EnterInitializationMode       [x   .   .   .   .   .]
-    fmi3ExitInitializationMode        [.   x   .   .   .   .]
+    fmi3InstantiateModelExchange      [.   .   .   .   .   .   .   .]
+    fmi3InstantiateCoSimulation       [.   .   .   .   .   .   .   .]
+    fmi3InstantiateScheduledExecution [.   .   .   .   .   .   .   .]
+    fmi3FreeInstance                  [x   x   x   x   x   x   x   x]
+    fmi3EnterInitializationMode       [x   .   .   .   .   .   .   .]
+    fmi3ExitInitializationMode        [.   x   .   .   .   .   .   .]
     // Event Mode (not offered: hasEventMode = false).
-    fmi3EnterEventMode                [x   x   x   x   x   x]
+    fmi3EnterEventMode                [.   .   .   .   .   .   .   x]
     // Super state Initialized (2.3.4).
-    fmi3Terminate                     [.   .   x   x   .   .]
-    fmi3Reset                         [x   x   x   x   x   x]
+    fmi3Terminate                     [.   .   x   x   .   .   x   x]
+    fmi3Reset                         [x   x   x   x   x   x   x   x]
     // Instantiated: start values; Terminated: final values (for debugging only after an error).
-    fmi3GetFloat32                    [x   x   x   x   x   x]
-    fmi3GetFloat64                    [x   x   x   x   x   x]
-    fmi3GetInt8                       [x   x   x   x   x   x]
-    fmi3GetUInt8                      [x   x   x   x   x   x]
-    fmi3GetInt16                      [x   x   x   x   x   x]
-    fmi3GetUInt16                     [x   x   x   x   x   x]
-    fmi3GetInt32                      [x   x   x   x   x   x]
-    fmi3GetUInt32                     [x   x   x   x   x   x]
-    fmi3GetInt64                      [x   x   x   x   x   x]
-    fmi3GetUInt64                     [x   x   x   x   x   x]
-    fmi3GetBoolean                    [x   x   x   x   x   x]
-    fmi3GetString                     [x   x   x   x   x   x]
-    fmi3GetBinary                     [x   x   x   x   x   x]
+    fmi3GetFloat32                    [x   x   x   x   x   x   x   x]
+    fmi3GetFloat64                    [x   x   x   x   x   x   x   x]
+    fmi3GetInt8                       [x   x   x   x   x   x   x   x]
+    fmi3GetUInt8                      [x   x   x   x   x   x   x   x]
+    fmi3GetInt16                      [x   x   x   x   x   x   x   x]
+    fmi3GetUInt16                     [x   x   x   x   x   x   x   x]
+    fmi3GetInt32                      [x   x   x   x   x   x   x   x]
+    fmi3GetUInt32                     [x   x   x   x   x   x   x   x]
+    fmi3GetInt64                      [x   x   x   x   x   x   x   x]
+    fmi3GetUInt64                     [x   x   x   x   x   x   x   x]
+    fmi3GetBoolean                    [x   x   x   x   x   x   x   x]
+    fmi3GetString                     [x   x   x   x   x   x   x   x]
+    fmi3GetBinary                     [x   x   x   x   x   x   x   x]
     // Clocks (not offered).
-    fmi3GetClock                      [x   x   x   x   x   x]
+    fmi3GetClock                      [x   x   x   x   x   x   x   x]
     // Step Mode: inputs and tunable parameters only (4.2.1).
-    fmi3SetFloat32                    [x   x   x   x   .   .]
-    fmi3SetFloat64                    [x   x   x   x   .   .]
-    fmi3SetInt8                       [x   x   x   x   .   .]
-    fmi3SetUInt8                      [x   x   x   x   .   .]
-    fmi3SetInt16                      [x   x   x   x   .   .]
-    fmi3SetUInt16                     [x   x   x   x   .   .]
-    fmi3SetInt32                      [x   x   x   x   .   .]
-    fmi3SetUInt32                     [x   x   x   x   .   .]
-    fmi3SetInt64                      [x   x   x   x   .   .]
-    fmi3SetUInt64                     [x   x   x   x   .   .]
-    fmi3SetBoolean                    [x   x   x   x   .   .]
-    fmi3SetString                     [x   x   x   x   .   .]
-    fmi3SetBinary                     [x   x   x   x   .   .]
+    fmi3SetFloat32                    [x   x   x   x   .   .   x   x]
+    fmi3SetFloat64                    [x   x   x   x   .   .   x   x]
+    fmi3SetInt8                       [x   x   x   x   .   .   x   .]
+    fmi3SetUInt8                      [x   x   x   x   .   .   x   .]
+    fmi3SetInt16                      [x   x   x   x   .   .   x   .]
+    fmi3SetUInt16                     [x   x   x   x   .   .   x   .]
+    fmi3SetInt32                      [x   x   x   x   .   .   x   .]
+    fmi3SetUInt32                     [x   x   x   x   .   .   x   .]
+    fmi3SetInt64                      [x   x   x   x   .   .   x   .]
+    fmi3SetUInt64                     [x   x   x   x   .   .   x   .]
+    fmi3SetBoolean                    [x   x   x   x   .   .   x   .]
+    fmi3SetString                     [x   x   x   x   .   .   x   .]
+    fmi3SetBinary                     [x   x   x   x   .   .   x   .]
     // Clocks (not offered).
-    fmi3SetClock                      [x   x   x   x   x   x]
+    fmi3SetClock                      [x   x   x   x   x   x   x   x]
     // Before fmi3ExitInitializationMode the initial dependencies, after it the others (2.2.10).
-    fmi3GetNumberOfVariableDependencies [x x x x x x]
-    fmi3GetVariableDependencies       [x   x   x   x   x   x]
+    fmi3GetNumberOfVariableDependencies [x   x   x   x   x   x   x   x]
+    fmi3GetVariableDependencies       [x   x   x   x   x   x   x   x]
     // Super state FMU State Settable (2.3.1).
-    fmi3GetFMUState                   [x   x   x   x   x   x]
-    fmi3SetFMUState                   [x   x   x   x   x   x]
-    fmi3FreeFMUState                  [x   x   x   x   x   x]
-    fmi3SerializedFMUStateSize        [x   x   x   x   x   x]
-    fmi3SerializeFMUState             [x   x   x   x   x   x]
-    fmi3DeserializeFMUState           [x   x   x   x   x   x]
-    fmi3GetDirectionalDerivative      [.   x   x   x   x   x]
-    fmi3GetAdjointDerivative          [.   x   x   x   x   x]
+    fmi3GetFMUState                   [x   x   x   x   x   x   x   x]
+    fmi3SetFMUState                   [x   x   x   x   x   x   x   x]
+    fmi3FreeFMUState                  [x   x   x   x   x   x   x   x]
+    fmi3SerializedFMUStateSize        [x   x   x   x   x   x   x   x]
+    fmi3SerializeFMUState             [x   x   x   x   x   x   x   x]
+    fmi3DeserializeFMUState           [x   x   x   x   x   x   x   x]
+    fmi3GetDirectionalDerivative      [.   x   x   x   x   x   x   x]
+    fmi3GetAdjointDerivative          [.   x   x   x   x   x   x   x]
     // Configuration Mode (not offered: no structural parameters).
-    fmi3EnterConfigurationMode        [x   x   x   x   x   x]
-    fmi3ExitConfigurationMode         [x   x   x   x   x   x]
+    fmi3EnterConfigurationMode        [x   x   x   x   x   x   x   x]
+    fmi3ExitConfigurationMode         [x   x   x   x   x   x   x   x]
     // Clocks (not offered).
-    fmi3GetIntervalDecimal            [x   x   x   x   x   x]
-    fmi3GetIntervalFraction           [x   x   x   x   x   x]
-    fmi3GetShiftDecimal               [x   x   x   x   x   x]
-    fmi3GetShiftFraction              [x   x   x   x   x   x]
-    fmi3SetIntervalDecimal            [x   x   x   x   x   x]
-    fmi3SetIntervalFraction           [x   x   x   x   x   x]
-    fmi3SetShiftDecimal               [x   x   x   x   x   x]
-    fmi3SetShiftFraction              [x   x   x   x   x   x]
+    fmi3GetIntervalDecimal            [x   x   x   x   x   x   x   x]
+    fmi3GetIntervalFraction           [x   x   x   x   x   x   x   x]
+    fmi3GetShiftDecimal               [x   x   x   x   x   x   x   x]
+    fmi3GetShiftFraction              [x   x   x   x   x   x   x   x]
+    fmi3SetIntervalDecimal            [x   x   x   x   x   x   x   x]
+    fmi3SetIntervalFraction           [x   x   x   x   x   x   x   x]
+    fmi3SetShiftDecimal               [x   x   x   x   x   x   x   x]
+    fmi3SetShiftFraction              [x   x   x   x   x   x   x   x]
     // Event Mode (not offered).
-    fmi3EvaluateDiscreteStates        [x   x   x   x   x   x]
-    fmi3UpdateDiscreteStates          [x   x   x   x   x   x]
+    fmi3EvaluateDiscreteStates        [x   x   x   x   x   x   x   x]
+    fmi3UpdateDiscreteStates          [.   .   .   .   .   .   x   .]
     // Model exchange (not offered).
-    fmi3EnterContinuousTimeMode       [x   x   x   x   x   x]
-    fmi3CompletedIntegratorStep       [x   x   x   x   x   x]
-    fmi3SetTime                       [x   x   x   x   x   x]
-    fmi3SetContinuousStates           [x   x   x   x   x   x]
-    fmi3GetContinuousStateDerivatives [x   x   x   x   x   x]
-    fmi3GetEventIndicators            [x   x   x   x   x   x]
-    fmi3GetContinuousStates           [x   x   x   x   x   x]
-    fmi3GetNominalsOfContinuousStates [x   x   x   x   x   x]
-    fmi3GetNumberOfEventIndicators    [x   x   x   x   x   x]
-    fmi3GetNumberOfContinuousStates   [x   x   x   x   x   x]
+    fmi3EnterContinuousTimeMode       [.   .   .   .   .   .   x   .]
+    fmi3CompletedIntegratorStep       [.   .   .   .   .   .   .   x]
+    fmi3SetTime                       [.   .   .   .   .   .   x   x]
+    fmi3SetContinuousStates           [.   .   .   .   .   .   .   x]
+    fmi3GetContinuousStateDerivatives [.   x   .   .   x   x   x   x]
+    fmi3GetEventIndicators            [.   x   .   .   x   x   x   x]
+    fmi3GetContinuousStates           [.   x   .   .   x   x   x   x]
+    fmi3GetNominalsOfContinuousStates [.   x   .   .   x   x   x   x]
+    fmi3GetNumberOfEventIndicators    [x   x   x   x   x   x   x   x]
+    fmi3GetNumberOfContinuousStates   [x   x   x   x   x   x   x   x]
     // Event Mode (not offered).
-    fmi3EnterStepMode                 [x   x   x   x   x   x]
+    fmi3EnterStepMode                 [x   x   x   x   x   x   x   x]
     // Step Mode (4.2.1) and Terminated (2.3.8).
-    fmi3GetOutputDerivatives          [.   .   x   x   x   x]
-    fmi3DoStep                        [.   .   x   x   .   .]
+    fmi3GetOutputDerivatives          [.   .   x   x   x   x   .   .]
+    fmi3DoStep                        [.   .   x   x   .   .   .   .]
     // Scheduled execution (not offered).
-    fmi3ActivateModelPartition        [x   x   x   x   x   x]
+    fmi3ActivateModelPartition        [x   x   x   x   x   x   x   x]
+}
+
+impl Function {
+    /// Whether the function belongs to `interface`: the functions of the other interface
+    /// only are refused first ("not supported"), whatever the state, since an instance of one
+    /// interface never enters the other's states. (Co-simulation here has no Event Mode, so
+    /// FMI 3.0's Event Mode functions belong to Model Exchange alone.)
+    #[must_use]
+    #[inline]
+    pub const fn serves(self, interface: Interface) -> bool {
+        use Function::*;
+        let model_exchange_only = matches!(
+            self,
+            fmi2EnterEventMode
+                | fmi2NewDiscreteStates
+                | fmi2EnterContinuousTimeMode
+                | fmi2CompletedIntegratorStep
+                | fmi2SetTime
+                | fmi2SetContinuousStates
+                | fmi2GetDerivatives
+                | fmi2GetEventIndicators
+                | fmi2GetContinuousStates
+                | fmi2GetNominalsOfContinuousStates
+                | fmi3EnterEventMode
+                | fmi3UpdateDiscreteStates
+                | fmi3EnterContinuousTimeMode
+                | fmi3CompletedIntegratorStep
+                | fmi3SetTime
+                | fmi3SetContinuousStates
+                | fmi3GetContinuousStateDerivatives
+                | fmi3GetEventIndicators
+                | fmi3GetContinuousStates
+                | fmi3GetNominalsOfContinuousStates
+                | fmi3GetNumberOfEventIndicators
+                | fmi3GetNumberOfContinuousStates
+        );
+        let co_simulation_only = matches!(
+            self,
+            fmi2SetRealInputDerivatives
+                | fmi2GetRealOutputDerivatives
+                | fmi2DoStep
+                | fmi2CancelStep
+                | fmi2GetStatus
+                | fmi2GetRealStatus
+                | fmi2GetIntegerStatus
+                | fmi2GetBooleanStatus
+                | fmi2GetStringStatus
+                | fmi3EnterStepMode
+                | fmi3GetOutputDerivatives
+                | fmi3DoStep
+        );
+        match interface {
+            Interface::CoSimulation => !model_exchange_only,
+            Interface::ModelExchange => !co_simulation_only,
+        }
+    }
 }
 
 impl std::fmt::Display for Function {
@@ -330,10 +399,46 @@ mod tests {
         let terminate = Function::fmi2Terminate.allowed();
         assert_eq!(
             terminate.states().collect::<Vec<_>>(),
-            [LifeState::StepMode, LifeState::StepFailed]
+            [
+                LifeState::StepMode,
+                LifeState::StepFailed,
+                LifeState::EventMode,
+                LifeState::ContinuousTimeMode
+            ]
+        );
+        let set_states = Function::fmi3SetContinuousStates.allowed();
+        assert_eq!(
+            set_states.states().collect::<Vec<_>>(),
+            [LifeState::ContinuousTimeMode]
         );
         assert_eq!(Function::fmi2CancelStep.allowed(), Allowed::NONE);
         assert_eq!(Function::fmi3Reset.allowed(), Allowed::ANY);
         assert_eq!(Allowed::ANY.states().count(), LifeState::ALL.len());
+    }
+
+    #[test]
+    fn each_interface_has_its_own_functions() {
+        use Interface::{CoSimulation, ModelExchange};
+        assert!(Function::fmi2DoStep.serves(CoSimulation));
+        assert!(!Function::fmi2DoStep.serves(ModelExchange));
+        assert!(!Function::fmi3GetContinuousStateDerivatives.serves(CoSimulation));
+        assert!(Function::fmi3GetContinuousStateDerivatives.serves(ModelExchange));
+        // The common functions serve both.
+        for f in [
+            Function::fmi2GetReal,
+            Function::fmi3GetDirectionalDerivative,
+        ] {
+            assert!(f.serves(CoSimulation) && f.serves(ModelExchange), "{f}");
+        }
+        // A Model Exchange function is never allowed in a co-simulation state, nor the other
+        // way round (but for those allowed everywhere, such as the counts).
+        for f in Function::ALL.iter().filter(|f| f.allowed() != Allowed::ANY) {
+            if !f.serves(CoSimulation) {
+                assert!(!f.allowed().contains(LifeState::StepMode), "{f}");
+            }
+            if !f.serves(ModelExchange) {
+                assert!(!f.allowed().contains(LifeState::EventMode), "{f}");
+            }
+        }
     }
 }

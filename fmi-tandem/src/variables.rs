@@ -21,6 +21,9 @@ pub enum Causality {
     Input,
     /// Computed by the FMU at every communication point.
     Output,
+    /// Computed by the FMU for Model Exchange: a continuous state that is no output, a state
+    /// derivative, an event indicator.
+    Local,
 }
 
 impl Causality {
@@ -32,6 +35,7 @@ impl Causality {
             Causality::CalculatedParameter => "calculatedParameter",
             Causality::Input => "input",
             Causality::Output => "output",
+            Causality::Local => "local",
         }
     }
 }
@@ -145,6 +149,8 @@ pub enum Binding<M: TandemModel> {
     Output(fn(&M::Outputs) -> f64),
     /// A value the model computed at initialization.
     Calculated(fn(&M) -> f64),
+    /// A value the model computes from its state and the inputs (a [`Causality::Local`]).
+    Local(fn(&M, &M::Inputs) -> f64),
 }
 
 impl<M: TandemModel> Clone for Binding<M> {
@@ -162,6 +168,7 @@ impl<M: TandemModel> std::fmt::Debug for Binding<M> {
             Binding::Input { .. } => "Input",
             Binding::Output(_) => "Output",
             Binding::Calculated(_) => "Calculated",
+            Binding::Local(_) => "Local",
         })
     }
 }
@@ -194,6 +201,13 @@ pub struct Variable<M: TandemModel> {
     pub dependencies: Dependencies,
     /// What an initial unknown depends on during initialization (ModelStructure/InitialUnknowns).
     pub initial_dependencies: Dependencies,
+    /// For a state derivative (Model Exchange): the name of the continuous state it is the
+    /// derivative of. The continuous-state vector is these states in the table's order of
+    /// their derivatives.
+    pub derivative_of: Option<&'static str>,
+    /// Whether the variable is one of the Model Exchange event indicators (in the table's
+    /// order).
+    pub event_indicator: bool,
 }
 
 impl<M: TandemModel> Clone for Variable<M> {
@@ -242,6 +256,11 @@ impl<M: TandemModel> Variable<M> {
                 Variability::Continuous,
                 Some(Initial::Calculated),
             ),
+            Binding::Local(_) => (
+                Causality::Local,
+                Variability::Continuous,
+                Some(Initial::Calculated),
+            ),
         };
         Variable {
             name,
@@ -257,7 +276,24 @@ impl<M: TandemModel> Variable<M> {
             binding,
             dependencies: Dependencies::All,
             initial_dependencies: Dependencies::All,
+            derivative_of: None,
+            event_indicator: false,
         }
+    }
+
+    /// The same variable as the derivative of the continuous state `state` (Model Exchange).
+    #[must_use]
+    pub const fn derivative_of(mut self, state: &'static str) -> Self {
+        self.derivative_of = Some(state);
+        self
+    }
+
+    /// The same variable as an event indicator (Model Exchange): a state event happens where
+    /// it changes sign.
+    #[must_use]
+    pub const fn event_indicator(mut self) -> Self {
+        self.event_indicator = true;
+        self
     }
 
     /// The same variable shown in `display_unit` (a DisplayUnit of its unit).
@@ -318,7 +354,7 @@ impl<M: TandemModel> Variable<M> {
         match self.binding {
             Binding::Parameter { get, .. } => Some(get(&M::Parameters::default())),
             Binding::Input { get, .. } => Some(get(&M::Inputs::default())),
-            Binding::Output(_) | Binding::Calculated(_) => None,
+            Binding::Output(_) | Binding::Calculated(_) | Binding::Local(_) => None,
         }
     }
 
@@ -373,6 +409,32 @@ pub fn time_value_reference<M: TandemModel>() -> u32 {
     M::variables().len() as u32
 }
 
+/// The continuous states of Model Exchange, in the order of the state vector: (position of
+/// the state, position of its derivative), in the table's order of the derivatives.
+#[must_use]
+pub fn continuous_states<M: TandemModel>() -> Vec<(usize, usize)> {
+    M::variables()
+        .iter()
+        .enumerate()
+        .filter_map(|(d, v)| {
+            let state = v.derivative_of?;
+            let x = M::variables().iter().position(|w| w.name == state)?;
+            Some((x, d))
+        })
+        .collect()
+}
+
+/// The positions of the event indicators, in order.
+#[must_use]
+pub fn event_indicators<M: TandemModel>() -> Vec<usize> {
+    M::variables()
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.event_indicator)
+        .map(|(i, _)| i)
+        .collect()
+}
+
 /// The variable of model `M` called `name`.
 #[must_use]
 pub fn by_name<M: TandemModel>(name: &str) -> Option<&'static Variable<M>> {
@@ -424,6 +486,11 @@ pub fn canonical_text<M: TandemModel>() -> String {
             v.dependencies,
             v.initial_dependencies,
         );
+        // Model Exchange's attributes, only where they are set: the co-simulation FMUs keep
+        // their tokens.
+        if v.derivative_of.is_some() || v.event_indicator {
+            text += &format!("  {:?}|{}\n", v.derivative_of, v.event_indicator);
+        }
     }
     text
 }
@@ -537,7 +604,7 @@ pub fn table_problems<M: TandemModel>(table: &[Variable<M>]) -> Vec<String> {
                 set(&mut u, value);
                 (get(&u) == value, differ(&u, &M::Inputs::default()))
             }
-            Binding::Output(_) | Binding::Calculated(_) => (true, true),
+            Binding::Output(_) | Binding::Calculated(_) | Binding::Local(_) => (true, true),
         };
         if !round_trip.0 {
             problems.push(format!(
@@ -560,6 +627,31 @@ pub fn table_problems<M: TandemModel>(table: &[Variable<M>]) -> Vec<String> {
                     ));
                 }
             }
+        }
+        if let Some(state) = v.derivative_of {
+            match table.iter().find(|w| w.name == state) {
+                None => problems.push(format!(
+                    "{} is the derivative of {state}, which is not a variable",
+                    v.name
+                )),
+                Some(w) if !matches!(w.causality, Causality::Output | Causality::Local) => {
+                    problems.push(format!("{}: the state {state} is not computed", v.name));
+                }
+                Some(_) => {}
+            }
+            if table[..i].iter().any(|w| w.derivative_of == Some(state)) {
+                problems.push(format!("{state} has two derivatives"));
+            }
+        }
+        if v.causality == Causality::Local
+            && v.derivative_of.is_none()
+            && !v.event_indicator
+            && !table.iter().any(|w| w.derivative_of == Some(v.name))
+        {
+            problems.push(format!(
+                "{}: a local variable must be a state, a derivative or an event indicator",
+                v.name
+            ));
         }
         if let Some(name) = v.unit {
             match crate::description::units::find(name) {

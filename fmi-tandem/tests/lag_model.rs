@@ -157,6 +157,7 @@ fn instance_of(version: Version) -> (Instance<Lag>, Log) {
     let instance = Instance::new(
         "unit",
         version,
+        fmi_tandem::Interface::CoSimulation,
         true,
         Box::new(move |_, _, m: &str| sink.borrow_mut().push(m.to_owned())),
     );

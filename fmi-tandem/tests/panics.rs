@@ -96,6 +96,7 @@ fn stepping() -> (*mut c_void, Log) {
     let instance = Instance::<Panicky>::new(
         "panicky",
         Version::Fmi2,
+        fmi_tandem::Interface::CoSimulation,
         true,
         Box::new(move |_, _, m: &str| sink.lock().unwrap().push(m.to_owned())),
     );

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AeroelasticWing"
-  guid="{57df4d57-2e37-cb38-523d-148f4895a7f7}"
+  guid="{bac737ff-1a8b-1eb7-ac19-d76786bf4cdb}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -10,7 +10,13 @@
   license="MIT OR Apache-2.0"
   generationTool="fmi-tandem 0.1.0"
   variableNamingConvention="flat"
-  numberOfEventIndicators="0">
+  numberOfEventIndicators="6">
+  <ModelExchange
+    modelIdentifier="AeroelasticWing"
+    completedIntegratorStepNotNeeded="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
   <CoSimulation
     modelIdentifier="AeroelasticWing"
     canHandleVariableCommunicationStepSize="true"
@@ -335,6 +341,94 @@
     <ScalarVariable name="beta_dot_max" valueReference="55" description="Flap rate limit of the servo, &gt; 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" displayUnit="deg/s" start="10" min="0.000001" max="10000"/>
     </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="z_wagner_1" valueReference="56" description="First lag state of Jones' approximation of Wagner's function (0 with quasi-steady aerodynamics)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="z_wagner_2" valueReference="57" description="Second lag state of Jones' approximation of Wagner's function" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="z_kussner_1" valueReference="58" description="First lag state of the Küssner approximation (the gust's way into the circulation)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="z_kussner_2" valueReference="59" description="Second lag state of the Küssner approximation" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="der(y)" valueReference="60" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="4" unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="der(alpha)" valueReference="61" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="5" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="der(y_dot)" valueReference="62" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="6" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="der(alpha_dot)" valueReference="63" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="7" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="der(z_wagner_1)" valueReference="64" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="57" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="der(z_wagner_2)" valueReference="65" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="58" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="der(beta)" valueReference="66" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="48" unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="der(beta_dot)" valueReference="67" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="49" unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="der(z_kussner_1)" valueReference="68" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="59" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="der(z_kussner_2)" valueReference="69" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="60" unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="friction_event_y" valueReference="70" description="Event indicator of the plunge friction: while sliding, the plunge rate along the slide (m/s); while stuck, the unused part of the Coulomb limit (N)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="friction_event_alpha" valueReference="71" description="Event indicator of the pitch friction: while sliding, the pitch rate along the slide (rad/s); while stuck, the unused part of the Coulomb limit (N.m)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="flap_stop_event_up" valueReference="72" description="Event indicator of the flap's upper end stop, beta_max - beta" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="flap_stop_event_down" valueReference="73" description="Event indicator of the flap's lower end stop, beta_max + beta" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="stall_event_up" valueReference="74" description="Event indicator of the stall notice, alpha_stall - alpha (1 once the notice is given)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="stall_event_down" valueReference="75" description="Event indicator of the stall notice, alpha_stall + alpha (1 once the notice is given)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="friction_stops" valueReference="76" description="Number of times friction brought a sliding degree of freedom to rest" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="friction_breakaways" valueReference="77" description="Number of times a degree of freedom held by friction broke loose" causality="output" variability="discrete" initial="calculated">
+      <Real/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -342,14 +436,28 @@
       <Unknown index="5" dependencies=""/>
       <Unknown index="6" dependencies=""/>
       <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies="1 2 3 46 47"/>
-      <Unknown index="9" dependencies="1 2 3 46 47"/>
-      <Unknown index="10" dependencies="1 2 3 46 47"/>
-      <Unknown index="11" dependencies="1 2 3 46 47"/>
+      <Unknown index="8" dependencies="1 2 3 4 5 6 7 46 47 48 49 57 58 59 60"/>
+      <Unknown index="9" dependencies="1 2 3 4 5 6 7 46 47 48 49 57 58 59 60"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 6 7 46 47 48 49 57 58 59 60"/>
+      <Unknown index="11" dependencies="1 2 3 4 5 6 7 46 47 48 49 57 58 59 60"/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies="1 2 3 46 47"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 46 47 48 49 57 58 59 60"/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="61" dependencies="6"/>
+      <Unknown index="62" dependencies="7"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 46 47 48 49 57 58 59 60"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 46 47 48 49 57 58 59 60"/>
+      <Unknown index="65" dependencies="1 5 6 7 48 49 57"/>
+      <Unknown index="66" dependencies="1 5 6 7 48 49 58"/>
+      <Unknown index="67" dependencies="49"/>
+      <Unknown index="68" dependencies="46 48 49"/>
+      <Unknown index="69" dependencies="1 47 59"/>
+      <Unknown index="70" dependencies="1 47 60"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="4" dependencies="36"/>
       <Unknown index="5" dependencies="37"/>
@@ -368,6 +476,22 @@
       <Unknown index="49" dependencies=""/>
       <Unknown index="50"/>
       <Unknown index="51"/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="AeroelasticWing"
-  instantiationToken="{57df4d57-2e37-cb38-523d-148f4895a7f7}"
+  instantiationToken="{bac737ff-1a8b-1eb7-ac19-d76786bf4cdb}"
   description="Nonlinear pitch/plunge aeroelastic wing of O'Neil &amp; Strganac (1998): cubic springs, viscous and Coulomb damping, kinematic nonlinearities, Theodorsen aerodynamics"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -10,6 +10,15 @@
   license="MIT OR Apache-2.0"
   generationTool="fmi-tandem 0.1.0"
   variableNamingConvention="flat">
+  <ModelExchange
+    modelIdentifier="AeroelasticWing"
+    needsCompletedIntegratorStep="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="false"
+    providesAdjointDerivatives="false"
+    providesPerElementDependencies="false"
+    providesEvaluateDiscreteStates="false"/>
   <CoSimulation
     modelIdentifier="AeroelasticWing"
     canHandleVariableCommunicationStepSize="true"
@@ -107,6 +116,8 @@
     <Float64Type name="kg.m2/s" unit="kg.m2/s"/>
     <Float64Type name="kg/m3" unit="kg/m3"/>
     <Float64Type name="rad/s" unit="rad/s"/>
+    <Float64Type name="rad/s2" unit="rad/s2"/>
+    <Float64Type name="rad" unit="rad"/>
     <EnumerationType name="Solver" description="Fixed-step integrator">
       <Item name="rk4" value="1" description="classical fourth-order Runge-Kutta"/>
       <Item name="houbolt" value="2" description="Houbolt's implicit backward-difference method (the paper's)"/>
@@ -130,7 +141,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="56" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="time" valueReference="78" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="V_inf" valueReference="0" description="Freestream velocity (from a tunnel or flight model), &gt;= 0" causality="input" variability="continuous" declaredType="m/s" start="0" min="0" max="1000"/>
     <Float64 name="F_ext" valueReference="1" description="External force on the elastic axis along +y (downward)" causality="input" variability="continuous" declaredType="N" start="0" min="-1000000" max="1000000"/>
     <Float64 name="M_ext" valueReference="2" description="External moment about the elastic axis, nose-up (e.g. from a control law)" causality="input" variability="continuous" declaredType="N.m" start="0" min="-100000" max="100000"/>
@@ -187,19 +198,53 @@
     <Float64 name="zeta_servo" valueReference="53" description="Damping ratio of the flap servo, &gt; 0" causality="parameter" variability="fixed" initial="exact" start="0.7" min="0.001" max="100"/>
     <Float64 name="beta_max" valueReference="54" description="Flap position limit: the servo's end stops, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0.2618" min="0.000001" max="1.5707963267948966"/>
     <Float64 name="beta_dot_max" valueReference="55" description="Flap rate limit of the servo, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="rad/s shown in deg/s" start="10" min="0.000001" max="10000"/>
+    <Float64 name="z_wagner_1" valueReference="56" description="First lag state of Jones' approximation of Wagner's function (0 with quasi-steady aerodynamics)" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="z_wagner_2" valueReference="57" description="Second lag state of Jones' approximation of Wagner's function" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="z_kussner_1" valueReference="58" description="First lag state of the Küssner approximation (the gust's way into the circulation)" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="z_kussner_2" valueReference="59" description="Second lag state of the Küssner approximation" causality="local" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="der(y)" valueReference="60" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s" derivative="3"/>
+    <Float64 name="der(alpha)" valueReference="61" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="4"/>
+    <Float64 name="der(y_dot)" valueReference="62" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="5"/>
+    <Float64 name="der(alpha_dot)" valueReference="63" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="6"/>
+    <Float64 name="der(z_wagner_1)" valueReference="64" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="56"/>
+    <Float64 name="der(z_wagner_2)" valueReference="65" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="57"/>
+    <Float64 name="der(beta)" valueReference="66" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s" derivative="47"/>
+    <Float64 name="der(beta_dot)" valueReference="67" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="48"/>
+    <Float64 name="der(z_kussner_1)" valueReference="68" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="58"/>
+    <Float64 name="der(z_kussner_2)" valueReference="69" description="Time derivative of the continuous state (Model Exchange)" causality="local" variability="continuous" initial="calculated" declaredType="m/s2" derivative="59"/>
+    <Float64 name="friction_event_y" valueReference="70" description="Event indicator of the plunge friction: while sliding, the plunge rate along the slide (m/s); while stuck, the unused part of the Coulomb limit (N)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="friction_event_alpha" valueReference="71" description="Event indicator of the pitch friction: while sliding, the pitch rate along the slide (rad/s); while stuck, the unused part of the Coulomb limit (N.m)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="flap_stop_event_up" valueReference="72" description="Event indicator of the flap's upper end stop, beta_max - beta" causality="local" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="flap_stop_event_down" valueReference="73" description="Event indicator of the flap's lower end stop, beta_max + beta" causality="local" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="stall_event_up" valueReference="74" description="Event indicator of the stall notice, alpha_stall - alpha (1 once the notice is given)" causality="local" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="stall_event_down" valueReference="75" description="Event indicator of the stall notice, alpha_stall + alpha (1 once the notice is given)" causality="local" variability="continuous" initial="calculated" declaredType="rad"/>
+    <Float64 name="friction_stops" valueReference="76" description="Number of times friction brought a sliding degree of freedom to rest" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="friction_breakaways" valueReference="77" description="Number of times a degree of freedom held by friction broke loose" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="3" dependencies=""/>
     <Output valueReference="4" dependencies=""/>
     <Output valueReference="5" dependencies=""/>
     <Output valueReference="6" dependencies=""/>
-    <Output valueReference="7" dependencies="0 1 2 45 46"/>
-    <Output valueReference="8" dependencies="0 1 2 45 46"/>
-    <Output valueReference="9" dependencies="0 1 2 45 46"/>
-    <Output valueReference="10" dependencies="0 1 2 45 46"/>
+    <Output valueReference="7" dependencies="0 1 2 3 4 5 6 45 46 47 48 56 57 58 59"/>
+    <Output valueReference="8" dependencies="0 1 2 3 4 5 6 45 46 47 48 56 57 58 59"/>
+    <Output valueReference="9" dependencies="0 1 2 3 4 5 6 45 46 47 48 56 57 58 59"/>
+    <Output valueReference="10" dependencies="0 1 2 3 4 5 6 45 46 47 48 56 57 58 59"/>
     <Output valueReference="47" dependencies=""/>
     <Output valueReference="48" dependencies=""/>
-    <Output valueReference="49" dependencies="0 1 2 45 46"/>
+    <Output valueReference="49" dependencies="0 1 2 3 4 5 6 45 46 47 48 56 57 58 59"/>
+    <Output valueReference="76" dependencies=""/>
+    <Output valueReference="77" dependencies=""/>
+    <ContinuousStateDerivative valueReference="60" dependencies="5"/>
+    <ContinuousStateDerivative valueReference="61" dependencies="6"/>
+    <ContinuousStateDerivative valueReference="62" dependencies="0 1 2 3 4 5 6 45 46 47 48 56 57 58 59"/>
+    <ContinuousStateDerivative valueReference="63" dependencies="0 1 2 3 4 5 6 45 46 47 48 56 57 58 59"/>
+    <ContinuousStateDerivative valueReference="64" dependencies="0 4 5 6 47 48 56"/>
+    <ContinuousStateDerivative valueReference="65" dependencies="0 4 5 6 47 48 57"/>
+    <ContinuousStateDerivative valueReference="66" dependencies="48"/>
+    <ContinuousStateDerivative valueReference="67" dependencies="45 47 48"/>
+    <ContinuousStateDerivative valueReference="68" dependencies="0 46 58"/>
+    <ContinuousStateDerivative valueReference="69" dependencies="0 46 59"/>
     <InitialUnknown valueReference="3" dependencies="35"/>
     <InitialUnknown valueReference="4" dependencies="36"/>
     <InitialUnknown valueReference="5" dependencies="37"/>
@@ -217,5 +262,27 @@
     <InitialUnknown valueReference="48" dependencies=""/>
     <InitialUnknown valueReference="49"/>
     <InitialUnknown valueReference="50"/>
+    <InitialUnknown valueReference="56" dependencies=""/>
+    <InitialUnknown valueReference="57" dependencies=""/>
+    <InitialUnknown valueReference="58" dependencies=""/>
+    <InitialUnknown valueReference="59" dependencies=""/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="61"/>
+    <InitialUnknown valueReference="62"/>
+    <InitialUnknown valueReference="63"/>
+    <InitialUnknown valueReference="64"/>
+    <InitialUnknown valueReference="65"/>
+    <InitialUnknown valueReference="66"/>
+    <InitialUnknown valueReference="67"/>
+    <InitialUnknown valueReference="68"/>
+    <InitialUnknown valueReference="69"/>
+    <InitialUnknown valueReference="76" dependencies=""/>
+    <InitialUnknown valueReference="77" dependencies=""/>
+    <EventIndicator valueReference="70"/>
+    <EventIndicator valueReference="71"/>
+    <EventIndicator valueReference="72"/>
+    <EventIndicator valueReference="73"/>
+    <EventIndicator valueReference="74"/>
+    <EventIndicator valueReference="75"/>
   </ModelStructure>
 </fmiModelDescription>

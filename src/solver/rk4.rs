@@ -81,7 +81,7 @@ pub fn align_contacts(state: &State, contacts: &mut Contacts) {
 /// How far `dof` is from its next friction event, positive until it happens: the velocity
 /// along its slip direction while it slips (it stops at zero), the unused part of the Coulomb
 /// limit while it is stuck (it breaks loose at zero).
-fn event_margin(
+pub(crate) fn event_margin(
     model: &Model,
     state: &State,
     inputs: &Inputs,

@@ -1,8 +1,10 @@
-//! The FMI 2.0 co-simulation modelDescription.xml.
+//! The FMI 2.0 modelDescription.xml: co-simulation, and Model Exchange for the models that
+//! offer it.
 
 use super::{
     default_experiment, dependency_positions, enumeration_items, escape, indices, initial_unknowns,
-    log_categories, real_text, root_element, unit_definitions, units, variable_attributes,
+    log_categories, real_text, root_element, state_position, unit_definitions, units,
+    variable_attributes,
 };
 use crate::model::TandemModel;
 use crate::variables::{self, Causality, Enumeration, Kind, Variable};
@@ -25,13 +27,26 @@ pub fn model_description<M: TandemModel>() -> String {
 
 fn header<M: TandemModel>(xml: &mut String) {
     let id = M::INFO.model_identifier;
-    root_element::<M>(xml, "2.0", "guid", "\n  numberOfEventIndicators=\"0\"");
+    let indicators = format!(
+        "\n  numberOfEventIndicators=\"{}\"",
+        variables::event_indicators::<M>().len()
+    );
+    root_element::<M>(xml, "2.0", "guid", &indicators);
+    let derivatives = M::DIRECTIONAL_DERIVATIVES;
+    if M::MODEL_EXCHANGE {
+        let _ = writeln!(
+            xml,
+            "  <ModelExchange\n    modelIdentifier=\"{id}\"\n    \
+             completedIntegratorStepNotNeeded=\"true\"\n    canGetAndSetFMUstate=\"true\"\n    \
+             canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"{derivatives}\"/>"
+        );
+    }
     let _ = writeln!(
         xml,
         "  <CoSimulation\n    modelIdentifier=\"{id}\"\n    \
          canHandleVariableCommunicationStepSize=\"true\"\n    canInterpolateInputs=\"false\"\n    \
          maxOutputDerivativeOrder=\"0\"\n    canGetAndSetFMUstate=\"true\"\n    \
-         canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"false\"/>"
+         canSerializeFMUstate=\"true\"\n    providesDirectionalDerivative=\"{derivatives}\"/>"
     );
 }
 
@@ -78,6 +93,10 @@ fn type_element<M: TandemModel>(v: &Variable<M>) -> String {
     let start = v.start();
     match v.kind {
         Kind::Real => {
+            // FMI 2.0 names the state by its 1-based index.
+            if let Some(state) = state_position::<M>(v) {
+                let _ = write!(attrs, " derivative=\"{}\"", state + 1);
+            }
             for (key, value) in [("unit", v.unit), ("displayUnit", v.display_unit)] {
                 if let Some(value) = value {
                     let _ = write!(attrs, " {key}=\"{value}\"");
@@ -130,7 +149,19 @@ fn model_structure<M: TandemModel>(xml: &mut String) {
             dependency_positions::<M>(M::variables()[i].dependencies),
         );
     }
-    xml.push_str("    </Outputs>\n    <InitialUnknowns>\n");
+    xml.push_str("    </Outputs>\n");
+    if M::MODEL_EXCHANGE {
+        xml.push_str("    <Derivatives>\n");
+        for (_, d) in variables::continuous_states::<M>() {
+            unknown(
+                xml,
+                d,
+                dependency_positions::<M>(M::variables()[d].dependencies),
+            );
+        }
+        xml.push_str("    </Derivatives>\n");
+    }
+    xml.push_str("    <InitialUnknowns>\n");
     for (i, v) in initial_unknowns::<M>() {
         unknown(xml, i, dependency_positions::<M>(v.initial_dependencies));
     }

@@ -1,4 +1,5 @@
-//! The FMI 3.0 co-simulation modelDescription.xml.
+//! The FMI 3.0 modelDescription.xml: co-simulation, and Model Exchange for the models that
+//! offer it.
 //!
 //! Written from the same table as FMI 2.0's, with FMI 3.0's differences: the instantiation
 //! token, the capability flags of a co-simulation FMU without Event Mode, `<Float64>`,
@@ -13,7 +14,8 @@
 
 use super::{
     default_experiment, dependency_positions, enumeration_items, escape, indices, initial_unknowns,
-    log_categories, real_text, root_element, unit_definitions, units, variable_attributes,
+    log_categories, real_text, root_element, state_position, unit_definitions, units,
+    variable_attributes,
 };
 use crate::model::TandemModel;
 use crate::variables::{self, Causality, Kind, Variable};
@@ -24,6 +26,7 @@ use std::fmt::Write;
 pub fn model_description<M: TandemModel>() -> String {
     let mut xml = String::new();
     root_element::<M>(&mut xml, "3.0", "instantiationToken", "");
+    model_exchange::<M>(&mut xml);
     co_simulation::<M>(&mut xml);
     unit_definitions(&mut xml, &used_units::<M>());
     type_definitions::<M>(&mut xml);
@@ -44,14 +47,31 @@ const TIME_TYPE: Float64Type = Float64Type {
     display_unit: None,
 };
 
+fn model_exchange<M: TandemModel>(xml: &mut String) {
+    if !M::MODEL_EXCHANGE {
+        return;
+    }
+    let derivatives = M::DIRECTIONAL_DERIVATIVES;
+    let _ = writeln!(
+        xml,
+        "  <ModelExchange\n    modelIdentifier=\"{}\"\n    \
+         needsCompletedIntegratorStep=\"false\"\n    canGetAndSetFMUState=\"true\"\n    \
+         canSerializeFMUState=\"true\"\n    providesDirectionalDerivatives=\"{derivatives}\"\n    \
+         providesAdjointDerivatives=\"{derivatives}\"\n    \
+         providesPerElementDependencies=\"false\"\n    providesEvaluateDiscreteStates=\"false\"/>",
+        M::INFO.model_identifier
+    );
+}
+
 fn co_simulation<M: TandemModel>(xml: &mut String) {
+    let derivatives = M::DIRECTIONAL_DERIVATIVES;
     let _ = writeln!(
         xml,
         "  <CoSimulation\n    modelIdentifier=\"{}\"\n    \
          canHandleVariableCommunicationStepSize=\"true\"\n    \
          maxOutputDerivativeOrder=\"0\"\n    canGetAndSetFMUState=\"true\"\n    \
-         canSerializeFMUState=\"true\"\n    providesDirectionalDerivatives=\"false\"\n    \
-         providesAdjointDerivatives=\"false\"\n    providesPerElementDependencies=\"false\"\n    \
+         canSerializeFMUState=\"true\"\n    providesDirectionalDerivatives=\"{derivatives}\"\n    \
+         providesAdjointDerivatives=\"{derivatives}\"\n    providesPerElementDependencies=\"false\"\n    \
          hasEventMode=\"false\"\n    providesIntermediateUpdate=\"false\"\n    \
          mightReturnEarlyFromDoStep=\"false\"\n    \
          canReturnEarlyAfterIntermediateUpdate=\"false\"\n    \
@@ -165,6 +185,10 @@ fn variable<M: TandemModel>(xml: &mut String, vr: usize, v: &Variable<M>) {
             let _ = write!(attrs, " {key}=\"{}\"", number(value));
         }
     }
+    // FMI 3.0 names the state by its value reference.
+    if let Some(state) = state_position::<M>(v) {
+        let _ = write!(attrs, " derivative=\"{state}\"");
+    }
     let _ = writeln!(
         xml,
         "    <{element} {}{attrs}/>",
@@ -178,9 +202,19 @@ fn model_structure<M: TandemModel>(xml: &mut String) {
         let deps = dependency_positions::<M>(M::variables()[i].dependencies);
         structure_entry(xml, "Output", i, deps);
     }
+    if M::MODEL_EXCHANGE {
+        for (_, d) in variables::continuous_states::<M>() {
+            let deps = dependency_positions::<M>(M::variables()[d].dependencies);
+            structure_entry(xml, "ContinuousStateDerivative", d, deps);
+        }
+    }
     for (i, v) in initial_unknowns::<M>() {
         let deps = dependency_positions::<M>(v.initial_dependencies);
         structure_entry(xml, "InitialUnknown", i, deps);
+    }
+    for i in variables::event_indicators::<M>() {
+        let deps = dependency_positions::<M>(M::variables()[i].dependencies);
+        structure_entry(xml, "EventIndicator", i, deps);
     }
     xml.push_str("  </ModelStructure>\n");
 }

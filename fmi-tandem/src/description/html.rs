@@ -43,7 +43,7 @@ fn row<M: TandemModel>(vr: usize, v: &Variable<M>) -> String {
     };
     let start = match v.binding {
         Binding::Parameter { .. } | Binding::Input { .. } => opt(v.start()),
-        Binding::Output(_) | Binding::Calculated(_) => "calculated".to_owned(),
+        Binding::Output(_) | Binding::Calculated(_) | Binding::Local(_) => "calculated".to_owned(),
     };
     format!(
         "<tr><td>{}</td><td>{vr}</td><td>{}</td><td>{kind}</td><td>{unit}</td><td>{start}</td>\

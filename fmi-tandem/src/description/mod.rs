@@ -47,8 +47,8 @@ pub(crate) fn dependency_positions<M: TandemModel>(deps: Dependencies) -> Option
         Dependencies::All => None,
         Dependencies::Nothing => Some(Vec::new()),
         Dependencies::Inputs => Some(indices::<M>(Causality::Input)),
-        Dependencies::Named(names) => Some(
-            names
+        Dependencies::Named(names) => {
+            let mut positions: Vec<usize> = names
                 .iter()
                 .map(|name| {
                     M::variables()
@@ -56,18 +56,28 @@ pub(crate) fn dependency_positions<M: TandemModel>(deps: Dependencies) -> Option
                         .position(|v| v.name == *name)
                         .unwrap_or_else(|| panic!("dependency {name} is not a variable"))
                 })
-                .collect(),
-        ),
+                .collect();
+            // In ascending order, as the standards' examples list them.
+            positions.sort_unstable();
+            Some(positions)
+        }
     }
 }
 
-/// The variables that are initial unknowns: everything calculated at initialization.
+/// The variables that are initial unknowns: everything calculated at initialization but the
+/// event indicators (outputs, calculated parameters, continuous states and their derivatives).
 pub(crate) fn initial_unknowns<M: TandemModel>(
 ) -> impl Iterator<Item = (usize, &'static Variable<M>)> {
     M::variables()
         .iter()
         .enumerate()
-        .filter(|(_, v)| v.initial == Some(Initial::Calculated))
+        .filter(|(_, v)| v.initial == Some(Initial::Calculated) && !v.event_indicator)
+}
+
+/// The position of the continuous state whose derivative `v` is.
+pub(crate) fn state_position<M: TandemModel>(v: &Variable<M>) -> Option<usize> {
+    let state = v.derivative_of?;
+    M::variables().iter().position(|w| w.name == state)
 }
 
 /// The XML declaration and the opening `<fmiModelDescription ...>` of FMI `version`, whose

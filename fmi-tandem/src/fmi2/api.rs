@@ -8,9 +8,9 @@
 use super::types::*;
 use crate::adapter::{self, Arrays, Dialect, Request};
 use crate::ffi::{null_argument, unsupported};
-use crate::instance::{Instance, Version};
+use crate::instance::{Instance, Interface, Version};
 use crate::logging::{CallResult, LogSink, Status};
-use crate::model::TandemModel;
+use crate::model::{ModelExchange, TandemModel};
 use crate::state_machine::Function;
 use crate::variables::Kind;
 use std::ffi::c_char;
@@ -93,7 +93,7 @@ pub unsafe fn fmi2SetDebugLogging<M: TandemModel>(
 }
 
 /// `fmi2Instantiate`: a new instance, or NULL (with a logged reason) for a wrong GUID, a
-/// missing instance name or a request for model exchange.
+/// missing instance name or a request for an interface this FMU does not offer.
 pub unsafe fn fmi2Instantiate<M: TandemModel>(
     instanceName: fmi2String,
     fmuType: fmi2Type,
@@ -104,12 +104,27 @@ pub unsafe fn fmi2Instantiate<M: TandemModel>(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     let callbacks = (!functions.is_null()).then(|| *functions);
-    let refusal = (fmuType != FMI2_CO_SIMULATION).then(|| {
-        format!("fmuType = {fmuType} requested, but {MODEL_EXCHANGE} (fmi2CoSimulation = 1)")
-    });
+    let (interface, refusal) = match fmuType {
+        FMI2_CO_SIMULATION => (Interface::CoSimulation, None),
+        FMI2_MODEL_EXCHANGE if M::MODEL_EXCHANGE => (Interface::ModelExchange, None),
+        // Refused with the reason, in the words the co-simulation-only FMUs have always used.
+        other if M::MODEL_EXCHANGE => (
+            Interface::CoSimulation,
+            Some(format!(
+                "fmuType = {other} is neither fmi2ModelExchange = 0 nor fmi2CoSimulation = 1"
+            )),
+        ),
+        other => (
+            Interface::CoSimulation,
+            Some(format!(
+                "fmuType = {other} requested, but {MODEL_EXCHANGE} (fmi2CoSimulation = 1)"
+            )),
+        ),
+    };
     adapter::instantiate::<M>(
         Function::fmi2Instantiate,
         &FMI2,
+        interface,
         Request::new(instanceName, fmuGUID, loggingOn != 0),
         |name| master_sink(callbacks, name),
         refusal,
@@ -369,17 +384,166 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: TandemModel>(
 
 // ---- what this layer does not provide ----------------------------------------------------
 
-/// `fmi2GetDirectionalDerivative`: not supported (providesDirectionalDerivative = false).
-pub unsafe fn fmi2GetDirectionalDerivative<M: TandemModel>(c: fmi2Component) -> fmi2Status {
-    const F: Function = Function::fmi2GetDirectionalDerivative;
+/// `fmi2GetDirectionalDerivative`: exact partial derivatives of the outputs (and, in Model
+/// Exchange, of the state derivatives) with respect to the inputs (and the states), when the
+/// model provides them (providesDirectionalDerivative).
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn fmi2GetDirectionalDerivative<M: TandemModel>(
+    c: fmi2Component,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    let arrays = adapter::Derivative {
+        unknowns: (vUnknown_ref, nUnknown),
+        knowns: (vKnown_ref, nKnown),
+        seed: (dvKnown, nKnown),
+        sensitivity: (dvUnknown, nUnknown),
+    };
+    adapter::derivative::<M>(c, Function::fmi2GetDirectionalDerivative, arrays, false).into()
+}
+
+// ---- Model Exchange -----------------------------------------------------------------------
+
+/// `fmi2EnterEventMode`.
+pub unsafe fn fmi2EnterEventMode<M: ModelExchange>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, Function::fmi2EnterEventMode, Instance::enter_event_mode)
+}
+
+/// `fmi2NewDiscreteStates`: the model settles its discrete states in one call, so
+/// newDiscreteStatesNeeded is false; no time events (nextEventTimeDefined false).
+pub unsafe fn fmi2NewDiscreteStates<M: ModelExchange>(
+    c: fmi2Component,
+    eventInfo: *mut fmi2EventInfo,
+) -> fmi2Status {
+    const F: Function = Function::fmi2NewDiscreteStates;
+    call::<M>(c, F, |instance| {
+        if eventInfo.is_null() {
+            return Err(null_argument(instance, F, "fmi2eventInfo"));
+        }
+        let (update, status) = instance.update_discrete_states(F.name())?;
+        *eventInfo = fmi2EventInfo {
+            newDiscreteStatesNeeded: 0,
+            terminateSimulation: fmi2Boolean::from(update.terminate),
+            nominalsOfContinuousStatesChanged: 0,
+            valuesOfContinuousStatesChanged: fmi2Boolean::from(update.continuous_states_changed),
+            nextEventTimeDefined: 0,
+            nextEventTime: 0.0,
+        };
+        Ok(status)
+    })
+}
+
+/// `fmi2EnterContinuousTimeMode`.
+pub unsafe fn fmi2EnterContinuousTimeMode<M: ModelExchange>(c: fmi2Component) -> fmi2Status {
     call::<M>(
         c,
-        F,
-        unsupported(F, "providesDirectionalDerivative = false"),
+        Function::fmi2EnterContinuousTimeMode,
+        Instance::enter_continuous_time_mode,
     )
 }
 
-/// A model-exchange function: not supported.
+/// `fmi2CompletedIntegratorStep`: the model has no step events
+/// (completedIntegratorStepNotNeeded), so it asks for no event and no termination.
+pub unsafe fn fmi2CompletedIntegratorStep<M: ModelExchange>(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: Function = Function::fmi2CompletedIntegratorStep;
+    call::<M>(c, F, |instance| {
+        if enterEventMode.is_null() {
+            return Err(null_argument(instance, F, "enterEventMode"));
+        }
+        if terminateSimulation.is_null() {
+            return Err(null_argument(instance, F, "terminateSimulation"));
+        }
+        *enterEventMode = 0;
+        *terminateSimulation = 0;
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi2SetTime`.
+pub unsafe fn fmi2SetTime<M: ModelExchange>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    const F: Function = Function::fmi2SetTime;
+    call::<M>(c, F, |instance| instance.set_time(F.name(), time))
+}
+
+/// `fmi2SetContinuousStates`.
+pub unsafe fn fmi2SetContinuousStates<M: ModelExchange>(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    adapter::set_continuous_states::<M>(c, Function::fmi2SetContinuousStates, (x, nx)).into()
+}
+
+/// `fmi2GetDerivatives`.
+pub unsafe fn fmi2GetDerivatives<M: ModelExchange>(
+    c: fmi2Component,
+    derivatives: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let values = (derivatives, nx);
+    adapter::fill_values::<M>(
+        c,
+        Function::fmi2GetDerivatives,
+        values,
+        "derivatives",
+        |i, f, v| i.derivatives(f, v),
+    )
+    .into()
+}
+
+/// `fmi2GetEventIndicators`.
+pub unsafe fn fmi2GetEventIndicators<M: ModelExchange>(
+    c: fmi2Component,
+    eventIndicators: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    let values = (eventIndicators, ni);
+    let f = Function::fmi2GetEventIndicators;
+    adapter::fill_values::<M>(c, f, values, "eventIndicators", |i, f, v| {
+        i.event_indicators(f, v)
+    })
+    .into()
+}
+
+/// `fmi2GetContinuousStates`.
+pub unsafe fn fmi2GetContinuousStates<M: ModelExchange>(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    adapter::fill_values::<M>(
+        c,
+        Function::fmi2GetContinuousStates,
+        (x, nx),
+        "x",
+        |i, f, v| i.continuous_states(f, v),
+    )
+    .into()
+}
+
+/// `fmi2GetNominalsOfContinuousStates`.
+pub unsafe fn fmi2GetNominalsOfContinuousStates<M: ModelExchange>(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let f = Function::fmi2GetNominalsOfContinuousStates;
+    adapter::fill_values::<M>(c, f, (x_nominal, nx), "x_nominal", |i, f, v| {
+        i.nominals(f, v)
+    })
+    .into()
+}
+
+/// A model-exchange function of a model without Model Exchange: not supported.
 pub unsafe fn model_exchange_only<M: TandemModel>(
     c: fmi2Component,
     function: Function,

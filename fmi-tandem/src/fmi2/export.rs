@@ -3,10 +3,145 @@
 /// Exports every function of `fmi2Functions.h` for the model type `$model`, each delegating to
 /// the generic function of the same name in [`fmi2::api`](crate::fmi2::api).
 ///
-/// Use it once per cdylib: `fmi_tandem::export_fmi2!(MyModel);`.
+/// Use it once per cdylib: `fmi_tandem::export_fmi2!(MyModel);`, or
+/// `fmi_tandem::export_fmi2!(MyModel, model_exchange);` for a model that implements
+/// [`ModelExchange`](crate::model::ModelExchange) and offers both interfaces.
 #[macro_export]
 macro_rules! export_fmi2 {
+    // The Model Exchange functions of a co-simulation-only model: refusals.
+    (@exchange co_simulation) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2EnterEventMode(c: C) -> St {
+            f::model_exchange_only::<M>(c, $crate::state_machine::Function::fmi2EnterEventMode)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2NewDiscreteStates(c: C, _info: *mut fmi2EventInfo) -> St {
+            f::model_exchange_only::<M>(
+                c,
+                $crate::state_machine::Function::fmi2NewDiscreteStates,
+            )
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: C) -> St {
+            f::model_exchange_only::<M>(
+                c,
+                $crate::state_machine::Function::fmi2EnterContinuousTimeMode,
+            )
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+            c: C,
+            _no_set_prior: B,
+            _enter_event_mode: *mut B,
+            _terminate: *mut B,
+        ) -> St {
+            f::model_exchange_only::<M>(
+                c,
+                $crate::state_machine::Function::fmi2CompletedIntegratorStep,
+            )
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetTime(c: C, _time: R) -> St {
+            f::model_exchange_only::<M>(c, $crate::state_machine::Function::fmi2SetTime)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetContinuousStates(c: C, _x: *const R, _nx: usize) -> St {
+            f::model_exchange_only::<M>(
+                c,
+                $crate::state_machine::Function::fmi2SetContinuousStates,
+            )
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2GetDerivatives(c: C, _dx: *mut R, _nx: usize) -> St {
+            f::model_exchange_only::<M>(c, $crate::state_machine::Function::fmi2GetDerivatives)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2GetEventIndicators(c: C, _z: *mut R, _nz: usize) -> St {
+            f::model_exchange_only::<M>(
+                c,
+                $crate::state_machine::Function::fmi2GetEventIndicators,
+            )
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2GetContinuousStates(c: C, _x: *mut R, _nx: usize) -> St {
+            f::model_exchange_only::<M>(
+                c,
+                $crate::state_machine::Function::fmi2GetContinuousStates,
+            )
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+            c: C,
+            _x: *mut R,
+            _nx: usize,
+        ) -> St {
+            f::model_exchange_only::<M>(
+                c,
+                $crate::state_machine::Function::fmi2GetNominalsOfContinuousStates,
+            )
+        }
+    };
+    // The Model Exchange functions of a model that implements `ModelExchange`.
+    (@exchange model_exchange) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2EnterEventMode(c: C) -> St {
+            f::fmi2EnterEventMode::<M>(c)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2NewDiscreteStates(c: C, info: *mut fmi2EventInfo) -> St {
+            f::fmi2NewDiscreteStates::<M>(c, info)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: C) -> St {
+            f::fmi2EnterContinuousTimeMode::<M>(c)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+            c: C,
+            no_set_prior: B,
+            enter_event_mode: *mut B,
+            terminate: *mut B,
+        ) -> St {
+            f::fmi2CompletedIntegratorStep::<M>(c, no_set_prior, enter_event_mode, terminate)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetTime(c: C, time: R) -> St {
+            f::fmi2SetTime::<M>(c, time)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2SetContinuousStates(c: C, x: *const R, nx: usize) -> St {
+            f::fmi2SetContinuousStates::<M>(c, x, nx)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2GetDerivatives(c: C, dx: *mut R, nx: usize) -> St {
+            f::fmi2GetDerivatives::<M>(c, dx, nx)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2GetEventIndicators(c: C, z: *mut R, nz: usize) -> St {
+            f::fmi2GetEventIndicators::<M>(c, z, nz)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2GetContinuousStates(c: C, x: *mut R, nx: usize) -> St {
+            f::fmi2GetContinuousStates::<M>(c, x, nx)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+            c: C,
+            x: *mut R,
+            nx: usize,
+        ) -> St {
+            f::fmi2GetNominalsOfContinuousStates::<M>(c, x, nx)
+        }
+        // The table must say so too, or the modelDescription would not offer what is exported.
+        const _: () = assert!(
+            <M as $crate::TandemModel>::MODEL_EXCHANGE,
+            "a model exported with model_exchange must set TandemModel::MODEL_EXCHANGE"
+        );
+    };
     ($model:ty) => {
+        $crate::export_fmi2!($model, co_simulation);
+    };
+    ($model:ty, $interfaces:ident) => {
         /// FMI 2.0 C API of this FMU (generated by `fmi_tandem::export_fmi2!`).
         #[allow(non_snake_case, clippy::missing_safety_doc, missing_docs)]
         pub mod fmi2_exports {
@@ -182,85 +317,20 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: C,
-                _unknowns: *const Vr,
-                _n_unknowns: usize,
-                _knowns: *const Vr,
-                _n_knowns: usize,
-                _dv_known: *const R,
-                _dv_unknown: *mut R,
+                unknowns: *const Vr,
+                n_unknowns: usize,
+                knowns: *const Vr,
+                n_knowns: usize,
+                dv_known: *const R,
+                dv_unknown: *mut R,
             ) -> St {
-                f::fmi2GetDirectionalDerivative::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterEventMode(c: C) -> St {
-                f::model_exchange_only::<M>(c, $crate::state_machine::Function::fmi2EnterEventMode)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: C, _info: *mut fmi2EventInfo) -> St {
-                f::model_exchange_only::<M>(
-                    c,
-                    $crate::state_machine::Function::fmi2NewDiscreteStates,
+                f::fmi2GetDirectionalDerivative::<M>(
+                    c, unknowns, n_unknowns, knowns, n_knowns, dv_known, dv_unknown,
                 )
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: C) -> St {
-                f::model_exchange_only::<M>(
-                    c,
-                    $crate::state_machine::Function::fmi2EnterContinuousTimeMode,
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
-                c: C,
-                _no_set_prior: B,
-                _enter_event_mode: *mut B,
-                _terminate: *mut B,
-            ) -> St {
-                f::model_exchange_only::<M>(
-                    c,
-                    $crate::state_machine::Function::fmi2CompletedIntegratorStep,
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetTime(c: C, _time: R) -> St {
-                f::model_exchange_only::<M>(c, $crate::state_machine::Function::fmi2SetTime)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(c: C, _x: *const R, _nx: usize) -> St {
-                f::model_exchange_only::<M>(
-                    c,
-                    $crate::state_machine::Function::fmi2SetContinuousStates,
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDerivatives(c: C, _dx: *mut R, _nx: usize) -> St {
-                f::model_exchange_only::<M>(c, $crate::state_machine::Function::fmi2GetDerivatives)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(c: C, _z: *mut R, _nz: usize) -> St {
-                f::model_exchange_only::<M>(
-                    c,
-                    $crate::state_machine::Function::fmi2GetEventIndicators,
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(c: C, _x: *mut R, _nx: usize) -> St {
-                f::model_exchange_only::<M>(
-                    c,
-                    $crate::state_machine::Function::fmi2GetContinuousStates,
-                )
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
-                c: C,
-                _x: *mut R,
-                _nx: usize,
-            ) -> St {
-                f::model_exchange_only::<M>(
-                    c,
-                    $crate::state_machine::Function::fmi2GetNominalsOfContinuousStates,
-                )
-            }
+            // Model Exchange: real with `model_exchange`, refusals without.
+            $crate::export_fmi2!(@exchange $interfaces);
+
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
                 c: C,

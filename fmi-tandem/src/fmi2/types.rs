@@ -32,6 +32,8 @@ pub type fmi2StatusKind = c_int;
 
 /// `fmi2CoSimulation`.
 pub const FMI2_CO_SIMULATION: fmi2Type = 1;
+/// `fmi2ModelExchange`.
+pub const FMI2_MODEL_EXCHANGE: fmi2Type = 0;
 /// `fmi2LastSuccessfulTime`.
 pub const FMI2_LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
 /// `fmi2Terminated`.

@@ -15,9 +15,9 @@
 use super::types::*;
 use crate::adapter::{self, Arrays, Dialect, Request};
 use crate::ffi::{null_argument, unsupported};
-use crate::instance::{Instance, Version};
-use crate::logging::{CallResult, LogSink};
-use crate::model::TandemModel;
+use crate::instance::{Instance, Interface, Version};
+use crate::logging::{CallResult, LogSink, Status};
+use crate::model::{ModelExchange, TandemModel};
 use crate::state_machine::Function;
 use crate::variables::Kind;
 use std::ffi::c_char;
@@ -136,13 +136,15 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: TandemModel>(
     adapter::instantiate::<M>(
         Function::fmi3InstantiateCoSimulation,
         &FMI3,
+        Interface::CoSimulation,
         Request::new(instanceName, instantiationToken, loggingOn),
         |_| importer_sink(instanceEnvironment, logMessage),
         refusal,
     )
 }
 
-/// `fmi3InstantiateModelExchange`: always NULL, with the reason logged.
+/// `fmi3InstantiateModelExchange`: a new instance when the model offers Model Exchange, else
+/// NULL with the reason logged (as for a wrong token or a missing name).
 pub unsafe fn fmi3InstantiateModelExchange<M: TandemModel>(
     instanceName: fmi3String,
     instantiationToken: fmi3String,
@@ -150,6 +152,16 @@ pub unsafe fn fmi3InstantiateModelExchange<M: TandemModel>(
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
+    if M::MODEL_EXCHANGE {
+        return adapter::instantiate::<M>(
+            Function::fmi3InstantiateModelExchange,
+            &FMI3,
+            Interface::ModelExchange,
+            Request::new(instanceName, instantiationToken, loggingOn),
+            |_| importer_sink(instanceEnvironment, logMessage),
+            None,
+        );
+    }
     refuse_interface::<M>(
         Function::fmi3InstantiateModelExchange,
         Request::new(instanceName, instantiationToken, loggingOn),
@@ -181,7 +193,8 @@ fn refuse_interface<M: TandemModel>(
     why: &str,
 ) -> fmi3Instance {
     let refusal = Some(format!("not supported: {why}"));
-    adapter::instantiate::<M>(function, &FMI3, request, |_| sink, refusal)
+    let interface = Interface::CoSimulation;
+    adapter::instantiate::<M>(function, &FMI3, interface, request, |_| sink, refusal)
 }
 
 /// `fmi3FreeInstance`.
@@ -496,17 +509,13 @@ macro_rules! refused {
 }
 
 refused! {
-    fmi3EnterEventMode: NO_EVENT_MODE;
-    fmi3EvaluateDiscreteStates: "providesEvaluateDiscreteStates = false";
-    fmi3UpdateDiscreteStates: NO_EVENT_MODE;
+        fmi3EvaluateDiscreteStates: "providesEvaluateDiscreteStates = false";
     fmi3EnterStepMode: NO_EVENT_MODE;
     fmi3GetOutputDerivatives: "maxOutputDerivativeOrder = 0";
     fmi3GetNumberOfVariableDependencies:
         "providesPerElementDependencies = false (the dependencies are in the ModelStructure)";
     fmi3GetVariableDependencies:
         "providesPerElementDependencies = false (the dependencies are in the ModelStructure)";
-    fmi3GetDirectionalDerivative: "providesDirectionalDerivatives = false";
-    fmi3GetAdjointDerivative: "providesAdjointDerivatives = false";
     fmi3EnterConfigurationMode: NO_STRUCTURAL_PARAMETERS;
     fmi3ExitConfigurationMode: NO_STRUCTURAL_PARAMETERS;
     fmi3GetIntervalDecimal: NO_CLOCKS;
@@ -517,15 +526,253 @@ refused! {
     fmi3SetIntervalFraction: NO_CLOCKS;
     fmi3SetShiftDecimal: NO_CLOCKS;
     fmi3SetShiftFraction: NO_CLOCKS;
-    fmi3EnterContinuousTimeMode: MODEL_EXCHANGE;
-    fmi3CompletedIntegratorStep: MODEL_EXCHANGE;
-    fmi3SetTime: MODEL_EXCHANGE;
-    fmi3SetContinuousStates: MODEL_EXCHANGE;
-    fmi3GetContinuousStateDerivatives: MODEL_EXCHANGE;
-    fmi3GetEventIndicators: MODEL_EXCHANGE;
-    fmi3GetContinuousStates: MODEL_EXCHANGE;
-    fmi3GetNominalsOfContinuousStates: MODEL_EXCHANGE;
-    fmi3GetNumberOfEventIndicators: MODEL_EXCHANGE;
-    fmi3GetNumberOfContinuousStates: MODEL_EXCHANGE;
     fmi3ActivateModelPartition: SCHEDULED_EXECUTION;
+}
+
+/// A Model Exchange function of a model without Model Exchange: not supported.
+pub unsafe fn model_exchange_only<M: TandemModel>(
+    c: fmi3Instance,
+    function: Function,
+) -> fmi3Status {
+    call::<M>(c, function, unsupported(function, MODEL_EXCHANGE))
+}
+
+// ---- derivatives -------------------------------------------------------------------------
+
+/// `fmi3GetDirectionalDerivative`: exact partial derivatives of the outputs (and, in Model
+/// Exchange, of the state derivatives) with respect to the inputs (and the states), when the
+/// model provides them (providesDirectionalDerivatives).
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn fmi3GetDirectionalDerivative<M: TandemModel>(
+    c: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: usize,
+    knowns: *const fmi3ValueReference,
+    nKnowns: usize,
+    seed: *const fmi3Float64,
+    nSeed: usize,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: usize,
+) -> fmi3Status {
+    let arrays = adapter::Derivative {
+        unknowns: (unknowns, nUnknowns),
+        knowns: (knowns, nKnowns),
+        seed: (seed, nSeed),
+        sensitivity: (sensitivity, nSensitivity),
+    };
+    adapter::derivative::<M>(c, Function::fmi3GetDirectionalDerivative, arrays, false).into()
+}
+
+/// `fmi3GetAdjointDerivative`: the transposed product, seed per unknown and sensitivity per
+/// known (providesAdjointDerivatives).
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn fmi3GetAdjointDerivative<M: TandemModel>(
+    c: fmi3Instance,
+    unknowns: *const fmi3ValueReference,
+    nUnknowns: usize,
+    knowns: *const fmi3ValueReference,
+    nKnowns: usize,
+    seed: *const fmi3Float64,
+    nSeed: usize,
+    sensitivity: *mut fmi3Float64,
+    nSensitivity: usize,
+) -> fmi3Status {
+    let arrays = adapter::Derivative {
+        unknowns: (unknowns, nUnknowns),
+        knowns: (knowns, nKnowns),
+        seed: (seed, nSeed),
+        sensitivity: (sensitivity, nSensitivity),
+    };
+    adapter::derivative::<M>(c, Function::fmi3GetAdjointDerivative, arrays, true).into()
+}
+
+// ---- Model Exchange (FMI 3.0 chapter 3) ----------------------------------------------------
+
+/// `fmi3EnterEventMode`, from Continuous-Time Mode.
+pub unsafe fn fmi3EnterEventMode<M: ModelExchange>(c: fmi3Instance) -> fmi3Status {
+    call::<M>(c, Function::fmi3EnterEventMode, Instance::enter_event_mode)
+}
+
+/// `fmi3UpdateDiscreteStates`: the model settles its discrete states in one call, so
+/// discreteStatesNeedUpdate is false; no time events.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn fmi3UpdateDiscreteStates<M: ModelExchange>(
+    c: fmi3Instance,
+    discreteStatesNeedUpdate: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+    valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+    nextEventTimeDefined: *mut fmi3Boolean,
+    nextEventTime: *mut fmi3Float64,
+) -> fmi3Status {
+    const F: Function = Function::fmi3UpdateDiscreteStates;
+    call::<M>(c, F, |instance| {
+        let flags = [
+            (discreteStatesNeedUpdate, "discreteStatesNeedUpdate"),
+            (terminateSimulation, "terminateSimulation"),
+            (
+                nominalsOfContinuousStatesChanged,
+                "nominalsOfContinuousStatesChanged",
+            ),
+            (
+                valuesOfContinuousStatesChanged,
+                "valuesOfContinuousStatesChanged",
+            ),
+            (nextEventTimeDefined, "nextEventTimeDefined"),
+        ];
+        if let Some((_, name)) = flags.iter().find(|(p, _)| p.is_null()) {
+            return Err(null_argument(instance, F, name));
+        }
+        if nextEventTime.is_null() {
+            return Err(null_argument(instance, F, "nextEventTime"));
+        }
+        let (update, status) = instance.update_discrete_states(F.name())?;
+        *discreteStatesNeedUpdate = false;
+        *terminateSimulation = update.terminate;
+        *nominalsOfContinuousStatesChanged = false;
+        *valuesOfContinuousStatesChanged = update.continuous_states_changed;
+        *nextEventTimeDefined = false;
+        *nextEventTime = 0.0;
+        Ok(status)
+    })
+}
+
+/// `fmi3EnterContinuousTimeMode`.
+pub unsafe fn fmi3EnterContinuousTimeMode<M: ModelExchange>(c: fmi3Instance) -> fmi3Status {
+    call::<M>(
+        c,
+        Function::fmi3EnterContinuousTimeMode,
+        Instance::enter_continuous_time_mode,
+    )
+}
+
+/// `fmi3CompletedIntegratorStep`: no step events (needsCompletedIntegratorStep = false).
+pub unsafe fn fmi3CompletedIntegratorStep<M: ModelExchange>(
+    c: fmi3Instance,
+    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    enterEventMode: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    const F: Function = Function::fmi3CompletedIntegratorStep;
+    call::<M>(c, F, |instance| {
+        if enterEventMode.is_null() {
+            return Err(null_argument(instance, F, "enterEventMode"));
+        }
+        if terminateSimulation.is_null() {
+            return Err(null_argument(instance, F, "terminateSimulation"));
+        }
+        *enterEventMode = false;
+        *terminateSimulation = false;
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi3SetTime`.
+pub unsafe fn fmi3SetTime<M: ModelExchange>(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+    const F: Function = Function::fmi3SetTime;
+    call::<M>(c, F, |instance| instance.set_time(F.name(), time))
+}
+
+/// `fmi3SetContinuousStates`.
+pub unsafe fn fmi3SetContinuousStates<M: ModelExchange>(
+    c: fmi3Instance,
+    continuousStates: *const fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    let x = (continuousStates, nContinuousStates);
+    adapter::set_continuous_states::<M>(c, Function::fmi3SetContinuousStates, x).into()
+}
+
+/// `fmi3GetContinuousStateDerivatives`.
+pub unsafe fn fmi3GetContinuousStateDerivatives<M: ModelExchange>(
+    c: fmi3Instance,
+    derivatives: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    let f = Function::fmi3GetContinuousStateDerivatives;
+    let values = (derivatives, nContinuousStates);
+    adapter::fill_values::<M>(c, f, values, "derivatives", |i, f, v| i.derivatives(f, v)).into()
+}
+
+/// `fmi3GetEventIndicators`.
+pub unsafe fn fmi3GetEventIndicators<M: ModelExchange>(
+    c: fmi3Instance,
+    eventIndicators: *mut fmi3Float64,
+    nEventIndicators: usize,
+) -> fmi3Status {
+    let f = Function::fmi3GetEventIndicators;
+    let values = (eventIndicators, nEventIndicators);
+    adapter::fill_values::<M>(c, f, values, "eventIndicators", |i, f, v| {
+        i.event_indicators(f, v)
+    })
+    .into()
+}
+
+/// `fmi3GetContinuousStates`.
+pub unsafe fn fmi3GetContinuousStates<M: ModelExchange>(
+    c: fmi3Instance,
+    continuousStates: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    let f = Function::fmi3GetContinuousStates;
+    let values = (continuousStates, nContinuousStates);
+    adapter::fill_values::<M>(c, f, values, "continuousStates", |i, f, v| {
+        i.continuous_states(f, v)
+    })
+    .into()
+}
+
+/// `fmi3GetNominalsOfContinuousStates`.
+pub unsafe fn fmi3GetNominalsOfContinuousStates<M: ModelExchange>(
+    c: fmi3Instance,
+    nominals: *mut fmi3Float64,
+    nContinuousStates: usize,
+) -> fmi3Status {
+    let f = Function::fmi3GetNominalsOfContinuousStates;
+    let values = (nominals, nContinuousStates);
+    adapter::fill_values::<M>(c, f, values, "nominals", |i, f, v| i.nominals(f, v)).into()
+}
+
+/// Writes a count after the call check.
+unsafe fn number<M: TandemModel>(
+    c: fmi3Instance,
+    function: Function,
+    n: *mut usize,
+    value: usize,
+) -> fmi3Status {
+    call::<M>(c, function, |instance| {
+        if n.is_null() {
+            return Err(null_argument(instance, function, "n"));
+        }
+        *n = value;
+        Ok(Status::Ok)
+    })
+}
+
+/// `fmi3GetNumberOfEventIndicators`.
+pub unsafe fn fmi3GetNumberOfEventIndicators<M: ModelExchange>(
+    c: fmi3Instance,
+    nEventIndicators: *mut usize,
+) -> fmi3Status {
+    let count = crate::instance::exchange::indicator_count::<M>();
+    number::<M>(
+        c,
+        Function::fmi3GetNumberOfEventIndicators,
+        nEventIndicators,
+        count,
+    )
+}
+
+/// `fmi3GetNumberOfContinuousStates`.
+pub unsafe fn fmi3GetNumberOfContinuousStates<M: ModelExchange>(
+    c: fmi3Instance,
+    nContinuousStates: *mut usize,
+) -> fmi3Status {
+    let count = crate::instance::exchange::state_count::<M>();
+    number::<M>(
+        c,
+        Function::fmi3GetNumberOfContinuousStates,
+        nContinuousStates,
+        count,
+    )
 }

@@ -3,7 +3,9 @@
 /// Exports every function of `fmi3Functions.h` for the model type `$model`, each delegating to
 /// the generic function of the same name in [`fmi3::api`](crate::fmi3::api).
 ///
-/// Use it once per cdylib: `fmi_tandem::export_fmi3!(MyModel);` (or
+/// Use it once per cdylib: `fmi_tandem::export_fmi3!(MyModel);`, or
+/// `fmi_tandem::export_fmi3!(MyModel, model_exchange);` for a model that implements
+/// [`ModelExchange`](crate::model::ModelExchange) and offers both interfaces (or
 /// [`export_tandem_fmu!`](crate::export_tandem_fmu) for both FMI versions: their symbols do not clash).
 #[macro_export]
 macro_rules! export_fmi3 {
@@ -20,7 +22,169 @@ macro_rules! export_fmi3 {
             f::$function::<M>(c, vr, n)
         }
     )*};
+    // The Model Exchange functions of a co-simulation-only model: refusals.
+    (@exchange co_simulation) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3EnterEventMode(c: C) -> St {
+            f::model_exchange_only::<M>(c, $crate::Function::fmi3EnterEventMode)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+            c: C,
+            _discrete_states_need_update: *mut B,
+            _terminate_simulation: *mut B,
+            _nominals_changed: *mut B,
+            _values_changed: *mut B,
+            _next_event_time_defined: *mut B,
+            _next_event_time: *mut R,
+        ) -> St {
+            f::model_exchange_only::<M>(c, $crate::Function::fmi3UpdateDiscreteStates)
+        }
+
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: C) -> St {
+            f::model_exchange_only::<M>(c, $crate::Function::fmi3EnterContinuousTimeMode)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+            c: C,
+            _no_set_prior: B,
+            _enter_event_mode: *mut B,
+            _terminate_simulation: *mut B,
+        ) -> St {
+            f::model_exchange_only::<M>(c, $crate::Function::fmi3CompletedIntegratorStep)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3SetTime(c: C, _time: R) -> St {
+            f::model_exchange_only::<M>(c, $crate::Function::fmi3SetTime)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3SetContinuousStates(c: C, _x: *const R, _nx: usize) -> St {
+            f::model_exchange_only::<M>(c, $crate::Function::fmi3SetContinuousStates)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+            c: C,
+            _dx: *mut R,
+            _nx: usize,
+        ) -> St {
+            f::model_exchange_only::<M>(c, $crate::Function::fmi3GetContinuousStateDerivatives)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetEventIndicators(c: C, _z: *mut R, _nz: usize) -> St {
+            f::model_exchange_only::<M>(c, $crate::Function::fmi3GetEventIndicators)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetContinuousStates(c: C, _x: *mut R, _nx: usize) -> St {
+            f::model_exchange_only::<M>(c, $crate::Function::fmi3GetContinuousStates)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+            c: C,
+            _nominals: *mut R,
+            _nx: usize,
+        ) -> St {
+            f::model_exchange_only::<M>(c, $crate::Function::fmi3GetNominalsOfContinuousStates)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: C, _n: *mut usize) -> St {
+            f::model_exchange_only::<M>(c, $crate::Function::fmi3GetNumberOfEventIndicators)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(c: C, _n: *mut usize) -> St {
+            f::model_exchange_only::<M>(c, $crate::Function::fmi3GetNumberOfContinuousStates)
+        }
+
+    };
+    // The Model Exchange functions of a model that implements `ModelExchange`.
+    (@exchange model_exchange) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3EnterEventMode(c: C) -> St {
+            f::fmi3EnterEventMode::<M>(c)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+            c: C,
+            discrete_states_need_update: *mut B,
+            terminate_simulation: *mut B,
+            nominals_changed: *mut B,
+            values_changed: *mut B,
+            next_event_time_defined: *mut B,
+            next_event_time: *mut R,
+        ) -> St {
+            f::fmi3UpdateDiscreteStates::<M>(
+                c,
+                discrete_states_need_update,
+                terminate_simulation,
+                nominals_changed,
+                values_changed,
+                next_event_time_defined,
+                next_event_time,
+            )
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: C) -> St {
+            f::fmi3EnterContinuousTimeMode::<M>(c)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+            c: C,
+            no_set_prior: B,
+            enter_event_mode: *mut B,
+            terminate_simulation: *mut B,
+        ) -> St {
+            f::fmi3CompletedIntegratorStep::<M>(c, no_set_prior, enter_event_mode, terminate_simulation)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3SetTime(c: C, time: R) -> St {
+            f::fmi3SetTime::<M>(c, time)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3SetContinuousStates(c: C, x: *const R, nx: usize) -> St {
+            f::fmi3SetContinuousStates::<M>(c, x, nx)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+            c: C,
+            dx: *mut R,
+            nx: usize,
+        ) -> St {
+            f::fmi3GetContinuousStateDerivatives::<M>(c, dx, nx)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetEventIndicators(c: C, z: *mut R, nz: usize) -> St {
+            f::fmi3GetEventIndicators::<M>(c, z, nz)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetContinuousStates(c: C, x: *mut R, nx: usize) -> St {
+            f::fmi3GetContinuousStates::<M>(c, x, nx)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+            c: C,
+            nominals: *mut R,
+            nx: usize,
+        ) -> St {
+            f::fmi3GetNominalsOfContinuousStates::<M>(c, nominals, nx)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: C, n: *mut usize) -> St {
+            f::fmi3GetNumberOfEventIndicators::<M>(c, n)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(c: C, n: *mut usize) -> St {
+            f::fmi3GetNumberOfContinuousStates::<M>(c, n)
+        }
+        // The table must say so too, or the modelDescription would not offer what is exported.
+        const _: () = assert!(
+            <M as $crate::TandemModel>::MODEL_EXCHANGE,
+            "a model exported with model_exchange must set TandemModel::MODEL_EXCHANGE"
+        );
+    };
     ($model:ty) => {
+        $crate::export_fmi3!($model, co_simulation);
+    };
+    ($model:ty, $interfaces:ident) => {
         /// FMI 3.0 C API of this FMU (generated by `fmi_tandem::export_fmi3!`).
         #[allow(non_snake_case, clippy::missing_safety_doc, missing_docs)]
         pub mod fmi3_exports {
@@ -127,10 +291,6 @@ macro_rules! export_fmi3 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi3ExitInitializationMode(c: C) -> St {
                 f::fmi3ExitInitializationMode::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterEventMode(c: C) -> St {
-                f::fmi3EnterEventMode::<M>(c)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3Terminate(c: C) -> St {
@@ -328,30 +488,50 @@ macro_rules! export_fmi3 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
                 c: C,
-                _unknowns: *const Vr,
-                _n_unknowns: usize,
-                _knowns: *const Vr,
-                _n_knowns: usize,
-                _seed: *const R,
-                _n_seed: usize,
-                _sensitivity: *mut R,
-                _n_sensitivity: usize,
+                unknowns: *const Vr,
+                n_unknowns: usize,
+                knowns: *const Vr,
+                n_knowns: usize,
+                seed: *const R,
+                n_seed: usize,
+                sensitivity: *mut R,
+                n_sensitivity: usize,
             ) -> St {
-                f::fmi3GetDirectionalDerivative::<M>(c)
+                f::fmi3GetDirectionalDerivative::<M>(
+                    c,
+                    unknowns,
+                    n_unknowns,
+                    knowns,
+                    n_knowns,
+                    seed,
+                    n_seed,
+                    sensitivity,
+                    n_sensitivity,
+                )
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetAdjointDerivative(
                 c: C,
-                _unknowns: *const Vr,
-                _n_unknowns: usize,
-                _knowns: *const Vr,
-                _n_knowns: usize,
-                _seed: *const R,
-                _n_seed: usize,
-                _sensitivity: *mut R,
-                _n_sensitivity: usize,
+                unknowns: *const Vr,
+                n_unknowns: usize,
+                knowns: *const Vr,
+                n_knowns: usize,
+                seed: *const R,
+                n_seed: usize,
+                sensitivity: *mut R,
+                n_sensitivity: usize,
             ) -> St {
-                f::fmi3GetAdjointDerivative::<M>(c)
+                f::fmi3GetAdjointDerivative::<M>(
+                    c,
+                    unknowns,
+                    n_unknowns,
+                    knowns,
+                    n_knowns,
+                    seed,
+                    n_seed,
+                    sensitivity,
+                    n_sensitivity,
+                )
             }
 
             // ---- configuration mode ------------------------------------------------------------
@@ -449,74 +629,9 @@ macro_rules! export_fmi3 {
             pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: C) -> St {
                 f::fmi3EvaluateDiscreteStates::<M>(c)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-                c: C,
-                _discrete_states_need_update: *mut B,
-                _terminate_simulation: *mut B,
-                _nominals_changed: *mut B,
-                _values_changed: *mut B,
-                _next_event_time_defined: *mut B,
-                _next_event_time: *mut R,
-            ) -> St {
-                f::fmi3UpdateDiscreteStates::<M>(c)
-            }
+            // ---- Model Exchange: real with `model_exchange`, refusals without -------------
 
-            // ---- model exchange --------------------------------------------------------------
-
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: C) -> St {
-                f::fmi3EnterContinuousTimeMode::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
-                c: C,
-                _no_set_prior: B,
-                _enter_event_mode: *mut B,
-                _terminate_simulation: *mut B,
-            ) -> St {
-                f::fmi3CompletedIntegratorStep::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetTime(c: C, _time: R) -> St {
-                f::fmi3SetTime::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetContinuousStates(c: C, _x: *const R, _nx: usize) -> St {
-                f::fmi3SetContinuousStates::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
-                c: C,
-                _dx: *mut R,
-                _nx: usize,
-            ) -> St {
-                f::fmi3GetContinuousStateDerivatives::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetEventIndicators(c: C, _z: *mut R, _nz: usize) -> St {
-                f::fmi3GetEventIndicators::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetContinuousStates(c: C, _x: *mut R, _nx: usize) -> St {
-                f::fmi3GetContinuousStates::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
-                c: C,
-                _nominals: *mut R,
-                _nx: usize,
-            ) -> St {
-                f::fmi3GetNominalsOfContinuousStates::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: C, _n: *mut usize) -> St {
-                f::fmi3GetNumberOfEventIndicators::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(c: C, _n: *mut usize) -> St {
-                f::fmi3GetNumberOfContinuousStates::<M>(c)
-            }
+            $crate::export_fmi3!(@exchange $interfaces);
 
             // ---- co-simulation ---------------------------------------------------------------
 
@@ -580,5 +695,9 @@ macro_rules! export_tandem_fmu {
     ($model:ty) => {
         $crate::export_fmi2!($model);
         $crate::export_fmi3!($model);
+    };
+    ($model:ty, model_exchange) => {
+        $crate::export_fmi2!($model, model_exchange);
+        $crate::export_fmi3!($model, model_exchange);
     };
 }

@@ -10,8 +10,11 @@
 pub mod variables;
 
 use aeroelastic_wing::analysis::FLUTTER_SEARCH_LIMIT;
-use aeroelastic_wing::{Inputs, Outputs, Params, StepError, Wing};
-use fmi_tandem::{ModelInfo, Notice, StepFailure, StepReport, TandemModel, Variable};
+use aeroelastic_wing::wing::EVENT_INDICATORS;
+use aeroelastic_wing::{Inputs, Outputs, Params, State, StepError, Wing};
+use fmi_tandem::{
+    EventUpdate, ModelExchange, ModelInfo, Notice, StepFailure, StepReport, TandemModel, Variable,
+};
 use serde::{Deserialize, Serialize};
 use variables::Calculated;
 
@@ -80,6 +83,20 @@ impl WingFmu {
         Some(self.notice(message))
     }
 
+    /// The Model Exchange event indicators: the wing's (friction, flap stops), then the stall
+    /// notice's, alpha_stall -+ alpha until the notice is given and 1 after (it is told once).
+    #[must_use]
+    pub fn event_indicators(&self, inputs: &Inputs) -> [f64; EVENT_INDICATORS + 2] {
+        let wing = self.wing.event_indicators(inputs);
+        let (stall, alpha) = (self.wing.params().stall_angle, self.wing.state().pitch());
+        let [up, down] = if self.stall_warned {
+            [1.0, 1.0]
+        } else {
+            [stall - alpha, stall + alpha]
+        };
+        [wing[0], wing[1], wing[2], wing[3], up, down]
+    }
+
     fn notice(&self, message: String) -> Notice {
         match self.notices {
             NoticePolicy::LogOnly => Notice::Log(message),
@@ -138,6 +155,8 @@ impl TandemModel for WingFmu {
         documentation: DOCUMENTATION,
         default_experiment: (0.0, 10.0, 0.001),
     };
+
+    const MODEL_EXCHANGE: bool = true;
 
     fn variables() -> &'static [Variable<Self>] {
         &variables::VARIABLES
@@ -199,4 +218,50 @@ impl TandemModel for WingFmu {
     }
 }
 
-fmi_tandem::export_tandem_fmu!(WingFmu);
+/// Nominal magnitudes of the continuous states (`State::to_array`'s order) for the importer's
+/// error control: the paper's limit cycles swing ~1 cm and ~0.25 rad at a few Hz.
+const NOMINALS: [f64; 10] = [0.01, 0.1, 0.1, 1.0, 0.1, 0.1, 0.1, 1.0, 0.1, 0.1];
+
+/// Model Exchange: the importer integrates the wing's ten continuous states
+/// ([`State::to_array`]); friction, the flap's stops and the stall notice are state events.
+impl ModelExchange for WingFmu {
+    fn continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(&self.wing.state().to_array());
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        let state = State::from_array(std::array::from_fn(|k| x[k]));
+        self.wing.set_continuous_state(state);
+    }
+
+    fn set_time(&mut self, time: f64) {
+        self.wing.set_time(time);
+    }
+
+    fn derivatives(&self, inputs: &Inputs, dx: &mut [f64]) {
+        dx.copy_from_slice(&self.wing.rate_in_modes(inputs).to_array());
+    }
+
+    fn event_indicators(&self, inputs: &Inputs, z: &mut [f64]) {
+        z.copy_from_slice(&WingFmu::event_indicators(self, inputs));
+    }
+
+    fn nominals(&self, nominal: &mut [f64]) {
+        nominal.copy_from_slice(&NOMINALS);
+    }
+
+    fn update_discrete_states(&mut self, inputs: &Inputs) -> EventUpdate {
+        let continuous_states_changed = self.wing.handle_events(inputs);
+        let time = self.wing.time();
+        let notice = self.stall_notice(time);
+        EventUpdate {
+            continuous_states_changed,
+            // Past the stall angle with refuse_past_stall: the run ends at the event, where
+            // co-simulation would refuse the step.
+            terminate: notice.is_some() && self.notices == NoticePolicy::RefusePastStall,
+            notice,
+        }
+    }
+}
+
+fmi_tandem::export_tandem_fmu!(WingFmu, model_exchange);

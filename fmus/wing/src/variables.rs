@@ -7,6 +7,7 @@
 use crate::{NoticePolicy, WingFmu, WingParams};
 use aeroelastic_wing::params::{limits, Limits};
 use aeroelastic_wing::{AeroModel, Inputs, Outputs, Params, Solver};
+use fmi_tandem::variables::{Causality, Variability};
 use fmi_tandem::{Binding, Dependencies, Enumeration, Variable};
 use serde::{Deserialize, Serialize};
 
@@ -92,8 +93,8 @@ const fn input(
 }
 
 /// An output; `integrated` ones (the states) depend on no input at a communication point,
-/// the others (accelerations, loads) on every input, since they are solved from the equations
-/// of motion with the current inputs.
+/// the others (accelerations, loads) on every input and (in Model Exchange) every continuous
+/// state, since they are solved from the equations of motion.
 const fn output(
     name: &'static str,
     unit: &'static str,
@@ -101,7 +102,7 @@ const fn output(
     get: fn(&Outputs) -> f64,
 ) -> Var {
     Variable::new(name, Some(unit), description, Binding::Output(get))
-        .depends_on(Dependencies::Inputs)
+        .depends_on(Dependencies::Named(EVERYTHING))
 }
 
 /// A state output: integrated, so independent of the inputs at a communication point, and at
@@ -199,8 +200,107 @@ const fn boolean(v: Var) -> Var {
     v.boolean()
 }
 
+/// A continuous state of Model Exchange that is no output (the aerodynamic lags), component
+/// `k` of the state vector (`State::to_array`).
+const fn lag_state(
+    name: &'static str,
+    description: &'static str,
+    get: fn(&WingFmu, &Inputs) -> f64,
+) -> Var {
+    Variable::new(name, Some("m/s"), description, Binding::Local(get))
+        .depends_on(Dependencies::Nothing)
+        .initially_depends_on(Dependencies::Nothing)
+}
+
+/// The derivative of the continuous state `state` (Model Exchange), with its dependencies on
+/// states and inputs.
+const fn derivative(
+    name: &'static str,
+    unit: &'static str,
+    state: &'static str,
+    get: fn(&WingFmu, &Inputs) -> f64,
+    dependencies: &'static [&'static str],
+) -> Var {
+    Variable::new(
+        name,
+        Some(unit),
+        "Time derivative of the continuous state (Model Exchange)",
+        Binding::Local(get),
+    )
+    .derivative_of(state)
+    .depends_on(Dependencies::Named(dependencies))
+}
+
+/// An event indicator of Model Exchange: a state event where it changes sign.
+const fn indicator(
+    name: &'static str,
+    unit: Option<&'static str>,
+    description: &'static str,
+    get: fn(&WingFmu, &Inputs) -> f64,
+) -> Var {
+    Variable::new(name, unit, description, Binding::Local(get)).event_indicator()
+}
+
+/// A count the FMU keeps (an output that changes only at events).
+const fn count(
+    name: &'static str,
+    description: &'static str,
+    get: fn(&WingFmu, &Inputs) -> f64,
+) -> Var {
+    let mut v = Variable::new(name, None, description, Binding::Local(get))
+        .depends_on(Dependencies::Nothing)
+        .initially_depends_on(Dependencies::Nothing);
+    v.causality = Causality::Output;
+    v.variability = Variability::Discrete;
+    v
+}
+
+/// Component `k` of the state derivative with the present contact modes.
+fn rate(m: &WingFmu, inputs: &Inputs, k: usize) -> f64 {
+    m.wing().rate_in_modes(inputs).to_array()[k]
+}
+
+/// Every continuous state and every input: what the accelerations depend on.
+const EVERYTHING: &[&str] = &[
+    "y",
+    "alpha",
+    "y_dot",
+    "alpha_dot",
+    "z_wagner_1",
+    "z_wagner_2",
+    "beta",
+    "beta_dot",
+    "z_kussner_1",
+    "z_kussner_2",
+    "V_inf",
+    "F_ext",
+    "M_ext",
+    "beta_cmd",
+    "w_gust",
+];
+
+/// What a Wagner lag's rate depends on: the downwash (SPEC section 2) and the lag itself.
+const WAGNER_1: &[&str] = &[
+    "alpha",
+    "y_dot",
+    "alpha_dot",
+    "z_wagner_1",
+    "beta",
+    "beta_dot",
+    "V_inf",
+];
+const WAGNER_2: &[&str] = &[
+    "alpha",
+    "y_dot",
+    "alpha_dot",
+    "z_wagner_2",
+    "beta",
+    "beta_dot",
+    "V_inf",
+];
+
 /// Number of variables in the table.
-pub const COUNT: usize = 56;
+pub const COUNT: usize = 78;
 
 /// The table: inputs, outputs, calculated parameters, then parameters in the order of SPEC
 /// section 3. The value reference of each is its index.
@@ -318,6 +418,45 @@ pub static VARIABLES: [Var; COUNT] = [
         |p| p.wing.flap_limit, |p, v| p.wing.flap_limit = v), "deg"), limits::FLAP_LIMIT),
     limited(with_display(parameter("beta_dot_max", Some("rad/s"), "Flap rate limit of the servo, > 0",
         |p| p.wing.flap_rate_limit, |p, v| p.wing.flap_rate_limit = v), "deg/s"), limits::FLAP_RATE_LIMIT),
+    // Model Exchange (after everything before): the lag states that are not outputs, the
+    // derivative of every continuous state in the order of `State::to_array`, the event
+    // indicators and the friction events.
+    lag_state("z_wagner_1", "First lag state of Jones' approximation of Wagner's function (0 with quasi-steady aerodynamics)",
+        |m, _| m.wing().state().aero_lag[0]),
+    lag_state("z_wagner_2", "Second lag state of Jones' approximation of Wagner's function",
+        |m, _| m.wing().state().aero_lag[1]),
+    lag_state("z_kussner_1", "First lag state of the Küssner approximation (the gust's way into the circulation)",
+        |m, _| m.wing().state().gust_lag[0]),
+    lag_state("z_kussner_2", "Second lag state of the Küssner approximation",
+        |m, _| m.wing().state().gust_lag[1]),
+    derivative("der(y)", "m/s", "y", |m, i| rate(m, i, 0), &["y_dot"]),
+    derivative("der(alpha)", "rad/s", "alpha", |m, i| rate(m, i, 1), &["alpha_dot"]),
+    derivative("der(y_dot)", "m/s2", "y_dot", |m, i| rate(m, i, 2), EVERYTHING),
+    derivative("der(alpha_dot)", "rad/s2", "alpha_dot", |m, i| rate(m, i, 3), EVERYTHING),
+    derivative("der(z_wagner_1)", "m/s2", "z_wagner_1", |m, i| rate(m, i, 4), WAGNER_1),
+    derivative("der(z_wagner_2)", "m/s2", "z_wagner_2", |m, i| rate(m, i, 5), WAGNER_2),
+    derivative("der(beta)", "rad/s", "beta", |m, i| rate(m, i, 6), &["beta_dot"]),
+    derivative("der(beta_dot)", "rad/s2", "beta_dot", |m, i| rate(m, i, 7), &["beta", "beta_dot", "beta_cmd"]),
+    derivative("der(z_kussner_1)", "m/s2", "z_kussner_1", |m, i| rate(m, i, 8), &["z_kussner_1", "V_inf", "w_gust"]),
+    derivative("der(z_kussner_2)", "m/s2", "z_kussner_2", |m, i| rate(m, i, 9), &["z_kussner_2", "V_inf", "w_gust"]),
+    indicator("friction_event_y", None,
+        "Event indicator of the plunge friction: while sliding, the plunge rate along the slide (m/s); while stuck, the unused part of the Coulomb limit (N)",
+        |m, i| m.event_indicators(i)[0]),
+    indicator("friction_event_alpha", None,
+        "Event indicator of the pitch friction: while sliding, the pitch rate along the slide (rad/s); while stuck, the unused part of the Coulomb limit (N.m)",
+        |m, i| m.event_indicators(i)[1]),
+    indicator("flap_stop_event_up", Some("rad"), "Event indicator of the flap's upper end stop, beta_max - beta",
+        |m, i| m.event_indicators(i)[2]),
+    indicator("flap_stop_event_down", Some("rad"), "Event indicator of the flap's lower end stop, beta_max + beta",
+        |m, i| m.event_indicators(i)[3]),
+    indicator("stall_event_up", Some("rad"), "Event indicator of the stall notice, alpha_stall - alpha (1 once the notice is given)",
+        |m, i| m.event_indicators(i)[4]),
+    indicator("stall_event_down", Some("rad"), "Event indicator of the stall notice, alpha_stall + alpha (1 once the notice is given)",
+        |m, i| m.event_indicators(i)[5]),
+    count("friction_stops", "Number of times friction brought a sliding degree of freedom to rest",
+        |m, _| m.wing().friction_events().stops as f64),
+    count("friction_breakaways", "Number of times a degree of freedom held by friction broke loose",
+        |m, _| m.wing().friction_events().breakaways as f64),
 ];
 
 /// Description of `V_reversal`, which also says what 0 means.

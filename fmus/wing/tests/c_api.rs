@@ -43,13 +43,13 @@ fn wrong_guid_returns_null_with_a_logged_reason() {
 }
 
 #[test]
-fn model_exchange_is_refused_at_instantiation() {
+fn an_unknown_fmu_type_is_refused_at_instantiation() {
     let master = Master::new();
     let guid = CString::new(variables::token::<WingFmu>()).unwrap();
     let c = unsafe {
         fmi2Instantiate(
-            c"me".as_ptr(),
-            0,
+            c"other".as_ptr(),
+            7,
             guid.as_ptr(),
             null(),
             &master.functions,
@@ -58,7 +58,7 @@ fn model_exchange_is_refused_at_instantiation() {
         )
     };
     assert!(c.is_null());
-    assert!(master.logged("co-simulation only"));
+    assert!(master.logged("fmuType = 7 is neither fmi2ModelExchange = 0 nor fmi2CoSimulation = 1"));
 }
 
 #[test]

@@ -98,8 +98,9 @@ fn instantiation_checks_the_token_the_name_and_what_is_asked_for() {
             env,
             log,
         );
-        assert!(me.is_null());
-        importer.assert_logged("fmi3InstantiateModelExchange: not supported");
+        // Model Exchange is offered (tests/model_exchange.rs runs it).
+        assert!(!me.is_null());
+        fmi3FreeInstance(me);
         let se = fmi3InstantiateScheduledExecution(
             c"se".as_ptr(),
             token.as_ptr(),

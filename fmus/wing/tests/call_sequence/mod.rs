@@ -686,7 +686,7 @@ impl Calls {
         };
         let logging_on = source.pick(&[0, 1, 2]);
         let valid = name.is_some_and(|n| !n.is_empty())
-            && fmu_type == FMI2_CO_SIMULATION
+            && (fmu_type == FMI2_CO_SIMULATION || fmu_type == FMI2_MODEL_EXCHANGE)
             && guid == Some(self.guid.as_c_str());
         self.trace.push_back(format!(
             "slot {k}: fmi2Instantiate({name:?}, {fmu_type}, {guid:?}, logger {logger}, \
@@ -1298,7 +1298,13 @@ impl Calls {
                 _ => fmi2GetRealOutputDerivatives(c, vr.as_ptr(), n, order.as_ptr(), px),
             }
         });
-        if status != ERROR {
+        // Co-simulation refuses them all; a Model Exchange instance answers its own
+        // functions, and the directional derivatives are offered to both.
+        // SAFETY: c is NULL or a live instance of this FMU.
+        let exchange = unsafe { fmi_tandem::ffi::instance_of::<WingFmu>(c) }
+            .is_some_and(|i| i.interface() == fmi_tandem::Interface::ModelExchange);
+        let must_fail = c.is_null() || !exchange && which != 0;
+        if must_fail && status != ERROR {
             self.fail(format!("unsupported function {which} returned {status:?}"));
         }
     }

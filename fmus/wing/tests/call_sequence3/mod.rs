@@ -411,10 +411,8 @@ impl Calls3 {
         let logging_on = source.one_in(2);
         let valid = name.is_some_and(|n| !n.is_empty())
             && token == Some(right.as_c_str())
-            && interface == 0
-            && !event_mode_used
-            && !early_return
-            && n_required == 0;
+            && (interface == 1
+                || interface == 0 && !event_mode_used && !early_return && n_required == 0);
         self.traced(format!(
             "slot {k}: fmi3Instantiate(interface {interface}, {name:?}, {token:?}, event mode \
              {event_mode_used}, early return {early_return}, required {n_required}, logger \
@@ -989,7 +987,13 @@ impl Calls3 {
                 _ => fmi3ActivateModelPartition(c, 0, 0.0),
             }
         });
-        if status != ERROR {
+        // Co-simulation refuses them all; a Model Exchange instance answers its own
+        // functions, and the directional derivatives are offered to both.
+        // SAFETY: c is NULL or a live instance of this FMU.
+        let exchange = unsafe { fmi_tandem::ffi::instance_of::<WingFmu>(c) }
+            .is_some_and(|i| i.interface() == fmi_tandem::Interface::ModelExchange);
+        let must_fail = c.is_null() || !exchange && which != 0;
+        if must_fail && status != ERROR {
             self.fail(format!("unsupported function {which} returned {status:?}"));
         }
     }

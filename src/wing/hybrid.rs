@@ -1,0 +1,157 @@
+//! The wing as a hybrid system for an integrator outside the library (the Model Exchange FMU):
+//! the continuous states move under the importer's solver, the friction contact modes and the
+//! flap's end stops are discrete states that change only at events, where event indicators
+//! change sign (SPEC section 2, friction; section 7, the servo's stops).
+//!
+//! The event logic is the one the library's own integrators apply inside a step
+//! (`solver::rk4`): a slipping degree of freedom stops where its velocity reaches zero and the
+//! friction model decides whether it sticks or slips back; a stuck one breaks loose where its
+//! holding load reaches the Coulomb limit. Each indicator is defined by the present mode, so
+//! after an event the one that fired starts again from the safe side: no chattering, no
+//! crossing reported twice.
+
+use super::Wing;
+use crate::model::friction::{Contact, Contacts};
+use crate::model::{Inputs, State, StateRate, PITCH, PLUNGE};
+use crate::solver::rk4;
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+/// How many event indicators [`Wing::event_indicators`] gives: the friction of plunge and
+/// of pitch, the flap's upper and lower end stop.
+pub const EVENT_INDICATORS: usize = 4;
+
+/// A velocity this close to zero along its slip direction (m/s, rad/s) counts as zero at an
+/// event: the importer locates a crossing within its time tolerance, so the velocity there is
+/// a round-off away from zero on either side. Stopping it removes that much kinetic energy.
+const STOP_TOLERANCE: f64 = 1e-10;
+
+/// A flap this close to its stop (rad) at an event is on it.
+const STOP_REACHED: f64 = 1e-10;
+
+/// How often friction changed a contact mode, over the degrees of freedom with friction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct FrictionEvents {
+    /// A slipping degree of freedom came to rest (slipping to stuck, or through rest to
+    /// slipping back).
+    pub stops: u64,
+    /// A stuck degree of freedom broke loose.
+    pub breakaways: u64,
+}
+
+impl FrictionEvents {
+    /// Counts the mode changes from `before` to `after` of the degrees of freedom whose
+    /// friction `limits` are not zero.
+    pub(crate) fn count(&mut self, limits: &Vector2<f64>, before: &Contacts, after: &Contacts) {
+        for dof in [PLUNGE, PITCH] {
+            if limits[dof] == 0.0 {
+                continue;
+            }
+            match (before[dof], after[dof]) {
+                (Contact::Slipping { .. }, Contact::Stuck) => self.stops += 1,
+                (Contact::Stuck, Contact::Slipping { .. }) => self.breakaways += 1,
+                (Contact::Slipping { direction: a }, Contact::Slipping { direction: b })
+                    if a != b =>
+                {
+                    self.stops += 1;
+                    self.breakaways += 1;
+                }
+                _ => {}
+            }
+        }
+    }
+}
+
+impl Wing {
+    /// The friction events so far, of both integrators and of [`Wing::handle_events`].
+    #[must_use]
+    pub fn friction_events(&self) -> FrictionEvents {
+        self.events
+    }
+
+    /// Puts the continuous state `state` in place, keeping the contact modes (discrete states
+    /// that change only at events); the integrator forgets its history.
+    pub fn set_continuous_state(&mut self, state: State) {
+        self.state = state;
+        self.integrator.restart();
+    }
+
+    /// Sets the time (s) without moving the state: the importer's clock.
+    pub fn set_time(&mut self, time: f64) {
+        self.time = time;
+    }
+
+    /// The state derivative with the contact modes as they are (between events they do not
+    /// change; a stuck degree of freedom has zero velocity and acceleration).
+    #[must_use]
+    pub fn rate_in_modes(&self, inputs: &Inputs) -> StateRate {
+        self.model.derivative(&self.state, inputs, &self.contacts)
+    }
+
+    /// The event indicators under `inputs`, each positive until its event:
+    ///
+    /// - per degree of freedom with friction: while it slips, its velocity along the slip
+    ///   direction (it stops at zero); while it is stuck, the part of the Coulomb limit the
+    ///   holding load leaves unused (it breaks loose at zero). A frictionless one that slips
+    ///   has no event (1);
+    /// - the flap: beta_max - beta and beta_max + beta (it reaches a stop at zero).
+    #[must_use]
+    pub fn event_indicators(&self, inputs: &Inputs) -> [f64; EVENT_INDICATORS] {
+        let friction = |dof: usize| {
+            let slipping = !self.contacts[dof].is_stuck();
+            if slipping && self.model.friction_limits()[dof] == 0.0 {
+                1.0
+            } else {
+                rk4::event_margin(&self.model, &self.state, inputs, &self.contacts, dof)
+            }
+        };
+        let limit = self.params().flap_limit;
+        let flap = self.state.flap();
+        [
+            friction(PLUNGE),
+            friction(PITCH),
+            limit - flap,
+            limit + flap,
+        ]
+    }
+
+    /// Event Mode: updates the discrete states for the present state and inputs, as the
+    /// library's integrators do at an event inside a step. A slipping degree of freedom whose
+    /// velocity is zero stops (its velocity set to exactly 0) and sticks; every stuck one whose
+    /// holding load has reached the Coulomb limit breaks loose (which may be one that just
+    /// stopped: it slips back); a flap on or past a stop is put on it, its rate into the stop
+    /// taken away. Returns whether a continuous state changed.
+    pub fn handle_events(&mut self, inputs: &Inputs) -> bool {
+        let mut changed = false;
+        let before = self.contacts;
+        for dof in [PLUNGE, PITCH] {
+            if self.model.friction_limits()[dof] == 0.0 {
+                // No friction, no stop: the mode only follows the velocity's sign.
+                let v = self.state.velocity[dof];
+                if v != 0.0 {
+                    self.contacts[dof] = Contact::from_velocity(v);
+                }
+                continue;
+            }
+            if let Contact::Slipping { direction } = self.contacts[dof] {
+                if self.state.velocity[dof] * direction <= STOP_TOLERANCE {
+                    changed |= self.state.velocity[dof] != 0.0;
+                    self.state.velocity[dof] = 0.0;
+                    self.contacts[dof] = Contact::Stuck;
+                }
+            }
+        }
+        self.model
+            .break_loose(&self.state, inputs, &mut self.contacts);
+        self.events
+            .count(self.model.friction_limits(), &before, &self.contacts);
+        let limit = self.params().flap_limit;
+        let (beta, rate) = (self.state.servo[0], self.state.servo[1]);
+        if beta.abs() >= limit - STOP_REACHED && rate * beta >= 0.0 && (beta, rate) != (0.0, 0.0) {
+            let on_stop = Vector2::new(limit.copysign(beta), 0.0);
+            changed |= self.state.servo != on_stop;
+            self.state.servo = on_stop;
+        }
+        changed
+    }
+}

@@ -1,0 +1,112 @@
+"""Model Exchange through fmpy (issue 16): fmpy integrates the wing's continuous states with
+CVODE, the FMU handles stick-slip and the flap's stops as state events, and the results must be
+those of the co-simulation FMU, whose own fixed-step integrator handles the same events inside
+its steps.
+
+Compared on the paper's cases: the Fig. 8 limit cycle (xi = 0.09, zeta = 50, V = 15 m/s), its
+amplitude and frequency within 0.1 %, and the number of friction events; cells of the Fig. 11
+map (LCO or decay).
+"""
+
+import math
+import time
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+
+import wingfmu
+
+FIG8 = {"xi": 0.09, "zeta": 50.0}
+OUTPUTS = ["y", "alpha", "friction_stops", "friction_breakaways"]
+
+
+def run(fmu, fmi_type, start_values, stop_time, **options):
+    started = time.perf_counter()
+    result = simulate_fmu(
+        fmu,
+        fmi_type=fmi_type,
+        start_values=start_values,
+        stop_time=stop_time,
+        output=OUTPUTS,
+        **options,
+    )
+    return result, time.perf_counter() - started
+
+
+def model_exchange(fmu, start_values, stop_time):
+    return run(fmu, "ModelExchange", start_values, stop_time, solver="CVode",
+               relative_tolerance=1e-10, output_interval=1e-3)
+
+
+def co_simulation(fmu, start_values, stop_time):
+    return run(fmu, "CoSimulation", start_values, stop_time, output_interval=1e-3)
+
+
+def uniform(result, name, dt=1e-3):
+    """The output on a uniform grid: fmpy's Model Exchange results hold a sample before and
+    after every event as well, which a spectrum must not see as time."""
+    t = result["time"]
+    grid = np.arange(0.0, t[-1] + 0.5 * dt, dt)
+    return grid, np.interp(grid, t, result[name])
+
+
+def lco(result, last=10.0):
+    t, alpha = uniform(result, "alpha")
+    return wingfmu.lco_amplitude(t, alpha, last=2.0), wingfmu.dominant_frequency(t, alpha, t[-1] - last, None)
+
+
+def test_both_interfaces_are_declared_and_valid(fmu, fmu3):
+    for path in (fmu, fmu3):
+        md = read_model_description(path, validate=True)
+        assert md.modelExchange is not None and md.coSimulation is not None
+        assert len(md.derivatives) == 10
+        assert md.numberOfEventIndicators == 6
+
+
+@pytest.mark.parametrize("version", ["2.0", "3.0"])
+def test_the_fig8_limit_cycle_is_the_co_simulations(fmu, fmu3, version):
+    path = fmu if version == "2.0" else fmu3
+    start = {**FIG8, "V_inf": 15.0}
+    me, t_me = model_exchange(path, start, 20.0)
+    cs, t_cs = co_simulation(path, start, 20.0)
+    (a_me, f_me), (a_cs, f_cs) = lco(me), lco(cs)
+    print(f"FMI {version} Fig. 8: ME {math.degrees(a_me):.4f} deg {f_me:.4f} Hz in {t_me:.2f} s; "
+          f"CS {math.degrees(a_cs):.4f} deg {f_cs:.4f} Hz in {t_cs:.2f} s; "
+          f"events ME {me['friction_stops'][-1]:.0f}/{me['friction_breakaways'][-1]:.0f} "
+          f"CS {cs['friction_stops'][-1]:.0f}/{cs['friction_breakaways'][-1]:.0f}")
+    assert math.degrees(a_cs) == pytest.approx(14.5, abs=0.5)
+    assert a_me == pytest.approx(a_cs, rel=1e-3)
+    assert f_me == pytest.approx(f_cs, rel=1e-3)
+    # The same stick-slip history: every stop and breakaway of the fixed-step integrator is a
+    # state event of CVODE's, no more (no chattering, no crossing fired twice) and no fewer.
+    stops_cs, stops_me = cs["friction_stops"][-1], me["friction_stops"][-1]
+    assert stops_cs > 100
+    assert abs(stops_me - stops_cs) <= 2
+    assert abs(me["friction_breakaways"][-1] - cs["friction_breakaways"][-1]) <= 2
+
+
+@pytest.mark.parametrize("V, alpha0_deg", [(12.0, 5.0), (15.0, 2.0), (13.0, 17.0)])
+def test_fig11_map_cells_agree(fmu, V, alpha0_deg):
+    start = {"xi": 0.09, "zeta": 500.0, "V_inf": V, "alpha0": math.radians(alpha0_deg), "y0": 0.0254}
+    me, _ = model_exchange(fmu, start, 15.0)
+    cs, _ = co_simulation(fmu, start, 15.0)
+    label_me, amp_me = wingfmu.classify(*uniform(me, "alpha"))
+    label_cs, amp_cs = wingfmu.classify(cs["time"], cs["alpha"])
+    print(f"V {V} alpha0 {alpha0_deg}: ME {label_me} {math.degrees(amp_me):.3f} deg, "
+          f"CS {label_cs} {math.degrees(amp_cs):.3f} deg")
+    assert label_me == label_cs
+    if label_cs == "lco":
+        assert amp_me == pytest.approx(amp_cs, rel=2e-3)
+
+
+def test_friction_holds_the_wing_at_rest_without_chattering(fmu):
+    # Released slightly off centre with no wind: friction stops the wing within a few cycles
+    # and then holds it; the event count stays small and finite.
+    start = {"alpha0": math.radians(1.0), "mu_alpha": 0.2, "mu_y": 0.2}
+    me, _ = model_exchange(fmu, start, 5.0)
+    cs, _ = co_simulation(fmu, start, 5.0)
+    late = me["time"] > 4.0
+    assert np.ptp(me["alpha"][late]) == 0.0
+    assert me["alpha"][-1] == pytest.approx(cs["alpha"][-1], abs=1e-6)
+    assert me["friction_stops"][-1] < 200
