@@ -46,6 +46,13 @@ def test_every_variable_of_the_spec_is_declared(fmu):
         # SPEC section 7: the flap, its servo and the gust.
         "beta_cmd", "w_gust", "beta", "beta_dot", "hinge_moment", "V_reversal",
         "c_h", "omega_servo", "zeta_servo", "beta_max", "beta_dot_max",
+        # Model Exchange (issue 16): the lag states, every state's derivative, the event
+        # indicators and the friction event counts.
+        "z_wagner_1", "z_wagner_2", "z_kussner_1", "z_kussner_2",
+        *(f"der({x})" for x in ("y", "alpha", "y_dot", "alpha_dot", "z_wagner_1", "z_wagner_2",
+                                "beta", "beta_dot", "z_kussner_1", "z_kussner_2")),
+        "friction_event_y", "friction_event_alpha", "flap_stop_event_up", "flap_stop_event_down",
+        "stall_event_up", "stall_event_down", "friction_stops", "friction_breakaways",
     }
     assert names == expected
 
