@@ -2,7 +2,8 @@
 # valgrind memcheck over the packaged FMI 2.0 wing FMU (issue 8): builds the C master
 # scripts/valgrind/harness.c, extracts the FMU's binary and modelDescription, and runs the
 # harness (1,000 instances, steps, FMU states saved, restored, serialized, deserialized and
-# freed, refusals) under memcheck. Fails on any definite or indirect leak and on any invalid
+# freed, refusals; Model Exchange instances of both versions driven through their events)
+# under memcheck. Fails on any definite or indirect leak and on any invalid
 # read or write.
 #
 # Needs the FMU: run `cargo build-fmu` first (done here when it is missing).
@@ -34,7 +35,7 @@ import xml.etree.ElementTree as ET
 root = ET.parse(sys.argv[1]).getroot()
 print(root.get("guid"))
 for v in root.iter("ScalarVariable"):
-    if v.get("name") in {"V_inf", "F_ext", "xi", "zeta", "y", "solver"}:
+    if v.get("name") in {"V_inf", "F_ext", "xi", "zeta", "y", "solver", "alpha_dot"}:
         print(f'{v.get("name")}={v.get("valueReference")}')
 PY
 )

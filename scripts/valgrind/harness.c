@@ -4,7 +4,9 @@
  * different parameters, initializes and steps them, saves, overwrites, restores, serializes and
  * deserializes FMU states (intact and corrupted bytes), provokes a few refusals (each logs a
  * message, which allocates), and frees every state and every instance; then the same, briefer,
- * for 200 instances through the binary's FMI 3.0 C API. Under memcheck nothing may leak and
+ * for 200 instances through the binary's FMI 3.0 C API, and 100 Model Exchange instances of
+ * each version (an explicit Euler master with event handling, FMU states in Continuous-Time
+ * Mode, directional derivatives). Under memcheck nothing may leak and
  * no read or write may be invalid. The library stays loaded to the end: its few one-time
  * allocations (the cached instantiation token, the panic hook; under 200 bytes, the same for
  * any number of instances) live in its statics, which dlclose unmaps, so memcheck would count
@@ -104,6 +106,26 @@ FMI(fmi2FreeFMUstate, fmi2Status, fmi2Component, fmi2FMUstate *)
 FMI(fmi2SerializedFMUstateSize, fmi2Status, fmi2Component, fmi2FMUstate, size_t *)
 FMI(fmi2SerializeFMUstate, fmi2Status, fmi2Component, fmi2FMUstate, fmi2Byte *, size_t)
 FMI(fmi2DeSerializeFMUstate, fmi2Status, fmi2Component, const fmi2Byte *, size_t, fmi2FMUstate *)
+FMI(fmi2GetDirectionalDerivative, fmi2Status, fmi2Component, const fmi2ValueReference *, size_t,
+    const fmi2ValueReference *, size_t, const fmi2Real *, fmi2Real *)
+
+/* FMI 2.0 Model Exchange. */
+typedef struct {
+    fmi2Boolean newDiscreteStatesNeeded, terminateSimulation, nominalsOfContinuousStatesChanged,
+        valuesOfContinuousStatesChanged, nextEventTimeDefined;
+    fmi2Real nextEventTime;
+} fmi2EventInfo;
+FMI(fmi2EnterEventMode, fmi2Status, fmi2Component)
+FMI(fmi2NewDiscreteStates, fmi2Status, fmi2Component, fmi2EventInfo *)
+FMI(fmi2EnterContinuousTimeMode, fmi2Status, fmi2Component)
+FMI(fmi2CompletedIntegratorStep, fmi2Status, fmi2Component, fmi2Boolean, fmi2Boolean *,
+    fmi2Boolean *)
+FMI(fmi2SetTime, fmi2Status, fmi2Component, fmi2Real)
+FMI(fmi2SetContinuousStates, fmi2Status, fmi2Component, const fmi2Real *, size_t)
+FMI(fmi2GetDerivatives, fmi2Status, fmi2Component, fmi2Real *, size_t)
+FMI(fmi2GetEventIndicators, fmi2Status, fmi2Component, fmi2Real *, size_t)
+FMI(fmi2GetContinuousStates, fmi2Status, fmi2Component, fmi2Real *, size_t)
+FMI(fmi2GetNominalsOfContinuousStates, fmi2Status, fmi2Component, fmi2Real *, size_t)
 
 /* FMI 3.0, from the same binary. */
 typedef void (*fmi3LogMessageCallback)(void *, int, const char *, const char *);
@@ -122,6 +144,20 @@ FMI(fmi3SerializedFMUStateSize, int, void *, void *, size_t *)
 FMI(fmi3SerializeFMUState, int, void *, void *, uint8_t *, size_t)
 FMI(fmi3DeserializeFMUState, int, void *, const uint8_t *, size_t, void **)
 FMI(fmi3Terminate, int, void *)
+FMI(fmi3InstantiateModelExchange, void *, const char *, const char *, const char *, bool, bool,
+    void *, fmi3LogMessageCallback)
+FMI(fmi3EnterEventMode, int, void *)
+FMI(fmi3UpdateDiscreteStates, int, void *, bool *, bool *, bool *, bool *, bool *, double *)
+FMI(fmi3EnterContinuousTimeMode, int, void *)
+FMI(fmi3SetTime, int, void *, double)
+FMI(fmi3SetContinuousStates, int, void *, const double *, size_t)
+FMI(fmi3GetContinuousStateDerivatives, int, void *, double *, size_t)
+FMI(fmi3GetEventIndicators, int, void *, double *, size_t)
+FMI(fmi3GetContinuousStates, int, void *, double *, size_t)
+FMI(fmi3GetDirectionalDerivative, int, void *, const unsigned int *, size_t, const unsigned int *,
+    size_t, const double *, size_t, double *, size_t)
+FMI(fmi3GetAdjointDerivative, int, void *, const unsigned int *, size_t, const unsigned int *,
+    size_t, const double *, size_t, double *, size_t)
 
 static void load(const char *path) {
     library = dlopen(path, RTLD_NOW | RTLD_LOCAL);
@@ -162,6 +198,28 @@ static void load(const char *path) {
     LOAD(fmi3SerializeFMUState);
     LOAD(fmi3DeserializeFMUState);
     LOAD(fmi3Terminate);
+    LOAD(fmi2GetDirectionalDerivative);
+    LOAD(fmi2EnterEventMode);
+    LOAD(fmi2NewDiscreteStates);
+    LOAD(fmi2EnterContinuousTimeMode);
+    LOAD(fmi2CompletedIntegratorStep);
+    LOAD(fmi2SetTime);
+    LOAD(fmi2SetContinuousStates);
+    LOAD(fmi2GetDerivatives);
+    LOAD(fmi2GetEventIndicators);
+    LOAD(fmi2GetContinuousStates);
+    LOAD(fmi2GetNominalsOfContinuousStates);
+    LOAD(fmi3InstantiateModelExchange);
+    LOAD(fmi3EnterEventMode);
+    LOAD(fmi3UpdateDiscreteStates);
+    LOAD(fmi3EnterContinuousTimeMode);
+    LOAD(fmi3SetTime);
+    LOAD(fmi3SetContinuousStates);
+    LOAD(fmi3GetContinuousStateDerivatives);
+    LOAD(fmi3GetEventIndicators);
+    LOAD(fmi3GetContinuousStates);
+    LOAD(fmi3GetDirectionalDerivative);
+    LOAD(fmi3GetAdjointDerivative);
 }
 
 
@@ -247,6 +305,128 @@ static void fmi3_instances(const char *token, int count) {
         fmi3FreeInstance(c);
     }
     fmi3FreeInstance(NULL);
+}
+
+#define NX 10
+#define NZ 6
+
+/* FMI 2.0 Model Exchange: `count` instances, each driven by explicit Euler for 200 steps of
+ * 1 ms with an event iteration wherever an indicator changes sign, an FMU state saved and
+ * restored in Continuous-Time Mode, directional derivatives (refused or given), refusals. */
+static void fmi2_model_exchange(const char *guid, int count, fmi2CallbackFunctions *callbacks) {
+    const fmi2ValueReference v_inf = vr("V_inf"), alpha_dot = vr("alpha_dot"), y = vr("y");
+    for (int i = 0; i < count; i++) {
+        fmi2Component c = fmi2Instantiate("me", fmi2ModelExchange, guid, NULL, callbacks, 0,
+                                          i % 2);
+        expect(c != NULL, "fmi2Instantiate (Model Exchange)", i);
+        if (c == NULL) continue;
+        double speed = 8.0 + i % 9, x[NX], dx[NX], z[NZ], z_before[NZ], nominal[NX];
+        expect(fmi2GetNominalsOfContinuousStates(c, nominal, NX) == fmi2OK, "nominals", i);
+        expect(fmi2SetReal(c, &v_inf, 1, &speed) == fmi2OK, "fmi2SetReal V_inf", i);
+        expect(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == fmi2OK, "fmi2SetupExperiment", i);
+        expect(fmi2EnterInitializationMode(c) == fmi2OK, "fmi2EnterInitializationMode", i);
+        expect(OKISH(fmi2ExitInitializationMode(c)), "fmi2ExitInitializationMode", i);
+        fmi2EventInfo info;
+        expect(OKISH(fmi2NewDiscreteStates(c, &info)), "fmi2NewDiscreteStates", i);
+        expect(fmi2EnterContinuousTimeMode(c) == fmi2OK, "fmi2EnterContinuousTimeMode", i);
+        expect(fmi2GetContinuousStates(c, x, NX) == fmi2OK, "fmi2GetContinuousStates", i);
+        expect(fmi2GetEventIndicators(c, z_before, NZ) == fmi2OK, "fmi2GetEventIndicators", i);
+        fmi2FMUstate saved = NULL;
+        const double h = 1e-3;
+        for (int k = 0; k < 200; k++) {
+            expect(fmi2GetDerivatives(c, dx, NX) == fmi2OK, "fmi2GetDerivatives", i);
+            for (int j = 0; j < NX; j++) x[j] += h * dx[j];
+            expect(fmi2SetTime(c, (k + 1) * h) == fmi2OK, "fmi2SetTime", i);
+            expect(fmi2SetContinuousStates(c, x, NX) == fmi2OK, "fmi2SetContinuousStates", i);
+            fmi2Boolean enter = 0, terminate = 0;
+            expect(fmi2CompletedIntegratorStep(c, 1, &enter, &terminate) == fmi2OK,
+                   "fmi2CompletedIntegratorStep", i);
+            expect(fmi2GetEventIndicators(c, z, NZ) == fmi2OK, "fmi2GetEventIndicators", i);
+            bool event = false;
+            for (int j = 0; j < NZ; j++) event |= (z[j] > 0) != (z_before[j] > 0);
+            if (event) {
+                expect(fmi2EnterEventMode(c) == fmi2OK, "fmi2EnterEventMode", i);
+                expect(OKISH(fmi2NewDiscreteStates(c, &info)), "fmi2NewDiscreteStates", i);
+                expect(fmi2EnterContinuousTimeMode(c) == fmi2OK, "fmi2EnterContinuousTimeMode",
+                       i);
+                if (info.valuesOfContinuousStatesChanged) {
+                    expect(fmi2GetContinuousStates(c, x, NX) == fmi2OK, "states after event", i);
+                }
+                expect(fmi2GetEventIndicators(c, z, NZ) == fmi2OK, "indicators after event", i);
+            }
+            memcpy(z_before, z, sizeof z);
+            if (k == 100) expect(fmi2GetFMUstate(c, &saved) == fmi2OK, "fmi2GetFMUstate", i);
+        }
+        expect(fmi2SetFMUstate(c, saved) == fmi2OK, "fmi2SetFMUstate (Model Exchange)", i);
+        expect(fmi2GetContinuousStates(c, x, NX) == fmi2OK, "states after restoring", i);
+        if (i % 2 == 0) expect(fmi2FreeFMUstate(c, &saved) == fmi2OK, "fmi2FreeFMUstate", i);
+        /* Directional derivatives: given where the model provides them, refused otherwise;
+         * either way the call is checked and answered. */
+        double seed = 1.0, sensitivity = 0.0;
+        fmi2Status d = fmi2GetDirectionalDerivative(c, &y, 1, &alpha_dot, 1, &seed, &sensitivity);
+        expect(d == fmi2OK || d == fmi2Error, "fmi2GetDirectionalDerivative", i);
+        /* Refusals: a NaN state, a wrong count, a co-simulation function. */
+        x[1] = 0.0 / 0.0;
+        expect(fmi2SetContinuousStates(c, x, NX) == fmi2Error, "NaN state refused", i);
+        expect(fmi2GetDerivatives(c, dx, NX - 1) == fmi2Error, "wrong nx refused", i);
+        expect(fmi2DoStep(c, 0.0, h, 1) == fmi2Error, "fmi2DoStep refused in Model Exchange", i);
+        if (i % 3 == 0) expect(fmi2Terminate(c) == fmi2OK, "fmi2Terminate", i);
+        fmi2FreeInstance(c);
+    }
+}
+
+/* FMI 3.0 Model Exchange: the same, briefer. */
+static void fmi3_model_exchange(const char *token, int count) {
+    const unsigned int v_inf = vr("V_inf"), alpha_dot = vr("alpha_dot"), y = vr("y");
+    for (int i = 0; i < count; i++) {
+        void *c = fmi3InstantiateModelExchange("me", token, NULL, false, i % 2, NULL,
+                                               log_message);
+        expect(c != NULL, "fmi3InstantiateModelExchange", i);
+        if (c == NULL) continue;
+        double speed = 8.0 + i % 9, x[NX], dx[NX], z[NZ], z_before[NZ], next = 0.0;
+        bool need, terminate, nominals, values, defined;
+        expect(fmi3SetFloat64(c, &v_inf, 1, &speed, 1) == 0, "fmi3SetFloat64", i);
+        expect(fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0) == 0,
+               "fmi3EnterInitializationMode", i);
+        expect(fmi3ExitInitializationMode(c) <= 1, "fmi3ExitInitializationMode", i);
+        expect(fmi3UpdateDiscreteStates(c, &need, &terminate, &nominals, &values, &defined,
+                                        &next) <= 1,
+               "fmi3UpdateDiscreteStates", i);
+        expect(fmi3EnterContinuousTimeMode(c) == 0, "fmi3EnterContinuousTimeMode", i);
+        expect(fmi3GetContinuousStates(c, x, NX) == 0, "fmi3GetContinuousStates", i);
+        expect(fmi3GetEventIndicators(c, z_before, NZ) == 0, "fmi3GetEventIndicators", i);
+        const double h = 1e-3;
+        for (int k = 0; k < 100; k++) {
+            expect(fmi3GetContinuousStateDerivatives(c, dx, NX) == 0, "derivatives", i);
+            for (int j = 0; j < NX; j++) x[j] += h * dx[j];
+            expect(fmi3SetTime(c, (k + 1) * h) == 0, "fmi3SetTime", i);
+            expect(fmi3SetContinuousStates(c, x, NX) == 0, "fmi3SetContinuousStates", i);
+            expect(fmi3GetEventIndicators(c, z, NZ) == 0, "fmi3GetEventIndicators", i);
+            bool event = false;
+            for (int j = 0; j < NZ; j++) event |= (z[j] > 0) != (z_before[j] > 0);
+            if (event) {
+                expect(fmi3EnterEventMode(c) == 0, "fmi3EnterEventMode", i);
+                expect(fmi3UpdateDiscreteStates(c, &need, &terminate, &nominals, &values,
+                                                &defined, &next) <= 1,
+                       "fmi3UpdateDiscreteStates", i);
+                expect(fmi3EnterContinuousTimeMode(c) == 0, "fmi3EnterContinuousTimeMode", i);
+                if (values) expect(fmi3GetContinuousStates(c, x, NX) == 0, "states", i);
+                expect(fmi3GetEventIndicators(c, z, NZ) == 0, "indicators", i);
+            }
+            memcpy(z_before, z, sizeof z);
+        }
+        double seed = 1.0, sensitivity = 0.0;
+        int d = fmi3GetDirectionalDerivative(c, &y, 1, &alpha_dot, 1, &seed, 1, &sensitivity, 1);
+        expect(d == 0 || d == 3, "fmi3GetDirectionalDerivative", i);
+        d = fmi3GetAdjointDerivative(c, &y, 1, &alpha_dot, 1, &seed, 1, &sensitivity, 1);
+        expect(d == 0 || d == 3, "fmi3GetAdjointDerivative", i);
+        void *saved = NULL;
+        expect(fmi3GetFMUState(c, &saved) == 0, "fmi3GetFMUState (Model Exchange)", i);
+        expect(fmi3SetFMUState(c, saved) == 0, "fmi3SetFMUState (Model Exchange)", i);
+        if (i % 2 == 0) expect(fmi3FreeFMUState(c, &saved) == 0, "fmi3FreeFMUState", i);
+        if (i % 3 == 0) expect(fmi3Terminate(c) == 0, "fmi3Terminate", i);
+        fmi3FreeInstance(c);
+    }
 }
 
 /* Saves, overwrites, restores, serializes and deserializes FMU states of `c`. */
@@ -361,7 +541,10 @@ int main(int argc, char **argv) {
     fmi2FreeInstance(NULL);
     /* The FMI 3.0 token is the FMI 2.0 GUID (one variable table, one token). */
     fmi3_instances(guid, 200);
-    printf("%d FMI 2.0 and 200 FMI 3.0 instances, %lu messages logged, %d failed checks\n",
+    fmi2_model_exchange(guid, 100, &callbacks);
+    fmi3_model_exchange(guid, 100);
+    printf("%d FMI 2.0 and 200 FMI 3.0 co-simulation instances, 100 Model Exchange instances of "
+           "each, %lu messages logged, %d failed checks\n",
            instances, logged, failures);
     return failures == 0 ? 0 : 1;
 }
