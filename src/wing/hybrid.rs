@@ -126,11 +126,10 @@ impl Wing {
         let before = self.contacts;
         for dof in [PLUNGE, PITCH] {
             if self.model.friction_limits()[dof] == 0.0 {
-                // No friction, no stop: the mode only follows the velocity's sign.
-                let v = self.state.velocity[dof];
-                if v != 0.0 {
-                    self.contacts[dof] = Contact::from_velocity(v);
-                }
+                // No friction, nothing holds it: it always moves by its own equation (the
+                // direction of a zero friction force does not matter).
+                let direction = if self.state.velocity[dof] < 0.0 { -1.0 } else { 1.0 };
+                self.contacts[dof] = Contact::Slipping { direction };
                 continue;
             }
             if let Contact::Slipping { direction } = self.contacts[dof] {
