@@ -39,8 +39,10 @@ step "Rust tests"
 cargo test --workspace --release
 step "valgrind memcheck over the packaged FMU (scripts/valgrind.sh)"
 scripts/valgrind.sh
-step "benchmarks build"
-cargo bench --workspace --no-run
+# Built and linked without the release profile's fat LTO (which took 6 minutes here): CI checks
+# that they build; their numbers come from `cargo bench` on a quiet machine.
+step "benchmarks build (dev profile)"
+cargo build --workspace --benches
 
 step "Python tests (fmpy)"
 AEROELASTIC_FMU="$PWD/target/fmu/2.0/AeroelasticWing.fmu" \
