@@ -345,3 +345,146 @@ fn fmi3_model_exchange_runs_the_same_equations() {
         fmi3FreeInstance(c);
     }
 }
+
+/// A strict Model Exchange master (it stops at the first status other than OK): classical RK4
+/// on the derivatives with the step h, the event indicators checked after every step and an
+/// event iteration where one changed sign (no root location: the event lands within h). It
+/// returns the pitch amplitude of the last second, the friction events and the log.
+fn strict_model_exchange_run(zeta: f64, h: f64, stop: f64) -> (f64, f64, Vec<String>) {
+    let master = Master::new();
+    let guid = CString::new(variables::token::<WingFmu>()).unwrap();
+    let ok = |status: fmi2Status, what: &str| assert_eq!(status, OK, "{what}");
+    let mut info = event_info();
+    let (mut x, mut z, mut z_before) = ([0.0; STATE_COUNT], [0.0; 6], [0.0; 6]);
+    let mut late = 0.0_f64;
+    let mut events = 0.0;
+    unsafe {
+        let c = fmi2Instantiate(
+            c"strict".as_ptr(),
+            0,
+            guid.as_ptr(),
+            null(),
+            &master.functions,
+            0,
+            1,
+        );
+        for (name, value) in [("xi", 0.09), ("zeta", zeta), ("V_inf", 15.0)] {
+            ok(fmi2SetReal(c, &vr(name), 1, &value), name);
+        }
+        ok(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, stop), "setup");
+        ok(fmi2EnterInitializationMode(c), "enter initialization");
+        ok(fmi2ExitInitializationMode(c), "exit initialization");
+        ok(fmi2NewDiscreteStates(c, &mut info), "first event iteration");
+        ok(fmi2EnterContinuousTimeMode(c), "continuous time");
+        ok(
+            fmi2GetContinuousStates(c, x.as_mut_ptr(), STATE_COUNT),
+            "states",
+        );
+        ok(
+            fmi2GetEventIndicators(c, z_before.as_mut_ptr(), 6),
+            "indicators",
+        );
+        let steps = (stop / h).round() as usize;
+        let mut derivative = |x: &[f64; STATE_COUNT], t: f64| {
+            let mut dx = [0.0; STATE_COUNT];
+            ok(fmi2SetTime(c, t), "time");
+            ok(
+                fmi2SetContinuousStates(c, x.as_ptr(), STATE_COUNT),
+                "set states",
+            );
+            ok(
+                fmi2GetDerivatives(c, dx.as_mut_ptr(), STATE_COUNT),
+                "derivatives",
+            );
+            dx
+        };
+        for k in 0..steps {
+            let t = k as f64 * h;
+            let add = |a: &[f64; STATE_COUNT], d: &[f64; STATE_COUNT], f: f64| {
+                std::array::from_fn(|i| a[i] + f * d[i])
+            };
+            let k1 = derivative(&x, t);
+            let k2 = derivative(&add(&x, &k1, 0.5 * h), t + 0.5 * h);
+            let k3 = derivative(&add(&x, &k2, 0.5 * h), t + 0.5 * h);
+            let k4 = derivative(&add(&x, &k3, h), t + h);
+            x = std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
+            ok(fmi2SetTime(c, t + h), "time");
+            ok(
+                fmi2SetContinuousStates(c, x.as_ptr(), STATE_COUNT),
+                "set states",
+            );
+            let (mut enter, mut terminate) = (1, 1);
+            ok(
+                fmi2CompletedIntegratorStep(c, 1, &mut enter, &mut terminate),
+                "completed step",
+            );
+            assert_eq!((enter, terminate), (0, 0));
+            ok(fmi2GetEventIndicators(c, z.as_mut_ptr(), 6), "indicators");
+            if z.iter()
+                .zip(&z_before)
+                .any(|(a, b)| (*a > 0.0) != (*b > 0.0))
+            {
+                ok(fmi2EnterEventMode(c), "event mode");
+                ok(fmi2NewDiscreteStates(c, &mut info), "event iteration");
+                assert_eq!(info.terminateSimulation, 0);
+                ok(fmi2EnterContinuousTimeMode(c), "continuous time");
+                ok(
+                    fmi2GetContinuousStates(c, x.as_mut_ptr(), STATE_COUNT),
+                    "states",
+                );
+                ok(fmi2GetEventIndicators(c, z.as_mut_ptr(), 6), "indicators");
+            }
+            z_before = z;
+            if t + h > stop - 1.0 {
+                late = late.max(x[1].abs());
+            }
+        }
+        ok(
+            fmi2GetReal(c, &vr("friction_stops"), 1, &mut events),
+            "counts",
+        );
+        ok(fmi2Terminate(c), "terminate");
+        fmi2FreeInstance(c);
+    }
+    (late, events, master.messages())
+}
+
+#[test]
+fn a_strict_model_exchange_master_runs_figs_7_and_8_to_the_end() {
+    for (zeta, label) in [(1.33, "Fig. 7"), (50.0, "Fig. 8")] {
+        let (amplitude, stops, messages) = strict_model_exchange_run(zeta, 1e-4, 10.0);
+        // The co-simulation of the same case, through the library.
+        let params = Params {
+            plunge_hardening: 0.09,
+            pitch_hardening: zeta,
+            ..Params::default()
+        };
+        let mut wing = Wing::new(params).unwrap();
+        let mut reference = 0.0_f64;
+        for k in 0..10_000 {
+            wing.advance(1e-3, Inputs::with_airspeed(15.0)).unwrap();
+            if k >= 9_000 {
+                reference = reference.max(wing.state().pitch().abs());
+            }
+        }
+        let cs_stops = wing.friction_events().stops as f64;
+        let stall = messages
+            .iter()
+            .filter(|m| m.contains("exceeds alpha_stall"))
+            .count();
+        assert_eq!(
+            stall, 1,
+            "{label}: the stall notice is told once: {messages:?}"
+        );
+        assert!(
+            (amplitude / reference - 1.0).abs() < 2e-3,
+            "{label}: {amplitude} against {reference}"
+        );
+        // Events land within a step of 0.1 ms rather than at their root, so a count may
+        // differ by the odd one.
+        assert!(
+            (stops - cs_stops).abs() <= 2.0,
+            "{label}: {stops} against {cs_stops}"
+        );
+    }
+}
