@@ -128,7 +128,11 @@ impl Wing {
             if self.model.friction_limits()[dof] == 0.0 {
                 // No friction, nothing holds it: it always moves by its own equation (the
                 // direction of a zero friction force does not matter).
-                let direction = if self.state.velocity[dof] < 0.0 { -1.0 } else { 1.0 };
+                let direction = if self.state.velocity[dof] < 0.0 {
+                    -1.0
+                } else {
+                    1.0
+                };
                 self.contacts[dof] = Contact::Slipping { direction };
                 continue;
             }

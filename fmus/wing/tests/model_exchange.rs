@@ -385,7 +385,7 @@ fn strict_model_exchange_run(zeta: f64, h: f64, stop: f64) -> (f64, f64, Vec<Str
             "indicators",
         );
         let steps = (stop / h).round() as usize;
-        let mut derivative = |x: &[f64; STATE_COUNT], t: f64| {
+        let derivative = |x: &[f64; STATE_COUNT], t: f64| {
             let mut dx = [0.0; STATE_COUNT];
             ok(fmi2SetTime(c, t), "time");
             ok(
