@@ -42,8 +42,9 @@ class Linearisation:
     def __init__(self, path, params: dict | None = None):
         self.md = read_model_description(str(path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.states = [d.derivative.name for d in self.md.derivatives]
-        self.derivatives = [self.vr[d.variable.name] for d in self.md.derivatives]
+        # fmpy's Derivatives: each the derivative variable, whose `derivative` is its state.
+        self.states = [d.variable.derivative.name for d in self.md.derivatives]
+        self.derivatives = [d.variable.valueReference for d in self.md.derivatives]
         self.unzipped = extract(str(path))
         self.fmu = FMU2Model(
             guid=self.md.guid,

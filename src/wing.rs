@@ -2,7 +2,7 @@
 
 use crate::analysis;
 use crate::model::friction::{contacts_from_velocity, Contacts};
-use crate::model::{Inputs, Model, State, StateRate, PITCH, PLUNGE};
+use crate::model::{Inputs, Model, State};
 use crate::params::{limits, Limits, ParamError, Params};
 use crate::solver::{self, Integrator};
 use serde::{Deserialize, Serialize};
@@ -39,7 +39,30 @@ pub struct Outputs {
     pub hinge_moment: f64,
 }
 
+/// How many outputs there are ([`Outputs::to_array`]).
+pub const OUTPUT_COUNT: usize = 11;
+
 impl Outputs {
+    /// The outputs as one vector, in the order of the fields: (y, alpha, y', alpha', y'',
+    /// alpha'', lift, moment, beta, beta', hinge moment). The rows of the output Jacobians
+    /// C and D ([`crate::model::Jacobians`]).
+    #[must_use]
+    pub fn to_array(&self) -> [f64; OUTPUT_COUNT] {
+        [
+            self.plunge,
+            self.pitch,
+            self.plunge_rate,
+            self.pitch_rate,
+            self.plunge_acceleration,
+            self.pitch_acceleration,
+            self.lift,
+            self.moment,
+            self.flap,
+            self.flap_rate,
+            self.hinge_moment,
+        ]
+    }
+
     /// True when every output is a finite number.
     #[must_use]
     pub fn is_finite(&self) -> bool {
@@ -348,27 +371,10 @@ impl Wing {
     /// inputs directly).
     #[must_use]
     pub fn outputs(&self, inputs: &Inputs) -> Outputs {
-        let rate = self.rate(inputs);
-        let loads = self.model.loads(&self.state, &rate, inputs);
-        Outputs {
-            plunge: self.state.displacement[PLUNGE],
-            pitch: self.state.displacement[PITCH],
-            plunge_rate: self.state.velocity[PLUNGE],
-            pitch_rate: self.state.velocity[PITCH],
-            plunge_acceleration: rate.acceleration[PLUNGE],
-            pitch_acceleration: rate.acceleration[PITCH],
-            lift: loads.lift,
-            moment: loads.moment,
-            flap: self.state.flap(),
-            flap_rate: self.state.flap_rate(),
-            hinge_moment: self.model.hinge_moment(&self.state, &rate, inputs),
-        }
-    }
-
-    /// The state derivative now, with the friction modes the loads would settle into.
-    fn rate(&self, inputs: &Inputs) -> StateRate {
+        // With the friction modes the loads would settle into (a stuck DOF that the present
+        // loads pull free reports the acceleration it breaks away with).
         self.model
-            .derivative(&self.state, inputs, &self.settled_contacts(inputs))
+            .outputs(&self.state, inputs, &self.settled_contacts(inputs))
     }
 
     /// The friction modes the present loads settle into (what the outputs are computed with).
@@ -468,6 +474,7 @@ fn input_problem(inputs: &Inputs) -> Option<StepError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::{PITCH, PLUNGE};
 
     #[test]
     fn nan_input_is_refused_and_leaves_the_wing_untouched() {

@@ -16,7 +16,7 @@
     completedIntegratorStepNotNeeded="true"
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>
+    providesDirectionalDerivative="true"/>
   <CoSimulation
     modelIdentifier="AeroelasticWing"
     canHandleVariableCommunicationStepSize="true"
@@ -24,7 +24,7 @@
     maxOutputDerivativeOrder="0"
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>
+    providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>

@@ -15,8 +15,8 @@
     needsCompletedIntegratorStep="false"
     canGetAndSetFMUState="true"
     canSerializeFMUState="true"
-    providesDirectionalDerivatives="false"
-    providesAdjointDerivatives="false"
+    providesDirectionalDerivatives="true"
+    providesAdjointDerivatives="true"
     providesPerElementDependencies="false"
     providesEvaluateDiscreteStates="false"/>
   <CoSimulation
@@ -25,8 +25,8 @@
     maxOutputDerivativeOrder="0"
     canGetAndSetFMUState="true"
     canSerializeFMUState="true"
-    providesDirectionalDerivatives="false"
-    providesAdjointDerivatives="false"
+    providesDirectionalDerivatives="true"
+    providesAdjointDerivatives="true"
     providesPerElementDependencies="false"
     hasEventMode="false"
     providesIntermediateUpdate="false"

@@ -31,26 +31,27 @@ pub(crate) const KUSSNER_A: [f64; 2] = [0.5, 0.5];
 pub(crate) const KUSSNER_B: [f64; 2] = [0.13, 1.0];
 
 /// The flap's coefficients, per unit of V, V^2, beta, beta', beta'', with the span, rho and
-/// the powers of b folded in (SPEC section 7).
+/// the powers of b folded in (SPEC section 7). Visible to the rest of `model` because the
+/// tangent-linear equations (`tangent.rs`) differentiate the same terms.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct FlapTerms {
+pub(super) struct FlapTerms {
     /// Downwash per V beta: T10 / pi.
-    downwash_position: f64,
+    pub(super) downwash_position: f64,
     /// Downwash per beta': b T11 / (2 pi) (m).
-    downwash_rate: f64,
+    pub(super) downwash_rate: f64,
     /// Apparent lift per V beta': -s rho b^2 T4.
-    lift_rate: f64,
+    pub(super) lift_rate: f64,
     /// Apparent lift per beta'': -s rho b^3 T1.
-    lift_acceleration: f64,
+    pub(super) lift_acceleration: f64,
     /// Apparent moment per V^2 beta: -s rho b^2 (T4 + T10).
-    moment_position: f64,
+    pub(super) moment_position: f64,
     /// Apparent moment per V beta': s rho b^3 (-T1 + T8 + (c - a) T4 - T11 / 2).
-    moment_rate: f64,
+    pub(super) moment_rate: f64,
     /// Apparent moment per beta'': s rho b^4 (T7 + (c - a) T1).
-    moment_acceleration: f64,
+    pub(super) moment_acceleration: f64,
     /// The hinge moment's coefficients, inside -s rho b^2 [...]: of V alpha', alpha'', V^2
     /// beta, V beta', beta'', y''; and of the circulation, -s rho b^2 T12 per V C Q.
-    hinge: [f64; 7],
+    pub(super) hinge: [f64; 7],
 }
 
 impl FlapTerms {
@@ -80,23 +81,26 @@ impl FlapTerms {
 }
 
 /// The aerodynamic coefficients of one wing, computed once from its parameters.
+///
+/// The fields are visible to the rest of `model` for the tangent-linear equations
+/// (`tangent.rs`), which differentiate the loads term by term with these same coefficients.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Aerodynamics {
-    model: AeroModel,
-    semichord: f64,
-    static_angle: f64,
+    pub(super) model: AeroModel,
+    pub(super) semichord: f64,
+    pub(super) static_angle: f64,
     /// s pi rho b^2: apparent mass of the whole span (kg).
-    apparent_mass: f64,
+    pub(super) apparent_mass: f64,
     /// s 2 pi rho b: circulatory lift per unit airspeed and downwash (kg/m).
-    lift_slope: f64,
+    pub(super) lift_slope: f64,
     /// b (1/2 - a): from the elastic axis to the three-quarter chord (m).
-    rear_arm: f64,
+    pub(super) rear_arm: f64,
     /// b (1/2 + a): from the quarter chord (where circulatory lift acts) to the EA (m).
-    front_arm: f64,
+    pub(super) front_arm: f64,
     /// The apparent-mass entries of M11, M12 and M22.
-    apparent_entries: (f64, f64, f64),
+    pub(super) apparent_entries: (f64, f64, f64),
     /// The trailing-edge flap's terms.
-    flap: FlapTerms,
+    pub(super) flap: FlapTerms,
 }
 
 /// Total aerodynamic lift (up, N) and moment about the elastic axis (nose-up, N m).

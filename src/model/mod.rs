@@ -14,20 +14,27 @@
 //! where L' and M' are the aerodynamic loads without their apparent-mass (acceleration) terms.
 //! The flap's servo (SPEC section 7) moves on its own: its deflection, rate and acceleration
 //! enter L' and M' as known loads, and the wing does not push back on it.
+//!
+//! The exact derivatives of these equations and of the outputs along a direction (the
+//! tangent-linear equations, for FMI directional derivatives and linearisation about any state)
+//! are [`Model::derivative_tangent`], [`Model::output_tangent`] and [`Model::jacobians`].
 
 pub mod aero;
 pub mod flap;
 pub mod friction;
 pub mod servo;
 pub mod state;
+mod tangent;
 mod trig;
 
 use crate::params::Params;
+use crate::wing::Outputs;
 use aero::{Aerodynamics, Loads};
 use friction::Contacts;
 use nalgebra::{Matrix2, Vector2};
 use servo::Servo;
 pub use state::{Inputs, State, StateRate, INPUT_COUNT, PITCH, PLUNGE, STATE_COUNT};
+pub use tangent::Jacobians;
 
 /// The wing's equations of motion with every coefficient computed once from its [`Params`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -246,6 +253,28 @@ impl Model {
     #[must_use]
     pub fn hinge_moment(&self, state: &State, rate: &StateRate, inputs: &Inputs) -> f64 {
         self.aero.hinge_moment(state, rate, inputs)
+    }
+
+    /// The outputs of SPEC section 4 at `state` under `inputs` with the given friction
+    /// contact modes, as they are (no settling: [`crate::Wing::outputs`] settles them first).
+    #[must_use]
+    #[inline]
+    pub fn outputs(&self, state: &State, inputs: &Inputs, contacts: &Contacts) -> Outputs {
+        let rate = self.derivative(state, inputs, contacts);
+        let loads = self.loads(state, &rate, inputs);
+        Outputs {
+            plunge: state.displacement[PLUNGE],
+            pitch: state.displacement[PITCH],
+            plunge_rate: state.velocity[PLUNGE],
+            pitch_rate: state.velocity[PITCH],
+            plunge_acceleration: rate.acceleration[PLUNGE],
+            pitch_acceleration: rate.acceleration[PITCH],
+            lift: loads.lift,
+            moment: loads.moment,
+            flap: state.flap(),
+            flap_rate: state.flap_rate(),
+            hinge_moment: self.hinge_moment(state, &rate, inputs),
+        }
     }
 
     /// Total mechanical energy (J): kinetic energy of the structure and the apparent mass,

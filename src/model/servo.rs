@@ -16,18 +16,19 @@
 
 use serde::{Deserialize, Serialize};
 
-/// The servo's dynamics and limits. The fields are private because the loop gains are
-/// computed from them once, in [`Servo::new`].
+/// The servo's dynamics and limits. The fields are private to `model` because the loop gains
+/// are computed from them once, in [`Servo::new`]; the tangent-linear equations (`tangent.rs`)
+/// read them to differentiate [`Servo::acceleration`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Servo {
     /// Position limit beta_max (rad), the end stops.
-    position_limit: f64,
+    pub(super) position_limit: f64,
     /// Rate limit beta_dot_max (rad/s).
-    rate_limit: f64,
+    pub(super) rate_limit: f64,
     /// omega / (2 zeta), the position loop's gain (1/s).
-    position_gain: f64,
+    pub(super) position_gain: f64,
     /// 2 zeta omega, the rate loop's gain (1/s).
-    rate_gain: f64,
+    pub(super) rate_gain: f64,
 }
 
 impl Servo {

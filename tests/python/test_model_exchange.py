@@ -5,7 +5,8 @@ its steps.
 
 Compared on the paper's cases: the Fig. 8 limit cycle (xi = 0.09, zeta = 50, V = 15 m/s), its
 amplitude and frequency within 0.1 %, and the number of friction events; cells of the Fig. 11
-map (LCO or decay).
+map (LCO or decay); the linearisation through the directional derivatives is in
+``test_linearisation.py``.
 """
 
 import math
@@ -60,6 +61,8 @@ def test_both_interfaces_are_declared_and_valid(fmu, fmu3):
     for path in (fmu, fmu3):
         md = read_model_description(path, validate=True)
         assert md.modelExchange is not None and md.coSimulation is not None
+        assert md.modelExchange.providesDirectionalDerivative
+        assert md.coSimulation.providesDirectionalDerivative
         assert len(md.derivatives) == 10
         assert md.numberOfEventIndicators == 6
 

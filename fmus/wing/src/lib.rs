@@ -7,6 +7,7 @@
 
 #![warn(missing_docs)]
 
+mod derivatives;
 pub mod variables;
 
 use aeroelastic_wing::analysis::FLUTTER_SEARCH_LIMIT;
@@ -157,6 +158,7 @@ impl TandemModel for WingFmu {
     };
 
     const MODEL_EXCHANGE: bool = true;
+    const DIRECTIONAL_DERIVATIVES: bool = true;
 
     fn variables() -> &'static [Variable<Self>] {
         &variables::VARIABLES
@@ -207,6 +209,17 @@ impl TandemModel for WingFmu {
 
     fn outputs(&self, inputs: &Inputs) -> Outputs {
         self.wing.outputs(inputs)
+    }
+
+    fn directional_derivative(
+        &self,
+        inputs: &Inputs,
+        knowns: &[u32],
+        seed: &[f64],
+        unknowns: &[u32],
+        sensitivity: &mut [f64],
+    ) -> Result<(), String> {
+        self.directional(inputs, knowns, seed, unknowns, sensitivity)
     }
 
     fn check_restored(&self) -> Result<(), String> {

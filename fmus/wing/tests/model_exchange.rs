@@ -488,3 +488,228 @@ fn a_strict_model_exchange_master_runs_figs_7_and_8_to_the_end() {
         );
     }
 }
+
+/// The state derivatives and the computed outputs of a Model Exchange instance, read through
+/// the C API.
+fn evaluate(c: fmi2Component, unknown_outputs: &[u32]) -> Vec<f64> {
+    let mut dx = [0.0; STATE_COUNT];
+    let mut outputs = vec![0.0; unknown_outputs.len()];
+    unsafe {
+        assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), STATE_COUNT), OK);
+        let n = unknown_outputs.len();
+        assert_eq!(
+            fmi2GetReal(c, unknown_outputs.as_ptr(), n, outputs.as_mut_ptr()),
+            OK
+        );
+    }
+    dx.iter().copied().chain(outputs).collect()
+}
+
+#[test]
+fn directional_derivatives_are_the_difference_quotients_limit() {
+    let master = Master::new();
+    let c = fmi2_instance(&master);
+    let states: Vec<u32> = [
+        "y",
+        "alpha",
+        "y_dot",
+        "alpha_dot",
+        "z_wagner_1",
+        "z_wagner_2",
+        "beta",
+        "beta_dot",
+        "z_kussner_1",
+        "z_kussner_2",
+    ]
+    .iter()
+    .map(|n| vr(n))
+    .collect();
+    let inputs: Vec<u32> = ["V_inf", "F_ext", "M_ext", "beta_cmd", "w_gust"]
+        .iter()
+        .map(|n| vr(n))
+        .collect();
+    let derivatives: Vec<u32> = states
+        .iter()
+        .map(|&s| {
+            let name = variables::variable::<WingFmu>(s).unwrap().name;
+            vr(&format!("der({name})"))
+        })
+        .collect();
+    let outputs: Vec<u32> = ["y_ddot", "alpha_ddot", "lift", "moment", "hinge_moment"]
+        .iter()
+        .map(|n| vr(n))
+        .collect();
+    let unknowns: Vec<u32> = derivatives.iter().chain(&outputs).copied().collect();
+    // A moving state in the modes initialization left (both sliding back), the flap deflected
+    // and moving inside its limits, a gust.
+    let x = [0.004, -0.08, -0.05, -0.7, 0.0, 0.0, 0.05, 0.3, 0.0, 0.0];
+    let mut worst = 0.0_f64;
+    unsafe {
+        assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), STATE_COUNT), OK);
+        for (name, value) in [("beta_cmd", 0.06), ("w_gust", 0.2), ("M_ext", 0.01)] {
+            assert_eq!(fmi2SetReal(c, &vr(name), 1, &value), OK);
+        }
+        for (k, &known) in states.iter().chain(&inputs).enumerate() {
+            let mut exact = vec![0.0; unknowns.len()];
+            let status = fmi2GetDirectionalDerivative(
+                c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                &known,
+                1,
+                &1.0,
+                exact.as_mut_ptr(),
+            );
+            assert_eq!(status, OK);
+            // Central differences through the same C API.
+            let h = 1e-6;
+            let shifted = |delta: f64| {
+                if k < STATE_COUNT {
+                    let mut moved = x;
+                    moved[k] += delta;
+                    assert_eq!(fmi2SetContinuousStates(c, moved.as_ptr(), STATE_COUNT), OK);
+                } else {
+                    let mut value = 0.0;
+                    assert_eq!(fmi2GetReal(c, &known, 1, &mut value), OK);
+                    assert_eq!(fmi2SetReal(c, &known, 1, &(value + delta)), OK);
+                }
+                let values = evaluate(c, &outputs);
+                if k < STATE_COUNT {
+                    assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), STATE_COUNT), OK);
+                } else {
+                    let mut value = 0.0;
+                    assert_eq!(fmi2GetReal(c, &known, 1, &mut value), OK);
+                    assert_eq!(fmi2SetReal(c, &known, 1, &(value - delta)), OK);
+                }
+                values
+            };
+            let (up, down) = (shifted(h), shifted(-h));
+            let difference: Vec<f64> = up
+                .iter()
+                .zip(&down)
+                .map(|(u, d)| (u - d) / (2.0 * h))
+                .collect();
+            let scale = difference
+                .iter()
+                .chain(&exact)
+                .fold(1e-9_f64, |m, v| m.max(v.abs()));
+            for (e, d) in exact.iter().zip(&difference) {
+                worst = worst.max((e - d).abs() / scale);
+            }
+        }
+        fmi2FreeInstance(c);
+    }
+    println!(
+        "largest difference of a directional derivative from its difference quotient: {worst:.1e}"
+    );
+    assert!(worst < 1e-6, "{worst}");
+}
+
+#[test]
+fn the_adjoint_is_the_transposed_directional_derivative_and_co_simulation_has_input_columns() {
+    let importer = Importer::new();
+    let token = CString::new(variables::token::<WingFmu>()).unwrap();
+    let (knowns, unknowns) = (
+        [vr("V_inf"), vr("alpha"), vr("M_ext")],
+        [vr("der(alpha_dot)"), vr("lift")],
+    );
+    unsafe {
+        let c = fmi3InstantiateModelExchange(
+            c"adjoint".as_ptr(),
+            token.as_ptr(),
+            null(),
+            false,
+            true,
+            importer.env(),
+            Some(master3::log_message),
+        );
+        assert_eq!(
+            fmi3SetFloat64(c, &vr("V_inf"), 1, &11.0, 1),
+            fmi3Status::fmi3OK
+        );
+        assert_eq!(
+            fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+            fmi3Status::fmi3OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(c), fmi3Status::fmi3OK);
+        // Released from rest, the wing breaks loose at the first event iteration (before it
+        // friction holds it, and its accelerations do not depend on anything).
+        let mut flags = [false; 5];
+        let mut next = 0.0;
+        let [a, b, d, e, f] = &mut flags;
+        let status = fmi3UpdateDiscreteStates(c, a, b, d, e, f, &mut next);
+        assert_eq!(status, fmi3Status::fmi3OK);
+        assert_eq!(fmi3EnterContinuousTimeMode(c), fmi3Status::fmi3OK);
+        // The full 2 x 3 Jacobian, a column at a time, then J^T w for a seed w.
+        let mut jacobian = [[0.0; 3]; 2];
+        for (k, known) in knowns.iter().enumerate() {
+            let mut column = [0.0; 2];
+            let status = fmi3GetDirectionalDerivative(
+                c,
+                unknowns.as_ptr(),
+                2,
+                known,
+                1,
+                &1.0,
+                1,
+                column.as_mut_ptr(),
+                2,
+            );
+            assert_eq!(status, fmi3Status::fmi3OK);
+            jacobian[0][k] = column[0];
+            jacobian[1][k] = column[1];
+        }
+        let w = [0.7, -1.3];
+        let mut adjoint = [0.0; 3];
+        let status = fmi3GetAdjointDerivative(
+            c,
+            unknowns.as_ptr(),
+            2,
+            knowns.as_ptr(),
+            3,
+            w.as_ptr(),
+            2,
+            adjoint.as_mut_ptr(),
+            3,
+        );
+        assert_eq!(status, fmi3Status::fmi3OK);
+        for k in 0..3 {
+            let expected = w[0] * jacobian[0][k] + w[1] * jacobian[1][k];
+            assert!(
+                (adjoint[k] - expected).abs() <= 1e-12 * expected.abs().max(1.0),
+                "{k}"
+            );
+        }
+        assert!(jacobian.iter().flatten().all(|j| *j != 0.0), "{jacobian:?}");
+        fmi3FreeInstance(c);
+    }
+    // Co-simulation: the outputs with respect to the inputs, and a state is no known there.
+    let master = Master::new();
+    let guid = CString::new(variables::token::<WingFmu>()).unwrap();
+    unsafe {
+        let c = fmi2Instantiate(
+            c"cs".as_ptr(),
+            1,
+            guid.as_ptr(),
+            null(),
+            &master.functions,
+            0,
+            1,
+        );
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmi2ExitInitializationMode(c), OK);
+        assert_eq!(fmi2DoStep(c, 0.0, 0.01, 1), OK);
+        let mut d = 0.0;
+        let status =
+            fmi2GetDirectionalDerivative(c, &vr("alpha_ddot"), 1, &vr("M_ext"), 1, &1.0, &mut d);
+        assert_eq!(status, OK);
+        // A moment on the pitch alone accelerates it by the inverse mass matrix's entry: > 0.
+        assert!(d > 0.0, "{d}");
+        let status =
+            fmi2GetDirectionalDerivative(c, &vr("alpha_ddot"), 1, &vr("alpha"), 1, &1.0, &mut d);
+        assert_eq!(status, ERROR);
+        assert!(master.logged("known alpha (value reference 4) is not an input (in co-simulation)"));
+        fmi2FreeInstance(c);
+    }
+}

@@ -1,0 +1,524 @@
+//! The tangent-linear equations: exact forward-mode derivatives of the equations of motion
+//! (SPEC section 2, with the flap and gust of section 7) and of the outputs (SPEC section 4),
+//! for FMI directional derivatives and Model Exchange linearisation about any state.
+//!
+//! Every function here differentiates one value function of the model by hand, term by term,
+//! with the same coefficients: [`Model::derivative`] becomes [`Model::derivative_tangent`] and
+//! [`Model::outputs`] becomes [`Model::output_tangent`]. Given a point (state, inputs), fixed
+//! contact modes and a direction (d_state, d_inputs), each returns the derivative of the value
+//! along that direction, J (d_state, d_inputs): analytic, no finite differences, no allocation.
+//! The values at the point that the derivatives are linear in are computed once ([`Point`]) and
+//! shared by every direction, so [`Model::jacobians`] costs one evaluation of the equations and
+//! fifteen of their (cheaper) tangents.
+//!
+//! What is held fixed, and which side of a kink is taken:
+//!
+//! - **Contact modes** are discrete states and do not move with the direction. A slipping DOF's
+//!   Coulomb friction -limit * direction is constant, so it has no tangent; a stuck DOF has zero
+//!   velocity-rate and acceleration whatever the direction, and the other DOF's acceleration
+//!   comes from its own diagonal mass entry, as in [`friction::resolve`].
+//! - **The fast paths** of the value functions (a flap in line, no gust, no gust lag, a servo at
+//!   rest and not commanded) drop terms that are zero at the point; their derivatives are not,
+//!   so the tangents never drop them.
+//! - **The servo's clamps** (SPEC section 7) are piecewise linear: inside a clamp the clamped
+//!   quantity is constant and its derivative is 0. Exactly on a bound, `f64::clamp` returns its
+//!   argument (it replaces only values strictly below the lower or strictly above the upper
+//!   bound), so the value function is on the unclamped branch there, and so is its tangent:
+//!   derivative 1 at the kink.
+
+use super::aero::{Aerodynamics, JONES_A, JONES_B, KUSSNER_A, KUSSNER_B};
+use super::friction::{self, Contacts};
+use super::servo::Servo;
+use super::state::{Inputs, State, StateRate, INPUT_COUNT, PITCH, PLUNGE, STATE_COUNT};
+use super::Model;
+use crate::params::AeroModel;
+use crate::wing::{Outputs, OUTPUT_COUNT};
+use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
+
+/// The linearisation of the wing at one point, d(rate) = A dx + B du and d(outputs) = C dx +
+/// D du, with the contact modes held fixed.
+///
+/// States in the order of [`State::to_array`] (y, alpha, y', alpha', the two Wagner lags, beta,
+/// beta', the two Küssner lags), inputs in that of [`Inputs::to_array`] (V_inf, F_ext, M_ext,
+/// beta_cmd, w_gust), outputs in that of [`Outputs::to_array`] (y, alpha, y', alpha', y'',
+/// alpha'', lift, moment, beta, beta', hinge moment). Unlike [`crate::linear::StateSpace`] it
+/// keeps every state, also those a quasi-steady wing does not use (their rows and columns are
+/// then zero), and the airspeed as an input.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Jacobians {
+    /// A = d(rate) / d(state) (10 x 10).
+    pub a: SMatrix<f64, STATE_COUNT, STATE_COUNT>,
+    /// B = d(rate) / d(inputs) (10 x 5).
+    pub b: SMatrix<f64, STATE_COUNT, INPUT_COUNT>,
+    /// C = d(outputs) / d(state) (11 x 10).
+    pub c: SMatrix<f64, OUTPUT_COUNT, STATE_COUNT>,
+    /// D = d(outputs) / d(inputs) (11 x 5).
+    pub d: SMatrix<f64, OUTPUT_COUNT, INPUT_COUNT>,
+}
+
+/// The values at the point of linearisation that the tangents are linear in.
+struct Point<'a> {
+    state: &'a State,
+    inputs: &'a Inputs,
+    contacts: &'a Contacts,
+    /// sin(alpha + theta) of the kinematic terms (0 with linear kinematics).
+    sin: f64,
+    /// cos(alpha + theta) of the kinematic terms (1 with linear kinematics).
+    cos: f64,
+    /// The mass matrix M(alpha).
+    mass: Matrix2<f64>,
+    /// The accelerations (y'', alpha'') with the given contact modes.
+    acceleration: Vector2<f64>,
+    /// The three-quarter-chord downwash Q without the gust.
+    downwash: f64,
+    /// The downwash the circulation sees, C Q.
+    effective_downwash: f64,
+}
+
+/// The tangents of the rate and of the intermediate quantities the outputs need too.
+struct Tangent {
+    /// d(rate).
+    rate: StateRate,
+    /// d(C Q).
+    effective_downwash: f64,
+    /// d of the loads without the wing's apparent-mass terms, (-s L', s M').
+    velocity_loads: Vector2<f64>,
+}
+
+impl Model {
+    /// The derivative of [`Model::derivative`]`(state, inputs, contacts)` along the direction
+    /// (`d_state`, `d_inputs`), the contact modes held fixed (see the module docs for the
+    /// kinks): the Jacobian-vector product of the equations of motion, exact and without
+    /// allocation. A stuck DOF's velocity-rate and acceleration have zero tangent.
+    #[must_use]
+    pub fn derivative_tangent(
+        &self,
+        state: &State,
+        inputs: &Inputs,
+        contacts: &Contacts,
+        d_state: &State,
+        d_inputs: &Inputs,
+    ) -> StateRate {
+        let point = self.point(state, inputs, contacts);
+        self.tangent(&point, d_state, d_inputs).rate
+    }
+
+    /// The derivative of [`Model::outputs`]`(state, inputs, contacts)` along the direction
+    /// (`d_state`, `d_inputs`), the contact modes held fixed (no settling, unlike
+    /// [`crate::Wing::outputs`]); exact and without allocation.
+    #[must_use]
+    pub fn output_tangent(
+        &self,
+        state: &State,
+        inputs: &Inputs,
+        contacts: &Contacts,
+        d_state: &State,
+        d_inputs: &Inputs,
+    ) -> Outputs {
+        let point = self.point(state, inputs, contacts);
+        let tangent = self.tangent(&point, d_state, d_inputs);
+        self.outputs_along(&point, &tangent, d_state, d_inputs)
+    }
+
+    /// The Jacobians A, B, C, D at (`state`, `inputs`) with the contact modes held fixed, one
+    /// column per unit direction of [`Model::derivative_tangent`] and
+    /// [`Model::output_tangent`]; on the stack, without allocation.
+    #[must_use]
+    pub fn jacobians(&self, state: &State, inputs: &Inputs, contacts: &Contacts) -> Jacobians {
+        let point = self.point(state, inputs, contacts);
+        let mut jacobians = Jacobians {
+            a: SMatrix::zeros(),
+            b: SMatrix::zeros(),
+            c: SMatrix::zeros(),
+            d: SMatrix::zeros(),
+        };
+        let still = Inputs::default();
+        for column in 0..STATE_COUNT {
+            let mut unit = [0.0; STATE_COUNT];
+            unit[column] = 1.0;
+            let d_state = State::from_array(unit);
+            let tangent = self.tangent(&point, &d_state, &still);
+            let outputs = self.outputs_along(&point, &tangent, &d_state, &still);
+            jacobians
+                .a
+                .set_column(column, &SVector::from(tangent.rate.to_array()));
+            jacobians
+                .c
+                .set_column(column, &SVector::from(outputs.to_array()));
+        }
+        let fixed = State::default();
+        for column in 0..INPUT_COUNT {
+            let mut unit = [0.0; INPUT_COUNT];
+            unit[column] = 1.0;
+            let d_inputs = Inputs::from_array(unit);
+            let tangent = self.tangent(&point, &fixed, &d_inputs);
+            let outputs = self.outputs_along(&point, &tangent, &fixed, &d_inputs);
+            jacobians
+                .b
+                .set_column(column, &SVector::from(tangent.rate.to_array()));
+            jacobians
+                .d
+                .set_column(column, &SVector::from(outputs.to_array()));
+        }
+        jacobians
+    }
+
+    /// The values at the point, computed by the value functions themselves.
+    fn point<'a>(&self, state: &'a State, inputs: &'a Inputs, contacts: &'a Contacts) -> Point<'a> {
+        let (cos, sin) = self.kinematic_terms(state.pitch());
+        let flap_acceleration = self.flap_acceleration(state, inputs);
+        let (mass, applied) = self.mass_and_loads_with(state, inputs, flap_acceleration);
+        let (acceleration, _) = friction::resolve(&mass, &applied, &self.friction_limits, contacts);
+        Point {
+            state,
+            inputs,
+            contacts,
+            sin,
+            cos,
+            mass,
+            acceleration,
+            downwash: self.aero.downwash(state, inputs.airspeed),
+            effective_downwash: self.aero.effective_downwash(state, inputs),
+        }
+    }
+
+    /// The tangent of [`Model::derivative`] at `point` along (`ds`, `du`).
+    fn tangent(&self, point: &Point, ds: &State, du: &Inputs) -> Tangent {
+        let (state, inputs) = (point.state, point.inputs);
+        let aero = &self.aero;
+        let p = &self.params;
+
+        // The servo first: its beta'' is a load on the wing (SPEC section 7).
+        let d_flap_acceleration = self.servo.acceleration_tangent(
+            state.servo[0],
+            inputs.flap_command,
+            ds.servo[0],
+            ds.servo[1],
+            du.flap_command,
+        );
+
+        // The kinematic terms: d cos(alpha + theta) = -sin d alpha, d sin = cos d alpha; with
+        // linear kinematics they are the constants (1, 0).
+        let d_alpha = ds.displacement[PITCH];
+        let (d_cos, d_sin) = if p.kinematic_nonlinearity {
+            (-point.sin * d_alpha, point.cos * d_alpha)
+        } else {
+            (0.0, 0.0)
+        };
+
+        // Aerodynamics: the downwash, what the circulation sees of it, the loads.
+        let d_downwash = aero.downwash_tangent(state, inputs.airspeed, ds, du.airspeed);
+        let d_effective = aero.effective_downwash_tangent(d_downwash, ds, du);
+        let d_velocity_loads = aero.velocity_loads_tangent(
+            state,
+            inputs,
+            point.effective_downwash,
+            ds,
+            du,
+            d_effective,
+            d_flap_acceleration,
+        );
+
+        // The applied loads f of SPEC section 2: centripetal m_w r sin(alpha + theta) alpha'^2,
+        // viscous damping, the springs' tangent stiffness, the external loads.
+        let v = &state.velocity;
+        let dv = &ds.velocity;
+        let d_centripetal =
+            self.imbalance * (d_sin * v[PITCH] * v[PITCH] + point.sin * 2.0 * v[PITCH] * dv[PITCH]);
+        let d_damping = Vector2::new(p.plunge_damping * dv[PLUNGE], p.pitch_damping * dv[PITCH]);
+        let (y, alpha) = (state.plunge(), state.pitch());
+        let d_springs = Vector2::new(
+            p.plunge_stiffness * (1.0 + 3.0 * p.plunge_hardening * y * y) * ds.displacement[PLUNGE],
+            p.pitch_stiffness * (1.0 + 3.0 * p.pitch_hardening * alpha * alpha) * d_alpha,
+        );
+        let d_applied = Vector2::new(d_centripetal + du.external_force, du.external_moment)
+            - d_damping
+            - d_springs
+            + d_velocity_loads;
+
+        // M q'' = f + friction: d q'' = M^-1 (df - dM q''), dM only in M12 = M21.
+        let d_mass_coupling = self.imbalance * d_cos;
+        let d_acceleration = acceleration_tangent(
+            &point.mass,
+            d_mass_coupling,
+            &point.acceleration,
+            &d_applied,
+            point.contacts,
+        );
+        let mut d_velocity = ds.velocity;
+        for dof in [PLUNGE, PITCH] {
+            if point.contacts[dof].is_stuck() {
+                d_velocity[dof] = 0.0;
+            }
+        }
+
+        Tangent {
+            rate: StateRate {
+                velocity: d_velocity,
+                acceleration: d_acceleration,
+                aero_lag: aero.lag_rates_tangent(
+                    state,
+                    inputs.airspeed,
+                    point.downwash,
+                    ds,
+                    du.airspeed,
+                    d_downwash,
+                ),
+                servo: Vector2::new(ds.servo[1], d_flap_acceleration),
+                gust_lag: aero.gust_lag_rates_tangent(state, inputs, ds, du),
+            },
+            effective_downwash: d_effective,
+            velocity_loads: d_velocity_loads,
+        }
+    }
+
+    /// The tangent of [`Model::outputs`] from the tangent of the rate at the same point.
+    fn outputs_along(&self, point: &Point, tangent: &Tangent, ds: &State, du: &Inputs) -> Outputs {
+        let d_acceleration = tangent.rate.acceleration;
+        // Aerodynamics::loads: the apparent-mass entries are constants.
+        let (m11, m12, m22) = self.aero.apparent_mass_entries();
+        let vl = tangent.velocity_loads;
+        Outputs {
+            plunge: ds.displacement[PLUNGE],
+            pitch: ds.displacement[PITCH],
+            plunge_rate: ds.velocity[PLUNGE],
+            pitch_rate: ds.velocity[PITCH],
+            plunge_acceleration: d_acceleration[PLUNGE],
+            pitch_acceleration: d_acceleration[PITCH],
+            lift: -vl[PLUNGE] + m11 * d_acceleration[PLUNGE] + m12 * d_acceleration[PITCH],
+            moment: vl[PITCH] - m12 * d_acceleration[PLUNGE] - m22 * d_acceleration[PITCH],
+            flap: ds.servo[0],
+            flap_rate: ds.servo[1],
+            hinge_moment: self.aero.hinge_moment_tangent(
+                point.state,
+                point.inputs,
+                point.effective_downwash,
+                ds,
+                du,
+                tangent,
+            ),
+        }
+    }
+}
+
+/// The tangent of the accelerations of [`friction::resolve`] with the contact modes fixed:
+/// `d_coupling` is dM12 = dM21, `acceleration` the accelerations at the point, `d_applied` df.
+/// The Coulomb loads of slipping DOFs are constants; a stuck DOF's acceleration is 0.
+#[inline]
+fn acceleration_tangent(
+    mass: &Matrix2<f64>,
+    d_coupling: f64,
+    acceleration: &Vector2<f64>,
+    d_applied: &Vector2<f64>,
+    contacts: &Contacts,
+) -> Vector2<f64> {
+    match (contacts[PLUNGE].is_stuck(), contacts[PITCH].is_stuck()) {
+        (false, false) => {
+            // M dq'' = df - dM q'', by the same Cramer's rule as the value.
+            let rhs = Vector2::new(
+                d_applied[PLUNGE] - d_coupling * acceleration[PITCH],
+                d_applied[PITCH] - d_coupling * acceleration[PLUNGE],
+            );
+            let det = mass[(0, 0)] * mass[(1, 1)] - mass[(0, 1)] * mass[(1, 0)];
+            Vector2::new(
+                (mass[(1, 1)] * rhs[0] - mass[(0, 1)] * rhs[1]) / det,
+                (mass[(0, 0)] * rhs[1] - mass[(1, 0)] * rhs[0]) / det,
+            )
+        }
+        // The diagonal entries do not depend on alpha, so only df is left.
+        (true, false) => Vector2::new(0.0, d_applied[PITCH] / mass[(1, 1)]),
+        (false, true) => Vector2::new(d_applied[PLUNGE] / mass[(0, 0)], 0.0),
+        (true, true) => Vector2::zeros(),
+    }
+}
+
+/// True when `f64::clamp(x, -limit, limit)` returns `x` itself: the unclamped branch, bounds
+/// included (see the module docs).
+#[inline]
+fn passes_clamp(x: f64, limit: f64) -> bool {
+    !(x < -limit || x > limit)
+}
+
+impl Servo {
+    /// The tangent of [`Servo::acceleration`] along (`d_position`, `d_rate`, `d_command`):
+    /// 2 zeta omega (d rate_command - d beta'), where a clamped quantity has zero tangent (the
+    /// value is affine in beta', so beta' itself does not enter).
+    /// The value's shortcut at rest (0 when beta, beta' and beta_cmd are all 0) is the full
+    /// formula's value there, unclamped, so the tangent there is the unsaturated one.
+    fn acceleration_tangent(
+        &self,
+        position: f64,
+        command: f64,
+        d_position: f64,
+        d_rate: f64,
+        d_command: f64,
+    ) -> f64 {
+        let target = command.clamp(-self.position_limit, self.position_limit);
+        let d_target = if passes_clamp(command, self.position_limit) {
+            d_command
+        } else {
+            0.0
+        };
+        let rate_command = self.position_gain * (target - position);
+        let d_rate_command = if passes_clamp(rate_command, self.rate_limit) {
+            self.position_gain * (d_target - d_position)
+        } else {
+            0.0
+        };
+        self.rate_gain * (d_rate_command - d_rate)
+    }
+}
+
+impl Aerodynamics {
+    /// The tangent of [`Aerodynamics::downwash`], Q = y' + V (alpha + theta) + b (1/2 - a)
+    /// alpha' + (V/pi) T10 beta + (b / 2 pi) T11 beta', flap terms always included.
+    fn downwash_tangent(&self, state: &State, airspeed: f64, ds: &State, d_airspeed: f64) -> f64 {
+        let f = &self.flap;
+        ds.velocity[PLUNGE]
+            + d_airspeed * (state.pitch() + self.static_angle)
+            + airspeed * ds.displacement[PITCH]
+            + self.rear_arm * ds.velocity[PITCH]
+            + f.downwash_position * (d_airspeed * state.servo[0] + airspeed * ds.servo[0])
+            + f.downwash_rate * ds.servo[1]
+    }
+
+    /// The tangent of [`Aerodynamics::effective_downwash`] from that of Q: the gust enters
+    /// at once with C = 1, through the Küssner lags with unsteady aerodynamics (psi(0) = 0).
+    fn effective_downwash_tangent(&self, d_downwash: f64, ds: &State, du: &Inputs) -> f64 {
+        match self.model {
+            AeroModel::QuasiSteady => d_downwash + du.gust_velocity,
+            AeroModel::Unsteady => {
+                (1.0 - JONES_A[0] - JONES_A[1]) * d_downwash
+                    + JONES_A[0] * JONES_B[0] * ds.aero_lag[0]
+                    + JONES_A[1] * JONES_B[1] * ds.aero_lag[1]
+                    + KUSSNER_A[0] * KUSSNER_B[0] * ds.gust_lag[0]
+                    + KUSSNER_A[1] * KUSSNER_B[1] * ds.gust_lag[1]
+            }
+        }
+    }
+
+    /// The tangent of [`Aerodynamics::velocity_loads`]: `effective_downwash` is C Q at the
+    /// point, `d_effective` its tangent, `d_flap_acceleration` that of beta''. The products
+    /// with V give V-tangents everywhere (V C Q, V alpha', V beta', V^2 beta).
+    #[allow(clippy::too_many_arguments)]
+    fn velocity_loads_tangent(
+        &self,
+        state: &State,
+        inputs: &Inputs,
+        effective_downwash: f64,
+        ds: &State,
+        du: &Inputs,
+        d_effective: f64,
+        d_flap_acceleration: f64,
+    ) -> Vector2<f64> {
+        let (v, dv) = (inputs.airspeed, du.airspeed);
+        let d_circulatory = self.lift_slope * (dv * effective_downwash + v * d_effective);
+        let d_apparent = self.apparent_mass * (dv * state.velocity[PITCH] + v * ds.velocity[PITCH]);
+        let d_lift = d_apparent + d_circulatory;
+        let d_moment = -d_apparent * self.rear_arm + self.front_arm * d_circulatory;
+        let f = &self.flap;
+        let (beta, beta_rate) = (state.servo[0], state.servo[1]);
+        let (d_beta, d_beta_rate) = (ds.servo[0], ds.servo[1]);
+        let d_flap_lift = f.lift_rate * (dv * beta_rate + v * d_beta_rate)
+            + f.lift_acceleration * d_flap_acceleration;
+        let d_flap_moment = f.moment_position * (2.0 * v * dv * beta + v * v * d_beta)
+            + f.moment_rate * (dv * beta_rate + v * d_beta_rate)
+            + f.moment_acceleration * d_flap_acceleration;
+        Vector2::new(-(d_lift + d_flap_lift), d_moment + d_flap_moment)
+    }
+
+    /// The tangent of [`Aerodynamics::lag_rates`], z_i' = (V/b) (Q - B_i z_i): reduced time
+    /// runs at V/b, so a change of V changes every lag rate in proportion.
+    fn lag_rates_tangent(
+        &self,
+        state: &State,
+        airspeed: f64,
+        downwash: f64,
+        ds: &State,
+        d_airspeed: f64,
+        d_downwash: f64,
+    ) -> Vector2<f64> {
+        match self.model {
+            AeroModel::QuasiSteady => Vector2::zeros(),
+            AeroModel::Unsteady => {
+                let (rate, d_rate) = (airspeed / self.semichord, d_airspeed / self.semichord);
+                Vector2::from_fn(|i, _| {
+                    d_rate * (downwash - JONES_B[i] * state.aero_lag[i])
+                        + rate * (d_downwash - JONES_B[i] * ds.aero_lag[i])
+                })
+            }
+        }
+    }
+
+    /// The tangent of [`Aerodynamics::gust_lag_rates`], z_g,i' = (V/b) (w_g - B_i z_g,i).
+    fn gust_lag_rates_tangent(
+        &self,
+        state: &State,
+        inputs: &Inputs,
+        ds: &State,
+        du: &Inputs,
+    ) -> Vector2<f64> {
+        match self.model {
+            AeroModel::QuasiSteady => Vector2::zeros(),
+            AeroModel::Unsteady => {
+                let rate = inputs.airspeed / self.semichord;
+                let d_rate = du.airspeed / self.semichord;
+                Vector2::from_fn(|i, _| {
+                    d_rate * (inputs.gust_velocity - KUSSNER_B[i] * state.gust_lag[i])
+                        + rate * (du.gust_velocity - KUSSNER_B[i] * ds.gust_lag[i])
+                })
+            }
+        }
+    }
+
+    /// The tangent of [`Aerodynamics::hinge_moment`] with the rate's tangent in `tangent`.
+    fn hinge_moment_tangent(
+        &self,
+        state: &State,
+        inputs: &Inputs,
+        effective_downwash: f64,
+        ds: &State,
+        du: &Inputs,
+        tangent: &Tangent,
+    ) -> f64 {
+        let (v, dv) = (inputs.airspeed, du.airspeed);
+        let h = &self.flap.hinge;
+        let d_acceleration = tangent.rate.acceleration;
+        h[0] * (dv * state.velocity[PITCH] + v * ds.velocity[PITCH])
+            + h[1] * d_acceleration[PITCH]
+            + h[2] * (2.0 * v * dv * state.servo[0] + v * v * ds.servo[0])
+            + h[3] * (dv * state.servo[1] + v * ds.servo[1])
+            + h[4] * tangent.rate.servo[1]
+            + h[5] * d_acceleration[PLUNGE]
+            + h[6] * (dv * effective_downwash + v * tangent.effective_downwash)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::params::Params;
+
+    /// At a kink the tangent is the one-sided derivative from the side the value is on: the
+    /// unclamped one, since `f64::clamp` returns its argument on a bound.
+    #[test]
+    fn on_a_servo_kink_the_tangent_takes_the_unclamped_side() {
+        let servo = Params::default().servo();
+        let (limit, gain) = (servo.position_limit, servo.position_gain);
+        let slope = |position: f64, command: f64| {
+            servo.acceleration_tangent(position, command, 0.0, 0.0, 1.0)
+        };
+        let inside = servo.rate_gain * gain;
+        // The command exactly on its clip, the rate loop unsaturated: d beta'' / d beta_cmd is
+        // the inner side's, and just past the clip it is 0.
+        let near = limit - 0.5 * servo.rate_limit / gain;
+        assert_eq!(slope(near, limit), inside);
+        assert_eq!(slope(near, limit * (1.0 + 1e-12)), 0.0);
+        // The rate loop exactly at its limit: position gain * (target - beta) = beta_dot_max.
+        let position = -servo.rate_limit / gain;
+        assert_eq!(gain * (0.0 - position), servo.rate_limit);
+        assert_eq!(slope(position, 0.0), inside);
+        assert_eq!(slope(position * (1.0 + 1e-9), 0.0), 0.0);
+        // The value's shortcut at rest: the unsaturated slope, not the shortcut's constant 0.
+        assert_eq!(slope(0.0, 0.0), inside);
+    }
+}
