@@ -1,5 +1,6 @@
-//! The fuzzer's bytes decoded into a sequence of FMI 3.0 calls on the wing FMU, by the same
-//! interpreter as `fmus/wing/tests/random_calls.rs` (`call_sequence3`). As `fmi2_calls`.
+//! The fuzzer's bytes decoded into a sequence of FMI 3.0 co-simulation calls on the wing FMU,
+//! by the same interpreter as `fmus/wing/tests/random_calls.rs` (`fmus/wing/tests/harness`).
+//! As `fmi2_calls`.
 //!
 //! `cargo +nightly fuzz run fmi3_calls` (from `fuzz/`).
 
@@ -11,18 +12,16 @@ mod master2;
 #[path = "../../fmus/wing/tests/master3/mod.rs"]
 mod master3;
 
-#[path = "../../fmus/wing/tests/call_sequence/mod.rs"]
-mod call_sequence;
+#[path = "../../fmus/wing/tests/harness/mod.rs"]
+mod harness;
 
-#[path = "../../fmus/wing/tests/call_sequence3/mod.rs"]
-mod call_sequence3;
-
+use harness::{fmi3::Fmi3Cs, Calls, Source};
 use libfuzzer_sys::fuzz_target;
 
 /// At most this many operations per input (see `fmi2_calls`).
 const OPERATIONS: usize = 400;
 
 fuzz_target!(|data: &[u8]| {
-    let mut calls = call_sequence3::Calls3::new();
-    calls.run(&mut call_sequence::Source::bytes(data), OPERATIONS);
+    let mut calls = Calls::<Fmi3Cs>::new();
+    calls.run(&mut Source::bytes(data), OPERATIONS);
 });

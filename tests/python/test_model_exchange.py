@@ -61,8 +61,13 @@ def test_both_interfaces_are_declared_and_valid(fmu, fmu3):
     for path in (fmu, fmu3):
         md = read_model_description(path, validate=True)
         assert md.modelExchange is not None and md.coSimulation is not None
-        assert md.modelExchange.providesDirectionalDerivative
-        assert md.coSimulation.providesDirectionalDerivative
+        for interface in (md.modelExchange, md.coSimulation):
+            if md.fmiVersion == "2.0":
+                assert interface.providesDirectionalDerivative
+            else:
+                # fmpy reads FMI 3.0's providesDirectionalDerivatives (plural) into nothing;
+                # the adjoint flag, which it does read, is declared with it.
+                assert interface.providesAdjointDerivatives
         assert len(md.derivatives) == 10
         assert md.numberOfEventIndicators == 6
 

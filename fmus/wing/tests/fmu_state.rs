@@ -5,6 +5,7 @@
 //! Every test runs through each version's API ([`both_versions::Fmu`]).
 
 mod both_versions;
+mod harness;
 mod master2;
 mod master3;
 

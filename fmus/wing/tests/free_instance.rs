@@ -4,6 +4,7 @@
 //! live on this thread's heap are the same before fmi2Instantiate and after fmi2FreeInstance.
 
 mod both_versions;
+mod harness;
 mod master2;
 mod master3;
 

@@ -1,18 +1,19 @@
-//! Randomised call sequences over the FMI 2.0 C API (issue 8): thousands of calls of random
-//! functions with random, nonsense and hostile arguments on a few instances, checked after
-//! each call as `call_sequence` describes (no crash, no panic, only the statuses FMI allows,
-//! every refusal logged, finite values after every accepted step).
+//! Randomised call sequences over the C APIs (issue 8), one test per FMI version and interface:
+//! thousands of calls of random functions with random, nonsense and hostile arguments on a few
+//! instances, checked after each call as `harness::calls` describes (no crash, no panic, only
+//! the statuses FMI allows, every refusal logged, finite values after every accepted step).
 //!
 //! The generator is seeded, so a failure names its seed and replays: `ROBUST_SEEDS=first..last`
 //! (or one seed) chooses the runs, `ROBUST_CALLS` the calls per run.
 
-mod call_sequence;
-mod call_sequence3;
+mod harness;
 mod master2;
 mod master3;
 
-use call_sequence::{count_panics, Calls, Report, Source};
-use call_sequence3::Calls3;
+use harness::calls::count_panics;
+use harness::fmi2::Fmi2Cs;
+use harness::fmi3::Fmi3Cs;
+use harness::{Calls, Interface, Report, Source};
 
 fn seeds() -> std::ops::RangeInclusive<u64> {
     match std::env::var("ROBUST_SEEDS") {
@@ -28,25 +29,31 @@ fn calls_per_run() -> usize {
     std::env::var("ROBUST_CALLS").map_or(1_500, |n| n.parse().unwrap())
 }
 
-/// Runs every seed through `run`, naming the seed of a failure, and returns the sum.
-fn over_seeds(version: &str, run: impl Fn(&mut Source) -> Report) -> Report {
+/// Runs every seed through interface `I`, naming the seed of a failure, and returns the sum.
+fn over_seeds<I: Interface>() -> Report {
     count_panics();
     let mut total = Report::default();
     let started = std::time::Instant::now();
     for seed in seeds() {
         let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            run(&mut Source::seeded(seed))
+            let mut calls = Calls::<I>::new();
+            calls.run(&mut Source::seeded(seed), calls_per_run());
+            calls.report
         }));
         match result {
             Ok(report) => total += report,
             Err(e) => {
-                eprintln!("{version}: seed {seed} failed (replay: ROBUST_SEEDS={seed})");
+                eprintln!(
+                    "{}: seed {seed} failed (replay: ROBUST_SEEDS={seed})",
+                    I::NAME
+                );
                 std::panic::resume_unwind(e);
             }
         }
     }
     eprintln!(
-        "{version}: {total:?} in {:.1} s",
+        "{}: {total:?} in {:.1} s",
+        I::NAME,
         started.elapsed().as_secs_f64()
     );
     total
@@ -54,22 +61,12 @@ fn over_seeds(version: &str, run: impl Fn(&mut Source) -> Report) -> Report {
 
 #[test]
 fn random_fmi2_call_sequences_are_answered_as_fmi_allows() {
-    let total = over_seeds("FMI 2.0", |source| {
-        let mut calls = Calls::new();
-        calls.run(source, calls_per_run());
-        calls.report
-    });
-    assert_coverage(total);
+    assert_coverage(over_seeds::<Fmi2Cs>());
 }
 
 #[test]
 fn random_fmi3_call_sequences_are_answered_as_fmi_allows() {
-    let total = over_seeds("FMI 3.0", |source| {
-        let mut calls = Calls3::new();
-        calls.run(source, calls_per_run());
-        calls.report
-    });
-    assert_coverage(total);
+    assert_coverage(over_seeds::<Fmi3Cs>());
 }
 
 fn assert_coverage(total: Report) {

@@ -1,5 +1,5 @@
 //! Bugs found by the randomised call sequences and the fuzzer (issue 8), each reduced to the
-//! few calls that show it. An ignored test is a bug not fixed yet: `call_sequence::KNOWN_BUGS`
+//! few calls that show it. An ignored test is a bug not fixed yet: `harness::source::KNOWN_BUGS`
 //! keeps the harness from generating its input until it is; un-ignore both together.
 
 mod master2;

@@ -51,7 +51,9 @@ fn packaged(version: &str) -> PathBuf {
             "building the FMU failed ({status}); run `cargo build-fmu` to see why"
         );
     });
-    let fmu = root.join(format!("target/fmu/{version}/AeroelasticWing.fmu"));
+    // Where the packager writes: CARGO_TARGET_DIR (from the root it runs in), else target/.
+    let target = std::env::var_os("CARGO_TARGET_DIR").map_or(root.join("target"), |t| root.join(t));
+    let fmu = target.join(format!("fmu/{version}/AeroelasticWing.fmu"));
     assert!(
         fmu.is_file(),
         "{} is missing; run `cargo build-fmu`",
