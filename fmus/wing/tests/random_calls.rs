@@ -11,8 +11,8 @@ mod master2;
 mod master3;
 
 use harness::calls::count_panics;
-use harness::fmi2::Fmi2Cs;
-use harness::fmi3::Fmi3Cs;
+use harness::fmi2::{Fmi2Cs, Fmi2Me};
+use harness::fmi3::{Fmi3Cs, Fmi3Me};
 use harness::{Calls, Interface, Report, Source};
 
 fn seeds() -> std::ops::RangeInclusive<u64> {
@@ -67,6 +67,30 @@ fn random_fmi2_call_sequences_are_answered_as_fmi_allows() {
 #[test]
 fn random_fmi3_call_sequences_are_answered_as_fmi_allows() {
     assert_coverage(over_seeds::<Fmi3Cs>());
+}
+
+#[test]
+fn random_fmi2_model_exchange_call_sequences_are_answered_as_fmi_allows() {
+    assert_exchange_coverage(over_seeds::<Fmi2Me>());
+}
+
+#[test]
+fn random_fmi3_model_exchange_call_sequences_are_answered_as_fmi_allows() {
+    assert_exchange_coverage(over_seeds::<Fmi3Me>());
+}
+
+/// Model Exchange has no steps (DoStep is refused): the run must have made calls, accepted
+/// and refused, and replayed states.
+fn assert_exchange_coverage(total: Report) {
+    if seeds().count() >= 40 && calls_per_run() >= 1_500 {
+        assert!(total.calls >= 50_000, "{total:?}");
+        assert!(total.ok >= 10_000 && total.error >= 1_000, "{total:?}");
+        assert!(total.steps == 0, "{total:?}");
+        assert!(
+            total.replays >= 50 && total.resealed_accepted >= 10,
+            "{total:?}"
+        );
+    }
 }
 
 fn assert_coverage(total: Report) {

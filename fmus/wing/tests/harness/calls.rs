@@ -225,6 +225,9 @@ pub enum Op {
     EnterStepMode,
     /// fmi3Get/SetBinary, fmi3Get/SetClock.
     BinaryOrClock,
+    /// Model Exchange: one of its functions (time, states, derivatives, event indicators,
+    /// nominals, the modes), with arguments sensible, nonsense and hostile.
+    Exchange,
 }
 
 /// The values of one Get or Set call, of one type.
@@ -544,7 +547,8 @@ impl<I: Interface> Calls<I> {
             | Op::GetString
             | Op::SetString
             | Op::EnterStepMode
-            | Op::BinaryOrClock => I::operate(self, op, slot, source),
+            | Op::BinaryOrClock
+            | Op::Exchange => I::operate(self, op, slot, source),
         }
     }
 

@@ -3,7 +3,8 @@
 //! queries, the String accessors).
 
 use super::calls::{Calls, Op, Type, Values};
-use super::source::{instance_name, maybe_null, maybe_null_mut, token_argument, Source};
+use super::source::Source;
+use super::source::{instance_name, maybe_null, maybe_null_mut, special_real, token_argument};
 use super::state_machine::{Path, State, Table};
 use super::{ins, out, Api, Call, Experiment, Fixture, FmuState, Importer, Instance};
 use super::{Instantiation, Interface, Names, Status, Step};
@@ -18,6 +19,9 @@ pub struct Fmi2;
 
 /// FMI 2.0 co-simulation.
 pub struct Fmi2Cs;
+
+/// FMI 2.0 Model Exchange.
+pub struct Fmi2Me;
 
 fn status(s: fmi2Status) -> Status {
     match s {
@@ -81,7 +85,6 @@ impl Api for Fmi2 {
         do_step: "fmi2DoStep",
         current_time: "fmi2GetRealStatus(fmi2LastSuccessfulTime)",
     };
-    const TABLE: Table = TABLE;
     const SETUP_EXPERIMENT: bool = true;
 
     type Status = fmi2Status;
@@ -198,6 +201,15 @@ impl Api for Fmi2 {
     unsafe fn current_time(c: Instance, t: *mut f64) -> fmi2Status {
         fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, t)
     }
+    unsafe fn enter_event_mode(c: Instance) -> fmi2Status {
+        fmi2EnterEventMode(c)
+    }
+    unsafe fn update_discrete_states(c: Instance) -> fmi2Status {
+        fmi2NewDiscreteStates(c, &mut event_info())
+    }
+    unsafe fn enter_continuous_time_mode(c: Instance) -> fmi2Status {
+        fmi2EnterContinuousTimeMode(c)
+    }
 
     fn every_function() -> Vec<(&'static str, Call<Self>)> {
         plain_calls![Fmi2, f:
@@ -226,6 +238,56 @@ impl Api for Fmi2 {
     }
 }
 
+/// An fmi2Instantiate drawn from `source` (some arguments invalid, some asking for the other
+/// interface); an instance of `interface` is kept, one of the other freed at once.
+fn instantiation<'a>(
+    source: &mut Source,
+    token: &'a CStr,
+    importer: &Master,
+    interface: fmi2Type,
+) -> Instantiation<'a> {
+    let name = instance_name(source);
+    let fmu_type = source.pick(&[1, 1, 1, 1, 0, 2, -1]);
+    let guid = token_argument(source, token);
+    let logger = !source.one_in(10);
+    let mut functions = importer.functions;
+    if !logger {
+        functions.logger = None;
+    }
+    let null_functions = !logger && source.one_in(2);
+    let logging_on = source.pick(&[0, 1, 2]);
+    Instantiation {
+        what: format!(
+            "fmi2Instantiate({name:?}, {fmu_type}, {guid:?}, logger {logger}, \
+             callbacks {}, loggingOn {logging_on})",
+            if null_functions { "NULL" } else { "given" }
+        ),
+        // Model Exchange is offered too: such an instance is valid, and freed at once
+        // (the Model Exchange interface has harnesses of its own).
+        valid: name.is_some_and(|n| !n.is_empty())
+            && (fmu_type == FMI2_CO_SIMULATION || fmu_type == FMI2_MODEL_EXCHANGE)
+            && guid == Some(token),
+        logger,
+        logging_on: logging_on != 0,
+        keep: fmu_type == interface,
+        // SAFETY: NULL or NUL-terminated strings, NULL or valid callbacks whose environment
+        // (the Master's log) outlives the instance; the FMU copies the callbacks.
+        call: Box::new(move || unsafe {
+            let functions: *const fmi2CallbackFunctions =
+                if null_functions { null() } else { &functions };
+            fmi2Instantiate(
+                name.map_or(null(), CStr::as_ptr),
+                fmu_type,
+                guid.map_or(null(), CStr::as_ptr),
+                null(),
+                functions,
+                0,
+                logging_on,
+            )
+        }),
+    }
+}
+
 fn event_info() -> fmi2EventInfo {
     fmi2EventInfo {
         newDiscreteStatesNeeded: 0,
@@ -237,6 +299,7 @@ fn event_info() -> fmi2EventInfo {
     }
 }
 
+use State::{ContinuousTimeMode, EventMode};
 use State::{Error, InitializationMode, Instantiated, StepFailed, StepMode, Terminated};
 
 /// FMI 2.0 (fmi-standard v2.0.5) section 4.2.4, "State Machine of Calling Sequence from Master
@@ -320,6 +383,7 @@ impl Interface for Fmi2Cs {
     ];
     const UNSUPPORTED: usize = 13;
     const DERIVATIVES: usize = 1;
+    const TABLE: Table = TABLE;
     const PATHS: &'static [(Path, State)] = &[
         (Path::Instantiated, Instantiated),
         (Path::InitializationMode, InitializationMode),
@@ -334,46 +398,7 @@ impl Interface for Fmi2Cs {
         token: &'a CStr,
         importer: &Master,
     ) -> Instantiation<'a> {
-        let name = instance_name(source);
-        let fmu_type = source.pick(&[1, 1, 1, 1, 0, 2, -1]);
-        let guid = token_argument(source, token);
-        let logger = !source.one_in(10);
-        let mut functions = importer.functions;
-        if !logger {
-            functions.logger = None;
-        }
-        let null_functions = !logger && source.one_in(2);
-        let logging_on = source.pick(&[0, 1, 2]);
-        Instantiation {
-            what: format!(
-                "fmi2Instantiate({name:?}, {fmu_type}, {guid:?}, logger {logger}, \
-                 callbacks {}, loggingOn {logging_on})",
-                if null_functions { "NULL" } else { "given" }
-            ),
-            // Model Exchange is offered too: such an instance is valid, and freed at once
-            // (the Model Exchange interface has harnesses of its own).
-            valid: name.is_some_and(|n| !n.is_empty())
-                && (fmu_type == FMI2_CO_SIMULATION || fmu_type == FMI2_MODEL_EXCHANGE)
-                && guid == Some(token),
-            logger,
-            logging_on: logging_on != 0,
-            keep: fmu_type == FMI2_CO_SIMULATION,
-            // SAFETY: NULL or NUL-terminated strings, NULL or valid callbacks whose environment
-            // (the Master's log) outlives the instance; the FMU copies the callbacks.
-            call: Box::new(move || unsafe {
-                let functions: *const fmi2CallbackFunctions =
-                    if null_functions { null() } else { &functions };
-                fmi2Instantiate(
-                    name.map_or(null(), CStr::as_ptr),
-                    fmu_type,
-                    guid.map_or(null(), CStr::as_ptr),
-                    null(),
-                    functions,
-                    0,
-                    logging_on,
-                )
-            }),
-        }
+        instantiation(source, token, importer, FMI2_CO_SIMULATION)
     }
 
     unsafe fn instantiate(importer: &Master, token: &CStr) -> Instance {
@@ -510,6 +535,221 @@ fn strings(calls: &mut Calls<Fmi2Cs>, get: bool, slot: Option<usize>, source: &m
     if !vrs.is_empty() && status != Status::Error {
         calls.fail(format!(
             "{name}({vrs:?}) on an FMU without strings returned {status:?}"
+        ));
+    }
+}
+
+/// FMI 2.0 section 3.2.3, "State Machine of Calling Sequence" of Model Exchange: the table of
+/// functions against instantiated, Initialization Mode, Event Mode, Continuous-Time Mode,
+/// terminated and error (a numbered cell, a condition on the variable, is an allowed call:
+/// fmi2SetReal in Continuous-Time Mode for continuous inputs, the other setters not there).
+pub const ME_TABLE: Table = Table {
+    columns: &[
+        ("instantiated", &[Instantiated]),
+        ("Initialization Mode", &[InitializationMode]),
+        ("Event Mode", &[EventMode]),
+        ("Continuous-Time Mode", &[ContinuousTimeMode]),
+        ("terminated", &[Terminated]),
+        ("error", &[Error]),
+    ],
+    rows: "
+        #                                   inst init evnt cont term error
+        fmi2SetDebugLogging                 x    x    x    x    x    x
+        fmi2FreeInstance                    x    x    x    x    x    x
+        fmi2SetupExperiment                 x    .    .    .    .    .
+        fmi2EnterInitializationMode         x    .    .    .    .    .
+        fmi2ExitInitializationMode          .    x    .    .    .    .
+        fmi2Terminate                       .    .    x    x    .    .
+        fmi2Reset                           x    x    x    x    x    x
+        fmi2GetReal                         .    x    x    x    x    x
+        fmi2GetInteger                      .    x    x    x    x    x
+        fmi2GetBoolean                      .    x    x    x    x    x
+        fmi2GetString                       .    x    x    x    x    x
+        fmi2SetReal                         x    x    x    x    .    .
+        fmi2SetInteger                      x    x    x    .    .    .
+        fmi2SetBoolean                      x    x    x    .    .    .
+        fmi2SetString                       x    x    x    .    .    .
+        fmi2GetFMUstate                     x    x    x    x    x    x
+        fmi2SetFMUstate                     x    x    x    x    x    x
+        fmi2FreeFMUstate                    x    x    x    x    x    x
+        fmi2SerializedFMUstateSize          x    x    x    x    x    x
+        fmi2SerializeFMUstate               x    x    x    x    x    x
+        fmi2DeSerializeFMUstate             x    x    x    x    x    x
+        fmi2GetDirectionalDerivative        .    x    x    x    x    x
+        fmi2EnterEventMode                  .    .    x    x    .    .
+        fmi2NewDiscreteStates               .    .    x    .    .    .
+        fmi2EnterContinuousTimeMode         .    .    x    .    .    .
+        fmi2CompletedIntegratorStep         .    .    .    x    .    .
+        fmi2SetTime                         .    .    x    x    .    .
+        fmi2SetContinuousStates             .    .    .    x    .    .
+        fmi2GetDerivatives                  .    .    x    x    x    x
+        fmi2GetEventIndicators              .    x    x    x    x    x
+        fmi2GetContinuousStates             .    x    x    x    x    x
+        fmi2GetNominalsOfContinuousStates   x    .    x    x    x    x
+        # Co-simulation: not in the Model Exchange table. A Model Exchange instance answers
+        # them in every state as not supported, rather than with an illegal call sequence.
+        fmi2SetRealInputDerivatives         x    x    x    x    x    x
+        fmi2GetRealOutputDerivatives        x    x    x    x    x    x
+        fmi2DoStep                          x    x    x    x    x    x
+        fmi2CancelStep                      x    x    x    x    x    x
+        fmi2GetStatus                       x    x    x    x    x    x
+        fmi2GetRealStatus                   x    x    x    x    x    x
+        fmi2GetIntegerStatus                x    x    x    x    x    x
+        fmi2GetBooleanStatus                x    x    x    x    x    x
+        fmi2GetStringStatus                 x    x    x    x    x    x
+    ",
+};
+
+// ---- Model Exchange ----------------------------------------------------------------------------
+
+impl Interface for Fmi2Me {
+    type Api = Fmi2;
+    const NAME: &'static str = "FMI 2.0 Model Exchange";
+    #[rustfmt::skip]
+    const OPS: &'static [(Op, usize)] = &[
+        (Op::Instantiate, 2), (Op::Free, 1), (Op::Setup, 3), (Op::Enter, 3), (Op::Exit, 3),
+        (Op::Terminate, 1), (Op::Reset, 1), (Op::Logging, 2),
+        (Op::Get(Type::Real), 4), (Op::Get(Type::Integer), 2), (Op::Get(Type::Boolean), 2),
+        (Op::Set(Type::Real), 8), (Op::Set(Type::Integer), 2), (Op::Set(Type::Boolean), 2),
+        (Op::GetState, 3), (Op::SetState, 3), (Op::FreeState, 2), (Op::StateSize, 1),
+        (Op::Serialize, 2), (Op::Deserialize, 4),
+        // Refused: Model Exchange has no DoStep.
+        (Op::DoStep, 1), (Op::Exchange, 24), (Op::Unsupported, 1), (Op::Start, 3),
+    ];
+    const UNSUPPORTED: usize = 5;
+    const DERIVATIVES: usize = 1;
+    const TABLE: Table = ME_TABLE;
+    const PATHS: &'static [(Path, State)] = &[
+        (Path::Instantiated, Instantiated),
+        (Path::InitializationMode, InitializationMode),
+        (Path::Initialized, EventMode),
+        (Path::ContinuousTime, ContinuousTimeMode),
+        (Path::TerminatedAtEvent, Terminated),
+        (Path::InitializationFailed, Error),
+    ];
+
+    fn instantiation<'a>(
+        source: &mut Source,
+        token: &'a CStr,
+        importer: &Master,
+    ) -> Instantiation<'a> {
+        instantiation(source, token, importer, FMI2_MODEL_EXCHANGE)
+    }
+
+    unsafe fn instantiate(importer: &Master, token: &CStr) -> Instance {
+        let name = c"wing".as_ptr();
+        fmi2Instantiate(
+            name,
+            FMI2_MODEL_EXCHANGE,
+            token.as_ptr(),
+            null(),
+            &importer.functions,
+            0,
+            0,
+        )
+    }
+
+    /// The directional derivative, then what Model Exchange does not offer: co-simulation.
+    unsafe fn unsupported(c: Instance, which: usize, n: usize) -> fmi2Status {
+        let vr = [0u32, 3];
+        let order = [1, 1];
+        let mut x = [0.0f64; 4];
+        let px = x.as_mut_ptr();
+        match which {
+            0 => fmi2GetDirectionalDerivative(c, vr.as_ptr(), n, vr.as_ptr(), n, px, px),
+            1 => fmi2SetRealInputDerivatives(c, vr.as_ptr(), n, order.as_ptr(), px),
+            2 => fmi2GetRealOutputDerivatives(c, vr.as_ptr(), n, order.as_ptr(), px),
+            3 => fmi2CancelStep(c),
+            _ => fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, px),
+        }
+    }
+
+    fn operate(calls: &mut Calls<Self>, op: Op, slot: Option<usize>, source: &mut Source) {
+        match op {
+            Op::Exchange => exchange(calls, slot, source),
+            _ => panic!("{op:?} is no operation of {}", Self::NAME),
+        }
+    }
+
+    fn null_size(_: &mut Source) -> bool {
+        false
+    }
+}
+
+/// One Model Exchange function with drawn arguments: counts mostly right (10 states, 6 event
+/// indicators), sometimes not, arrays sometimes NULL, states and times sometimes not finite.
+fn exchange(calls: &mut Calls<Fmi2Me>, slot: Option<usize>, source: &mut Source) {
+    let c = calls.component(slot);
+    let which = source.below(10);
+    let n = |source: &mut Source, right: usize| match source.below(8) {
+        0 => 0,
+        1 => right + 1,
+        _ => right,
+    };
+    let (nx, nz) = (n(source, 10), n(source, 6));
+    let null_array = source.one_in(12);
+    let mut x = [0.0f64; 11];
+    let value = |source: &mut Source, scale: f64| {
+        if source.one_in(10) {
+            special_real(source)
+        } else {
+            scale * (2.0 * source.unit() - 1.0)
+        }
+    };
+    for v in &mut x {
+        *v = value(source, 0.05);
+    }
+    let t = value(source, 1.0);
+    let mut info = event_info();
+    let (mut enter, mut terminate) = (0, 0);
+    let px = if null_array {
+        null_mut()
+    } else {
+        x.as_mut_ptr()
+    };
+    let names = [
+        "fmi2EnterEventMode",
+        "fmi2NewDiscreteStates",
+        "fmi2EnterContinuousTimeMode",
+        "fmi2CompletedIntegratorStep",
+        "fmi2SetTime",
+        "fmi2SetContinuousStates",
+        "fmi2GetDerivatives",
+        "fmi2GetEventIndicators",
+        "fmi2GetContinuousStates",
+        "fmi2GetNominalsOfContinuousStates",
+    ];
+    let what = format!(
+        "{}(nx {nx}, nz {nz}, t {t}, NULL {null_array})",
+        names[which]
+    );
+    // SAFETY: c is NULL or live; every array is NULL or holds 11 values (more than any count).
+    let status = calls.call(slot, what.clone(), || unsafe {
+        match which {
+            0 => fmi2EnterEventMode(c),
+            1 if null_array => fmi2NewDiscreteStates(c, null_mut()),
+            1 => fmi2NewDiscreteStates(c, &mut info),
+            2 => fmi2EnterContinuousTimeMode(c),
+            3 => fmi2CompletedIntegratorStep(c, 1, &mut enter, &mut terminate),
+            4 => fmi2SetTime(c, t),
+            5 => fmi2SetContinuousStates(c, px, nx),
+            6 => fmi2GetDerivatives(c, px, nx),
+            7 => fmi2GetEventIndicators(c, px, nz),
+            8 => fmi2GetContinuousStates(c, px, nx),
+            _ => fmi2GetNominalsOfContinuousStates(c, px, nx),
+        }
+    });
+    // What an accepted evaluation returns is finite: the FMU refuses non-finite states and
+    // puts itself in the Error state rather than pass on NaN.
+    if matches!(status, Status::Ok | Status::Warning) && (6..=9).contains(&which) && !null_array {
+        let count = if which == 7 { nz } else { nx };
+        if let Some(v) = x[..count].iter().find(|v| !v.is_finite()) {
+            calls.fail(format!("{what} returned OK with {v}"));
+        }
+    }
+    if status == Status::Ok && which == 3 && (enter, terminate) != (0, 0) {
+        calls.fail(format!(
+            "{what}: no step event and no termination, but {enter} {terminate}"
         ));
     }
 }

@@ -21,6 +21,9 @@ pub struct Fmi3;
 /// FMI 3.0 co-simulation.
 pub struct Fmi3Cs;
 
+/// FMI 3.0 Model Exchange.
+pub struct Fmi3Me;
+
 fn status(s: fmi3Status) -> Status {
     match s {
         fmi3Status::fmi3OK => Status::Ok,
@@ -119,7 +122,6 @@ impl Api for Fmi3 {
         do_step: "fmi3DoStep",
         current_time: "fmi3GetFloat64(time)",
     };
-    const TABLE: Table = TABLE;
     const SETUP_EXPERIMENT: bool = false;
 
     type Status = fmi3Status;
@@ -254,6 +256,16 @@ impl Api for Fmi3 {
         let time = variables::time_value_reference::<WingFmu>();
         fmi3GetFloat64(c, &time, 1, t, 1)
     }
+    unsafe fn enter_event_mode(c: Instance) -> fmi3Status {
+        fmi3EnterEventMode(c)
+    }
+    unsafe fn update_discrete_states(c: Instance) -> fmi3Status {
+        let (mut a, mut b, mut d, mut e, mut f) = (false, false, false, false, false);
+        fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut f, &mut 0.0)
+    }
+    unsafe fn enter_continuous_time_mode(c: Instance) -> fmi3Status {
+        fmi3EnterContinuousTimeMode(c)
+    }
 
     fn every_function() -> Vec<(&'static str, Call<Self>)> {
         plain_calls![Fmi3, f:
@@ -320,6 +332,79 @@ impl Api for Fmi3 {
     }
 }
 
+/// An instantiation drawn from `source` (interface 0 co-simulation, 1 Model Exchange, 2
+/// scheduled execution; arguments sometimes invalid); an instance of interface `kept` is kept,
+/// another freed at once.
+fn instantiation<'a>(
+    source: &mut Source,
+    token: &'a CStr,
+    importer: &master3::Importer,
+    kept: i32,
+) -> Instantiation<'a> {
+    let name = instance_name(source);
+    let given = token_argument(source, token);
+    let interface = source.pick(&[0, 0, 0, 0, 0, 1, 2]);
+    let event_mode_used = source.one_in(8);
+    let early_return = source.one_in(8);
+    let required = [0u32, 3];
+    let n_required = source.pick(&[0, 0, 0, 0, 0, 0, 1, 2]);
+    let logger = !source.one_in(10);
+    let logging_on = source.one_in(2);
+    let env = importer.env();
+    let log = if logger { Some(log_message as _) } else { None };
+    Instantiation {
+        what: format!(
+            "fmi3Instantiate*(interface {interface}, {name:?}, {given:?}, event mode \
+             {event_mode_used}, early return {early_return}, required {n_required}, \
+             logger {logger}, loggingOn {logging_on})"
+        ),
+        // Model Exchange (interface 1) is offered too: valid, and freed at once.
+        valid: name.is_some_and(|n| !n.is_empty())
+            && given == Some(token)
+            && (interface == 1
+                || interface == 0 && !event_mode_used && !early_return && n_required == 0),
+        logger,
+        logging_on,
+        keep: interface == kept,
+        // SAFETY: NULL or NUL-terminated strings, a valid array, a callback and an
+        // environment (the importer's log) that outlive the instance.
+        call: Box::new(move || unsafe {
+            let name = name.map_or(null(), CStr::as_ptr);
+            let token = given.map_or(null(), CStr::as_ptr);
+            match interface {
+                0 => fmi3InstantiateCoSimulation(
+                    name,
+                    token,
+                    null(),
+                    false,
+                    logging_on,
+                    event_mode_used,
+                    early_return,
+                    required.as_ptr(),
+                    n_required,
+                    env,
+                    log,
+                    None,
+                ),
+                1 => fmi3InstantiateModelExchange(name, token, null(), false, logging_on, env, log),
+                _ => fmi3InstantiateScheduledExecution(
+                    name,
+                    token,
+                    null(),
+                    false,
+                    logging_on,
+                    env,
+                    log,
+                    None,
+                    None,
+                    None,
+                ),
+            }
+        }),
+    }
+}
+
+use State::{ContinuousTimeMode, EventMode};
 use State::{Error, InitializationMode, Instantiated, StepMode, Terminated};
 
 /// FMI 3.0 (v3.0.2) has no single table: each state lists its "Allowed Function Calls",
@@ -402,6 +487,7 @@ impl Interface for Fmi3Cs {
     ];
     const UNSUPPORTED: usize = 12;
     const DERIVATIVES: usize = 2;
+    const TABLE: Table = TABLE;
     const PATHS: &'static [(Path, State)] = &[
         (Path::Instantiated, Instantiated),
         (Path::InitializationMode, InitializationMode),
@@ -413,81 +499,14 @@ impl Interface for Fmi3Cs {
     ];
 
     /// Also the requests this FMU declares it does not serve: Event Mode, early return,
-    /// required intermediate variables, Model Exchange, Scheduled Execution.
+    /// required intermediate variables, Scheduled Execution; a Model Exchange instance is
+    /// valid and freed at once.
     fn instantiation<'a>(
         source: &mut Source,
         token: &'a CStr,
         importer: &master3::Importer,
     ) -> Instantiation<'a> {
-        let name = instance_name(source);
-        let given = token_argument(source, token);
-        let interface = source.pick(&[0, 0, 0, 0, 0, 1, 2]);
-        let event_mode_used = source.one_in(8);
-        let early_return = source.one_in(8);
-        let required = [0u32, 3];
-        let n_required = source.pick(&[0, 0, 0, 0, 0, 0, 1, 2]);
-        let logger = !source.one_in(10);
-        let logging_on = source.one_in(2);
-        let env = importer.env();
-        let log = if logger { Some(log_message as _) } else { None };
-        Instantiation {
-            what: format!(
-                "fmi3Instantiate*(interface {interface}, {name:?}, {given:?}, event mode \
-                 {event_mode_used}, early return {early_return}, required {n_required}, \
-                 logger {logger}, loggingOn {logging_on})"
-            ),
-            // Model Exchange (interface 1) is offered too: valid, and freed at once.
-            valid: name.is_some_and(|n| !n.is_empty())
-                && given == Some(token)
-                && (interface == 1
-                    || interface == 0 && !event_mode_used && !early_return && n_required == 0),
-            logger,
-            logging_on,
-            keep: interface == 0,
-            // SAFETY: NULL or NUL-terminated strings, a valid array, a callback and an
-            // environment (the importer's log) that outlive the instance.
-            call: Box::new(move || unsafe {
-                let name = name.map_or(null(), CStr::as_ptr);
-                let token = given.map_or(null(), CStr::as_ptr);
-                match interface {
-                    0 => fmi3InstantiateCoSimulation(
-                        name,
-                        token,
-                        null(),
-                        false,
-                        logging_on,
-                        event_mode_used,
-                        early_return,
-                        required.as_ptr(),
-                        n_required,
-                        env,
-                        log,
-                        None,
-                    ),
-                    1 => fmi3InstantiateModelExchange(
-                        name,
-                        token,
-                        null(),
-                        false,
-                        logging_on,
-                        env,
-                        log,
-                    ),
-                    _ => fmi3InstantiateScheduledExecution(
-                        name,
-                        token,
-                        null(),
-                        false,
-                        logging_on,
-                        env,
-                        log,
-                        None,
-                        None,
-                        None,
-                    ),
-                }
-            }),
-        }
+        instantiation(source, token, importer, 0)
     }
 
     unsafe fn instantiate(importer: &master3::Importer, token: &CStr) -> Instance {
@@ -568,5 +587,210 @@ fn binary_or_clock(calls: &mut Calls<Fmi3Cs>, slot: Option<usize>, source: &mut 
         calls.fail(format!(
             "Binary/Clock {which} on an FMU without them returned {status:?}"
         ));
+    }
+}
+
+/// FMI 3.0 sections 2.3 and 3.2 for Model Exchange: Instantiated, Initialization Mode, *Event
+/// Mode* (3.2.2), *Continuous-Time Mode* (3.2.3), Terminated (which the layer's Error state
+/// answers as). fmi3Set of the non-Float types is not allowed in Continuous-Time Mode (only
+/// continuous inputs change there).
+pub const ME_TABLE: Table = Table {
+    columns: &[
+        ("Instantiated", &[Instantiated]),
+        ("Initialization Mode", &[InitializationMode]),
+        ("Event Mode", &[EventMode]),
+        ("Continuous-Time Mode", &[ContinuousTimeMode]),
+        ("Terminated", &[Terminated, Error]),
+    ],
+    rows: "
+        #                                                                inst init evnt cont term
+        fmi3GetFloat32 fmi3GetFloat64 fmi3GetInt8 fmi3GetUInt8             x    x    x    x    x
+        fmi3GetInt16 fmi3GetUInt16 fmi3GetInt32 fmi3GetUInt32              x    x    x    x    x
+        fmi3GetInt64 fmi3GetUInt64 fmi3GetBoolean fmi3GetString            x    x    x    x    x
+        fmi3GetBinary                                                      x    x    x    x    x
+        fmi3SetFloat32 fmi3SetFloat64                                      x    x    x    x    .
+        fmi3SetInt8 fmi3SetUInt8 fmi3SetInt16 fmi3SetUInt16                x    x    x    .    .
+        fmi3SetInt32 fmi3SetUInt32 fmi3SetInt64 fmi3SetUInt64              x    x    x    .    .
+        fmi3SetBoolean fmi3SetString fmi3SetBinary                         x    x    x    .    .
+        fmi3SetDebugLogging fmi3Reset fmi3FreeInstance                     x    x    x    x    x
+        fmi3GetFMUState fmi3SetFMUState fmi3FreeFMUState                   x    x    x    x    x
+        fmi3SerializedFMUStateSize fmi3SerializeFMUState                   x    x    x    x    x
+        fmi3DeserializeFMUState                                            x    x    x    x    x
+        fmi3EnterInitializationMode                                        x    .    .    .    .
+        fmi3ExitInitializationMode                                         .    x    .    .    .
+        fmi3Terminate                                                      .    .    x    x    .
+        fmi3GetDirectionalDerivative fmi3GetAdjointDerivative              .    x    x    x    x
+        fmi3GetNumberOfVariableDependencies fmi3GetVariableDependencies    x    x    x    x    x
+        fmi3EnterEventMode                                                 .    .    .    x    .
+        fmi3UpdateDiscreteStates fmi3EnterContinuousTimeMode               .    .    x    .    .
+        fmi3CompletedIntegratorStep fmi3SetContinuousStates                .    .    .    x    .
+        fmi3SetTime                                                        .    .    x    x    .
+        fmi3GetContinuousStateDerivatives fmi3GetEventIndicators           .    x    x    x    x
+        fmi3GetContinuousStates fmi3GetNominalsOfContinuousStates          .    x    x    x    x
+        fmi3GetNumberOfEventIndicators fmi3GetNumberOfContinuousStates     x    x    x    x    x
+        # What Model Exchange does not offer (co-simulation, scheduled execution, clocks,
+        # Configuration Mode, fmi3EvaluateDiscreteStates): answered in every state as not
+        # supported, rather than with an illegal call sequence.
+        fmi3DoStep fmi3EnterStepMode fmi3GetOutputDerivatives              x    x    x    x    x
+        fmi3EvaluateDiscreteStates fmi3GetClock fmi3SetClock               x    x    x    x    x
+        fmi3GetIntervalDecimal fmi3GetIntervalFraction                     x    x    x    x    x
+        fmi3GetShiftDecimal fmi3GetShiftFraction                           x    x    x    x    x
+        fmi3SetIntervalDecimal fmi3SetIntervalFraction                     x    x    x    x    x
+        fmi3SetShiftDecimal fmi3SetShiftFraction                           x    x    x    x    x
+        fmi3EnterConfigurationMode fmi3ExitConfigurationMode               x    x    x    x    x
+        fmi3ActivateModelPartition                                         x    x    x    x    x
+    ",
+};
+
+// ---- Model Exchange ----------------------------------------------------------------------------
+
+impl Interface for Fmi3Me {
+    type Api = Fmi3;
+    const NAME: &'static str = "FMI 3.0 Model Exchange";
+    #[rustfmt::skip]
+    const OPS: &'static [(Op, usize)] = &[
+        (Op::Instantiate, 2), (Op::Free, 1), (Op::Enter, 4), (Op::Exit, 3),
+        (Op::Terminate, 1), (Op::Reset, 1), (Op::Logging, 2),
+        (Op::Get(Type::Real), 4), (Op::Get(Type::Integer), 2), (Op::Get(Type::Boolean), 2),
+        (Op::Set(Type::Real), 8), (Op::Set(Type::Integer), 2), (Op::Set(Type::Boolean), 2),
+        (Op::GetState, 3), (Op::SetState, 3), (Op::FreeState, 2), (Op::Serialize, 3),
+        (Op::Deserialize, 4),
+        // Refused: Model Exchange has no DoStep.
+        (Op::DoStep, 1), (Op::Exchange, 24), (Op::Unsupported, 1), (Op::Start, 3),
+    ];
+    const UNSUPPORTED: usize = 6;
+    const DERIVATIVES: usize = 2;
+    const TABLE: Table = ME_TABLE;
+    const PATHS: &'static [(Path, State)] = &[
+        (Path::Instantiated, Instantiated),
+        (Path::InitializationMode, InitializationMode),
+        (Path::Initialized, EventMode),
+        (Path::ContinuousTime, ContinuousTimeMode),
+        (Path::TerminatedAtEvent, Terminated),
+        (Path::InitializationFailed, Error),
+    ];
+
+    fn instantiation<'a>(
+        source: &mut Source,
+        token: &'a CStr,
+        importer: &master3::Importer,
+    ) -> Instantiation<'a> {
+        instantiation(source, token, importer, 1)
+    }
+
+    unsafe fn instantiate(importer: &master3::Importer, token: &CStr) -> Instance {
+        let env = importer.env();
+        fmi3InstantiateModelExchange(
+            c"wing".as_ptr(),
+            token.as_ptr(),
+            null(),
+            false,
+            false,
+            env,
+            Some(log_message),
+        )
+    }
+
+    /// The derivatives, then what Model Exchange does not offer.
+    unsafe fn unsupported(c: Instance, which: usize, n: usize) -> fmi3Status {
+        let vr = [0u32, 3];
+        let mut x = [0.0f64; 4];
+        let px = x.as_mut_ptr();
+        let v = vr.as_ptr();
+        let mut count = 0usize;
+        match which {
+            0 => fmi3GetDirectionalDerivative(c, v, n, v, n, px, n, px, n),
+            1 => fmi3GetAdjointDerivative(c, v, n, v, n, px, n, px, n),
+            2 => fmi3EnterStepMode(c),
+            3 => fmi3EnterConfigurationMode(c),
+            4 => fmi3GetNumberOfVariableDependencies(c, 0, &mut count),
+            _ => fmi3DoStep(
+                c, 0.0, 0.01, true, &mut false, &mut false, &mut false, &mut 0.0,
+            ),
+        }
+    }
+
+    fn operate(calls: &mut Calls<Self>, op: Op, slot: Option<usize>, source: &mut Source) {
+        match op {
+            Op::Exchange => exchange(calls, slot, source),
+            _ => panic!("{op:?} is no operation of {}", Self::NAME),
+        }
+    }
+}
+
+/// One Model Exchange function with drawn arguments (as FMI 2.0's, with FMI 3.0's counts).
+fn exchange(calls: &mut Calls<Fmi3Me>, slot: Option<usize>, source: &mut Source) {
+    let c = calls.component(slot);
+    let which = source.below(11);
+    let n = |source: &mut Source, right: usize| match source.below(8) {
+        0 => 0,
+        1 => right + 1,
+        _ => right,
+    };
+    let (nx, nz) = (n(source, 10), n(source, 6));
+    let null_array = source.one_in(12);
+    let value = |source: &mut Source, scale: f64| {
+        if source.one_in(10) {
+            super::source::special_real(source)
+        } else {
+            scale * (2.0 * source.unit() - 1.0)
+        }
+    };
+    let mut x = [0.0f64; 11];
+    for v in &mut x {
+        *v = value(source, 0.05);
+    }
+    let t = value(source, 1.0);
+    let px = if null_array {
+        null_mut()
+    } else {
+        x.as_mut_ptr()
+    };
+    let (mut a, mut b, mut d, mut e, mut f) = (false, false, false, false, false);
+    let mut count = 0usize;
+    let names = [
+        "fmi3EnterEventMode",
+        "fmi3UpdateDiscreteStates",
+        "fmi3EnterContinuousTimeMode",
+        "fmi3CompletedIntegratorStep",
+        "fmi3SetTime",
+        "fmi3SetContinuousStates",
+        "fmi3GetContinuousStateDerivatives",
+        "fmi3GetEventIndicators",
+        "fmi3GetContinuousStates",
+        "fmi3GetNominalsOfContinuousStates",
+        "fmi3GetNumberOfContinuousStates",
+    ];
+    let what = format!(
+        "{}(nx {nx}, nz {nz}, t {t}, NULL {null_array})",
+        names[which]
+    );
+    // SAFETY: c is NULL or live; every array is NULL or holds 11 values (more than any count).
+    let status = calls.call(slot, what.clone(), || unsafe {
+        match which {
+            0 => fmi3EnterEventMode(c),
+            1 if null_array => {
+                fmi3UpdateDiscreteStates(c, null_mut(), &mut b, &mut d, &mut e, &mut f, &mut 0.0)
+            }
+            1 => fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut f, &mut 0.0),
+            2 => fmi3EnterContinuousTimeMode(c),
+            3 => fmi3CompletedIntegratorStep(c, true, &mut a, &mut b),
+            4 => fmi3SetTime(c, t),
+            5 => fmi3SetContinuousStates(c, px, nx),
+            6 => fmi3GetContinuousStateDerivatives(c, px, nx),
+            7 => fmi3GetEventIndicators(c, px, nz),
+            8 => fmi3GetContinuousStates(c, px, nx),
+            9 => fmi3GetNominalsOfContinuousStates(c, px, nx),
+            _ => fmi3GetNumberOfContinuousStates(c, &mut count),
+        }
+    });
+    if matches!(status, Status::Ok | Status::Warning) && (6..=9).contains(&which) && !null_array {
+        let count = if which == 7 { nz } else { nx };
+        if let Some(v) = x[..count].iter().find(|v| !v.is_finite()) {
+            calls.fail(format!("{what} returned OK with {v}"));
+        }
+    }
+    if status == Status::Ok && which == 10 && count != 10 {
+        calls.fail(format!("{what}: {count} continuous states, not 10"));
     }
 }

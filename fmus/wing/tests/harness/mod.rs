@@ -10,45 +10,41 @@
 //!   them (so that NULL arrays and counts that do not match can be passed). Besides: how its
 //!   arguments are drawn where the versions differ (an `fmi2Boolean` is a C int, an
 //!   `fmi3Boolean` a C bool; FMI 3.0 passes nValues), the standard's state table as data
-//!   ([`Api::TABLE`]) and every function of the header with valid arguments
+//!   ([`Interface::TABLE`]) and every function of the header with valid arguments
 //!   ([`Api::every_function`]). [`fmi2::Fmi2`], [`fmi3::Fmi3`].
 //! - [`Interface`], one interface of one version: how its instances are made, the operations a
 //!   random sequence is drawn from ([`Interface::OPS`], with weights) and its own ones, what it
 //!   does not offer, and the paths into its states ([`Interface::PATHS`]).
-//!   [`fmi2::Fmi2Cs`], [`fmi3::Fmi3Cs`] (co-simulation).
+//!   [`fmi2::Fmi2Cs`], [`fmi3::Fmi3Cs`] (co-simulation), [`fmi2::Fmi2Me`], [`fmi3::Fmi3Me`]
+//!   (Model Exchange, with their own tables: Event Mode and Continuous-Time Mode).
 //!
 //! [`source`]: where the choices come from (a seeded generator or a fuzz input) and the hostile
 //! values drawn from them. A test binary using this module declares `master2` and `master3`
 //! beside it (the importers' sides of the C APIs, shared with the other tests).
 //!
-//! # Adding an interface (Model Exchange)
+//! # Model Exchange
 //!
-//! 1. States: the layer's new states go into [`State`] (as its messages name them, e.g.
-//!    `EventMode`, `ContinuousTimeMode`), and into each version's `TABLE` as columns (the
-//!    standard's *Event Mode* and *Continuous-Time Mode*, with the [`State`]s that answer as
-//!    it): one more mark in every row. The Model Exchange rows (now marked everywhere, the
-//!    layer's convention for what it does not offer) get the cells of the standard's Model
-//!    Exchange table (FMI 2.0 section 3.2.3, FMI 3.0 section 3.2); a new function gets a row
-//!    and an entry in `every_function`. The tables stay written out from the standards, never
-//!    taken from the layer's (`fmi-tandem/src/state_machine.rs`).
-//! 2. Functions: those the generic code is to call (`SetTime`, `SetContinuousStates`, the
-//!    derivatives, `CompletedIntegratorStep`, `EnterEventMode`, `EnterContinuousTimeMode`, the
-//!    discrete-state update) become methods of [`Api`], one line each, for both versions.
-//! 3. Paths: a [`Path`] for each new way into a state (initialized into Event Mode, on into
-//!    Continuous-Time Mode), followed in [`Fixture::new`], and arms of
-//!    [`Fixture::still_works`] for the new states.
-//! 4. Operations: the generic ones (an integration step: time, states, derivatives, event
-//!    indicators, completed integrator step; an event iteration) into [`Op`] and
-//!    [`Calls::operate`] with their checks; what one version alone has into its
-//!    [`Interface::operate`].
-//! 5. `Fmi2Me` and `Fmi3Me` implementing [`Interface`] with `type Api = Fmi2` (`Fmi3`):
-//!    `NAME`, `OPS` (keep DoStep: it must be refused), `instantiation` (fmi2Instantiate with
-//!    fmi2ModelExchange, fmi3InstantiateModelExchange), `instantiate`, `UNSUPPORTED` and
-//!    `unsupported` (the co-simulation functions), `PATHS` (each path with the state it ends
-//!    in). The co-simulation interfaces then count a Model Exchange request as valid.
-//! 6. Tests: `over_seeds::<Fmi2Me>()` with `assert_coverage` in `tests/random_calls.rs`,
-//!    `walk::<Fmi2Me>()` (functions, refused cells) in `tests/state_machine.rs`, and a fuzz
-//!    target per interface in `fuzz/` like `fmi2_calls.rs` (a `[[bin]]` of `fuzz/Cargo.toml`).
+//! [`fmi2::Fmi2Me`] and [`fmi3::Fmi3Me`] are the Model Exchange interfaces: their own tables
+//! ([`fmi2::ME_TABLE`], [`fmi3::ME_TABLE`], with the standards' Event Mode and Continuous-Time
+//! Mode), paths into those states ([`Path::ContinuousTime`], [`Path::TerminatedAtEvent`]), and
+//! [`Op::Exchange`]: the Model Exchange functions with drawn arguments (counts right or not,
+//! NULL arrays, states and times not finite), whose accepted evaluations must be finite.
+//!
+//! # Adding an interface
+//!
+//! 1. States: new states of the layer go into [`State`] (as its messages name them), with a
+//!    column in the interface's `TABLE`, written out from the standard, never taken from the
+//!    layer's (`fmi-tandem/src/state_machine.rs`). The functions of the other interfaces are
+//!    marked allowed everywhere: an instance answers them as not supported.
+//! 2. Functions the generic code calls become methods of [`Api`], one line each.
+//! 3. Paths: a [`Path`] for each new way into a state, followed in [`Fixture::new`], and arms
+//!    of [`Fixture::still_works`] for the new states.
+//! 4. Operations: the generic ones into [`Op`] and [`Calls::operate`]; one interface's own
+//!    into its [`Interface::operate`].
+//! 5. A type implementing [`Interface`]: `NAME`, `OPS`, `TABLE`, `PATHS`, `instantiation`,
+//!    `instantiate`, `UNSUPPORTED`, `DERIVATIVES` and `unsupported`.
+//! 6. Tests: `over_seeds::<I>()` in `tests/random_calls.rs`, `walk::<I>()` in
+//!    `tests/state_machine.rs`, and a fuzz target in `fuzz/` like `fmi2_calls.rs`.
 
 #![allow(dead_code)]
 
@@ -111,8 +107,6 @@ pub trait Api: Sized + 'static {
     const NAME: &'static str;
     /// The names of the functions the generic code calls, as the header spells them.
     const NAMES: Names;
-    /// The standard's state table.
-    const TABLE: Table;
     /// Whether the experiment is set up by a call of its own (fmi2SetupExperiment) rather than
     /// passed to EnterInitializationMode.
     const SETUP_EXPERIMENT: bool;
@@ -194,7 +188,14 @@ pub trait Api: Sized + 'static {
     /// fmi3GetFloat64(time)).
     unsafe fn current_time(c: Instance, t: *mut f64) -> Self::Status;
 
-    /// Every function of the header that takes an instance, by its name in [`Api::TABLE`],
+    /// Model Exchange: fmi2EnterEventMode, fmi3EnterEventMode.
+    unsafe fn enter_event_mode(c: Instance) -> Self::Status;
+    /// Model Exchange: one event iteration (fmi2NewDiscreteStates, fmi3UpdateDiscreteStates).
+    unsafe fn update_discrete_states(c: Instance) -> Self::Status;
+    /// Model Exchange: EnterContinuousTimeMode.
+    unsafe fn enter_continuous_time_mode(c: Instance) -> Self::Status;
+
+    /// Every function of the header that takes an instance, by its name in [`Interface::TABLE`],
     /// with valid arguments (no NULL pointers, counts of 0 where that is simplest), but those
     /// called alike in every version ([`state_machine::common_functions`]).
     fn every_function() -> Vec<(&'static str, Call<Self>)>;
@@ -216,6 +217,9 @@ pub trait Interface: Sized + 'static {
     /// How a fresh instance is brought into each state of the interface, and the state it ends
     /// in: the columns of the state-machine walk.
     const PATHS: &'static [(Path, State)];
+    /// The standard's state table of this interface (FMI 2.0 has one per interface, FMI 3.0
+    /// one per interface's states).
+    const TABLE: Table;
 
     /// An instantiation with arguments drawn from `source`: some invalid, some asking for what
     /// this FMU does not serve.

@@ -1,6 +1,6 @@
 //! Every function of a version's header in every life-cycle state an instance of an interface
 //! can reach ([`walk`]), checked against the standard's table ([`Api::TABLE`]), written out
-//! from the standard itself, independently of the layer's table
+//! from the standard itself ([`Interface::TABLE`]), independently of the layer's table
 //! (`fmi-tandem/src/state_machine.rs`):
 //!
 //! - a call the table allows is not refused as an illegal call sequence (it may still fail for
@@ -35,6 +35,10 @@ pub enum State {
     StepFailed,
     Terminated,
     Error,
+    /// Model Exchange: after initialization and at events.
+    EventMode,
+    /// Model Exchange: between events.
+    ContinuousTimeMode,
 }
 
 /// How a fresh instance is brought into a state ([`Fixture::new`]); the interface says which
@@ -54,6 +58,10 @@ pub enum Path {
     Terminated,
     /// Initialization refused: the c.g. so far aft that the mass matrix is indefinite.
     InitializationFailed,
+    /// Model Exchange: initialized, one event iteration, into Continuous-Time Mode.
+    ContinuousTime,
+    /// Model Exchange: initialized and terminated (from Event Mode).
+    TerminatedAtEvent,
 }
 
 /// A standard's state table, as data: which function is allowed in which of its states.
@@ -187,6 +195,19 @@ impl<A: Api> Fixture<A> {
                 assert_eq!(f.set_real("r", 0.5), Status::Ok);
                 assert_eq!(f.initialize(), Status::Error);
             }
+            Path::ContinuousTime => {
+                assert_eq!(f.initialize(), Status::Ok);
+                // SAFETY: live.
+                unsafe {
+                    assert_eq!(A::status(A::update_discrete_states(f.c)), Status::Ok);
+                    assert_eq!(A::status(A::enter_continuous_time_mode(f.c)), Status::Ok);
+                }
+            }
+            Path::TerminatedAtEvent => {
+                assert_eq!(f.initialize(), Status::Ok);
+                // SAFETY: live.
+                assert_eq!(A::status(unsafe { A::terminate(f.c) }), Status::Ok);
+            }
         }
         f
     }
@@ -266,6 +287,8 @@ impl<A: Api> Fixture<A> {
                         && A::status(A::terminate(c)) == Status::Ok
                 }
                 State::Terminated | State::Error => A::status(A::reset(c)) == Status::Ok,
+                State::EventMode => A::status(A::update_discrete_states(c)) == Status::Ok,
+                State::ContinuousTimeMode => A::status(A::enter_event_mode(c)) == Status::Ok,
             }
         }
     }
@@ -348,7 +371,7 @@ impl Walk {
 
 /// Every function of interface `I`'s version in every state of `I`.
 pub fn walk<I: Interface>() -> Walk {
-    let table = &<I::Api as Api>::TABLE;
+    let table = &I::TABLE;
     let problems = table.problems();
     assert!(problems.is_empty(), "the table: {problems:#?}");
     let mut calls = common_functions::<I::Api>();
