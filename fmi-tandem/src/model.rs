@@ -161,7 +161,11 @@ pub trait ModelExchange: TandemModel {
     fn continuous_states(&self, x: &mut [f64]);
 
     /// Makes `x` (finite, one per state) the continuous states.
-    fn set_continuous_states(&mut self, x: &[f64]);
+    ///
+    /// # Errors
+    /// States the model cannot be evaluated at (for example beyond the bound past which its
+    /// loads overflow); the model is then left as it was.
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;
 
     /// The importer's time, set before the model is evaluated at it.
     fn set_time(&mut self, time: f64);

@@ -254,8 +254,10 @@ impl<M: ModelExchange> Instance<M> {
                 x[i]
             )));
         }
-        self.current_model(function)?.set_continuous_states(x);
-        Ok(Status::Ok)
+        match self.current_model(function)?.set_continuous_states(x) {
+            Ok(()) => Ok(Status::Ok),
+            Err(message) => Err(self.fail(&format!("{function}: {message}"))),
+        }
     }
 
     /// The name of the continuous state at position `i` of the state vector.

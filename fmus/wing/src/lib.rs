@@ -11,6 +11,7 @@ mod derivatives;
 pub mod variables;
 
 use aeroelastic_wing::analysis::FLUTTER_SEARCH_LIMIT;
+use aeroelastic_wing::wing::DIVERGED;
 use aeroelastic_wing::wing::EVENT_INDICATORS;
 use aeroelastic_wing::{Inputs, Outputs, Params, State, StepError, Wing};
 use fmi_tandem::{
@@ -223,11 +224,25 @@ impl TandemModel for WingFmu {
     }
 
     fn check_restored(&self) -> Result<(), String> {
-        if self.wing.state().is_finite() && self.wing.time().is_finite() {
-            Ok(())
-        } else {
-            Err("the wing's state is not finite".to_owned())
+        // The bytes passed their checksum but may have been resealed: nothing restored may
+        // lead to outputs that are not numbers.
+        if !(self.wing.state().is_within(DIVERGED) && self.wing.time().is_finite()) {
+            return Err("the wing's state is not finite (or past the divergence bound)".to_owned());
         }
+        if let Some((name, value)) = self
+            .calculated
+            .named_values()
+            .into_iter()
+            .find(|(_, v)| !(v.is_finite() && *v >= 0.0))
+        {
+            return Err(format!(
+                "the calculated parameter {name} = {value} is not a finite number >= 0"
+            ));
+        }
+        if !self.wing.outputs(&Inputs::default()).is_finite() {
+            return Err("the outputs at the restored state are not finite".to_owned());
+        }
+        Ok(())
     }
 }
 
@@ -242,9 +257,18 @@ impl ModelExchange for WingFmu {
         x.copy_from_slice(&self.wing.state().to_array());
     }
 
-    fn set_continuous_states(&mut self, x: &[f64]) {
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
         let state = State::from_array(std::array::from_fn(|k| x[k]));
+        // Past the bound at which co-simulation calls the motion diverged, the loads of the
+        // cubic springs and the outputs overflow: refused, as a diverged step is.
+        if let Some(k) = x.iter().position(|v| v.abs() >= DIVERGED) {
+            return Err(format!(
+                "x[{k}] = {} is beyond {DIVERGED:e}, where the wing's loads overflow",
+                x[k]
+            ));
+        }
         self.wing.set_continuous_state(state);
+        Ok(())
     }
 
     fn set_time(&mut self, time: f64) {
@@ -278,3 +302,20 @@ impl ModelExchange for WingFmu {
 }
 
 fmi_tandem::export_tandem_fmu!(WingFmu, model_exchange);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_restored_model_with_a_calculated_parameter_that_is_no_number_is_refused() {
+        let (mut model, _) = WingFmu::initialize(&WingParams::default()).unwrap();
+        assert_eq!(model.check_restored(), Ok(()));
+        model.calculated.v_reversal = f64::NAN;
+        let refusal = model.check_restored().unwrap_err();
+        assert!(refusal.contains("V_reversal = NaN"), "{refusal}");
+        let (mut model, _) = WingFmu::initialize(&WingParams::default()).unwrap();
+        model.calculated.f_alpha = -1.0;
+        assert!(model.check_restored().is_err());
+    }
+}

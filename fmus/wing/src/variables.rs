@@ -459,6 +459,21 @@ pub static VARIABLES: [Var; COUNT] = [
         |m, _| m.wing().friction_events().breakaways as f64),
 ];
 
+impl Calculated {
+    /// Each calculated parameter with its variable's name.
+    #[must_use]
+    pub fn named_values(&self) -> [(&'static str, f64); 6] {
+        [
+            ("f_alpha", self.f_alpha),
+            ("f_y", self.f_y),
+            ("V_flutter", self.v_flutter),
+            ("f_flutter", self.f_flutter),
+            ("V_divergence", self.v_divergence),
+            ("V_reversal", self.v_reversal),
+        ]
+    }
+}
+
 /// Description of `V_reversal`, which also says what 0 means.
 const REVERSAL_SPEED_DESCRIPTION: &str = "Flap reversal speed: the smallest V at which the \
     steady lift of a flap deflection, with the elastic twist it causes, vanishes (above it the \

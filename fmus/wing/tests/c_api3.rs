@@ -349,7 +349,7 @@ fn what_this_fmu_does_not_offer_is_refused_with_a_reason() {
     assert_eq!(c.initialize(), OK);
     let (mut flag, mut x, seed, mut n) = (false, 0.0, 1.0, 0usize);
     let flag: *mut bool = &mut flag;
-    let refused: [(&str, fmi3Status); 12] = unsafe {
+    let refused: [(&str, fmi3Status); 10] = unsafe {
         [
             ("fmi3EnterEventMode", fmi3EnterEventMode(c.0)),
             (
@@ -374,14 +374,6 @@ fn what_this_fmu_does_not_offer_is_refused_with_a_reason() {
                 fmi3GetNumberOfContinuousStates(c.0, &mut n),
             ),
             (
-                "fmi3GetDirectionalDerivative",
-                fmi3GetDirectionalDerivative(c.0, &3, 1, &0, 1, &seed, 1, &mut x, 1),
-            ),
-            (
-                "fmi3GetAdjointDerivative",
-                fmi3GetAdjointDerivative(c.0, &3, 1, &0, 1, &seed, 1, &mut x, 1),
-            ),
-            (
                 "fmi3GetOutputDerivatives",
                 fmi3GetOutputDerivatives(c.0, &3, 1, &1, &mut x, 1),
             ),
@@ -399,6 +391,11 @@ fn what_this_fmu_does_not_offer_is_refused_with_a_reason() {
         assert_eq!(status, ERROR, "{function}");
         importer.assert_logged(&format!("{function}: not supported: "));
     }
+    // Offered since Model Exchange (tests/model_exchange.rs): y, integrated, does not depend on
+    // V_inf at a communication point.
+    let mut dy = f64::NAN;
+    let status = unsafe { fmi3GetDirectionalDerivative(c.0, &3, 1, &0, 1, &seed, 1, &mut dy, 1) };
+    assert_eq!((status, dy), (OK, 0.0));
     assert_eq!(
         c.step(0.0, 1e-3).status,
         OK,

@@ -234,8 +234,10 @@ fn the_importer_sees_the_variables_of_the_table() {
             cs.has_event_mode,
             cs.provides_directional_derivatives,
         ),
-        (Some(true), Some(true), Some(false), Some(false))
+        (Some(true), Some(true), Some(false), Some(true))
     );
+    // The same file also offers Model Exchange.
+    assert!(md.model_exchange.is_some());
     let units: Vec<(&str, Option<&str>)> = md
         .type_definitions
         .iter()
