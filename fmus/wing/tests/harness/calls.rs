@@ -28,7 +28,8 @@ use super::source::{
     avoiding_known_bugs, communication_point, garbage, maybe_null, near, real_for,
     resealed_corruption, special_real, step_size, Source,
 };
-use super::{Api, Experiment, FmuState, Importer, Instance, Interface, Status, Step, Value};
+use super::Value;
+use super::{Api, Exchanged, Experiment, FmuState, Importer, Instance, Interface, Status, Step};
 use aeroelastic_wing_fmu::WingFmu;
 use fmi_tandem::variables;
 use fmi_tandem::{Category, Kind, TandemModel};
@@ -1333,5 +1334,71 @@ impl<I: Interface> Drop for Calls<I> {
         for k in 0..SLOTS {
             self.release(k, k % 2 == 0);
         }
+    }
+}
+
+/// [`Op::Exchange`]: one Model Exchange function with drawn arguments. Counts mostly right (10
+/// states, 6 event indicators), sometimes not; arrays sometimes NULL; states and times
+/// sometimes not finite. What an accepted evaluation returns must be finite (the FMU refuses
+/// states it cannot evaluate rather than pass on NaN), and the wing asks for no step event.
+pub fn exchange<I: Interface>(calls: &mut Calls<I>, slot: Option<usize>, source: &mut Source) {
+    let c = calls.component(slot);
+    let which = source.below(10);
+    let count = |source: &mut Source, right: usize| match source.below(8) {
+        0 => 0,
+        1 => right + 1,
+        _ => right,
+    };
+    let (nx, nz) = (count(source, 10), count(source, 6));
+    let null_array = source.one_in(12);
+    let value = |source: &mut Source, scale: f64| {
+        if source.one_in(10) {
+            special_real(source)
+        } else {
+            scale * (2.0 * source.unit() - 1.0)
+        }
+    };
+    let mut x = [0.0f64; 11];
+    for v in &mut x {
+        *v = value(source, 0.05);
+    }
+    let t = value(source, 1.0);
+    let px = if null_array {
+        null_mut()
+    } else {
+        x.as_mut_ptr()
+    };
+    let arrays = [
+        Exchanged::Derivatives,
+        Exchanged::EventIndicators,
+        Exchanged::States,
+        Exchanged::Nominals,
+    ];
+    let name = <I::Api as Api>::EXCHANGE_NAMES[which];
+    let what = format!("{name}(nx {nx}, nz {nz}, t {t}, NULL {null_array})");
+    let mut asked = false;
+    // SAFETY: c is NULL or live; every array is NULL or holds 11 values (more than any count).
+    let status = calls.call(slot, what.clone(), || unsafe {
+        match which {
+            0 => I::Api::enter_event_mode(c),
+            1 => I::Api::event_iteration(c, null_array),
+            2 => I::Api::enter_continuous_time_mode(c),
+            3 => I::Api::completed_integrator_step(c, &mut asked),
+            4 => I::Api::set_time(c, t),
+            5 => I::Api::set_continuous_states(c, px, nx),
+            6 => I::Api::get_exchanged(c, arrays[0], px, nx),
+            7 => I::Api::get_exchanged(c, arrays[1], px, nz),
+            8 => I::Api::get_exchanged(c, arrays[2], px, nx),
+            _ => I::Api::get_exchanged(c, arrays[3], px, nx),
+        }
+    });
+    if matches!(status, Status::Ok | Status::Warning) && which >= 6 && !null_array {
+        let n = if which == 7 { nz } else { nx };
+        if let Some(v) = x[..n].iter().find(|v| !v.is_finite()) {
+            calls.fail(format!("{what} returned OK with {v}"));
+        }
+    }
+    if status == Status::Ok && asked {
+        calls.fail(format!("{what}: asked for a step event or termination"));
     }
 }

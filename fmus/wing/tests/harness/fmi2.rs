@@ -2,12 +2,12 @@
 //! interface ([`Fmi2Cs`]) with the operations only FMI 2.0 has (fmi2CancelStep, the status
 //! queries, the String accessors).
 
-use super::calls::{Calls, Op, Type, Values};
+use super::calls::{self, Calls, Op, Type, Values};
 use super::source::Source;
-use super::source::{instance_name, maybe_null, maybe_null_mut, special_real, token_argument};
+use super::source::{instance_name, maybe_null, maybe_null_mut, token_argument};
 use super::state_machine::{Path, State, Table};
 use super::{ins, out, Api, Call, Experiment, Fixture, FmuState, Importer, Instance};
-use super::{Instantiation, Interface, Names, Status, Step};
+use super::{Exchanged, Instantiation, Interface, Names, Status, Step};
 use crate::master2::Master;
 use aeroelastic_wing_fmu::fmi2_exports::*;
 use fmi_tandem::fmi2::*;
@@ -204,12 +204,45 @@ impl Api for Fmi2 {
     unsafe fn enter_event_mode(c: Instance) -> fmi2Status {
         fmi2EnterEventMode(c)
     }
-    unsafe fn update_discrete_states(c: Instance) -> fmi2Status {
-        fmi2NewDiscreteStates(c, &mut event_info())
+    unsafe fn event_iteration(c: Instance, null: bool) -> fmi2Status {
+        let mut info = event_info();
+        fmi2NewDiscreteStates(c, if null { null_mut() } else { &mut info })
     }
     unsafe fn enter_continuous_time_mode(c: Instance) -> fmi2Status {
         fmi2EnterContinuousTimeMode(c)
     }
+    unsafe fn completed_integrator_step(c: Instance, asked: &mut bool) -> fmi2Status {
+        let (mut enter, mut terminate) = (0, 0);
+        let status = fmi2CompletedIntegratorStep(c, 1, &mut enter, &mut terminate);
+        *asked = (enter, terminate) != (0, 0);
+        status
+    }
+    unsafe fn set_time(c: Instance, t: f64) -> fmi2Status {
+        fmi2SetTime(c, t)
+    }
+    unsafe fn set_continuous_states(c: Instance, x: *const f64, n: usize) -> fmi2Status {
+        fmi2SetContinuousStates(c, x, n)
+    }
+    unsafe fn get_exchanged(c: Instance, what: Exchanged, x: *mut f64, n: usize) -> fmi2Status {
+        match what {
+            Exchanged::Derivatives => fmi2GetDerivatives(c, x, n),
+            Exchanged::EventIndicators => fmi2GetEventIndicators(c, x, n),
+            Exchanged::States => fmi2GetContinuousStates(c, x, n),
+            Exchanged::Nominals => fmi2GetNominalsOfContinuousStates(c, x, n),
+        }
+    }
+    const EXCHANGE_NAMES: [&'static str; 10] = [
+        "fmi2EnterEventMode",
+        "fmi2NewDiscreteStates",
+        "fmi2EnterContinuousTimeMode",
+        "fmi2CompletedIntegratorStep",
+        "fmi2SetTime",
+        "fmi2SetContinuousStates",
+        "fmi2GetDerivatives",
+        "fmi2GetEventIndicators",
+        "fmi2GetContinuousStates",
+        "fmi2GetNominalsOfContinuousStates",
+    ];
 
     fn every_function() -> Vec<(&'static str, Call<Self>)> {
         plain_calls![Fmi2, f:
@@ -666,90 +699,12 @@ impl Interface for Fmi2Me {
 
     fn operate(calls: &mut Calls<Self>, op: Op, slot: Option<usize>, source: &mut Source) {
         match op {
-            Op::Exchange => exchange(calls, slot, source),
+            Op::Exchange => calls::exchange(calls, slot, source),
             _ => panic!("{op:?} is no operation of {}", Self::NAME),
         }
     }
 
     fn null_size(_: &mut Source) -> bool {
         false
-    }
-}
-
-/// One Model Exchange function with drawn arguments: counts mostly right (10 states, 6 event
-/// indicators), sometimes not, arrays sometimes NULL, states and times sometimes not finite.
-fn exchange(calls: &mut Calls<Fmi2Me>, slot: Option<usize>, source: &mut Source) {
-    let c = calls.component(slot);
-    let which = source.below(10);
-    let n = |source: &mut Source, right: usize| match source.below(8) {
-        0 => 0,
-        1 => right + 1,
-        _ => right,
-    };
-    let (nx, nz) = (n(source, 10), n(source, 6));
-    let null_array = source.one_in(12);
-    let mut x = [0.0f64; 11];
-    let value = |source: &mut Source, scale: f64| {
-        if source.one_in(10) {
-            special_real(source)
-        } else {
-            scale * (2.0 * source.unit() - 1.0)
-        }
-    };
-    for v in &mut x {
-        *v = value(source, 0.05);
-    }
-    let t = value(source, 1.0);
-    let mut info = event_info();
-    let (mut enter, mut terminate) = (0, 0);
-    let px = if null_array {
-        null_mut()
-    } else {
-        x.as_mut_ptr()
-    };
-    let names = [
-        "fmi2EnterEventMode",
-        "fmi2NewDiscreteStates",
-        "fmi2EnterContinuousTimeMode",
-        "fmi2CompletedIntegratorStep",
-        "fmi2SetTime",
-        "fmi2SetContinuousStates",
-        "fmi2GetDerivatives",
-        "fmi2GetEventIndicators",
-        "fmi2GetContinuousStates",
-        "fmi2GetNominalsOfContinuousStates",
-    ];
-    let what = format!(
-        "{}(nx {nx}, nz {nz}, t {t}, NULL {null_array})",
-        names[which]
-    );
-    // SAFETY: c is NULL or live; every array is NULL or holds 11 values (more than any count).
-    let status = calls.call(slot, what.clone(), || unsafe {
-        match which {
-            0 => fmi2EnterEventMode(c),
-            1 if null_array => fmi2NewDiscreteStates(c, null_mut()),
-            1 => fmi2NewDiscreteStates(c, &mut info),
-            2 => fmi2EnterContinuousTimeMode(c),
-            3 => fmi2CompletedIntegratorStep(c, 1, &mut enter, &mut terminate),
-            4 => fmi2SetTime(c, t),
-            5 => fmi2SetContinuousStates(c, px, nx),
-            6 => fmi2GetDerivatives(c, px, nx),
-            7 => fmi2GetEventIndicators(c, px, nz),
-            8 => fmi2GetContinuousStates(c, px, nx),
-            _ => fmi2GetNominalsOfContinuousStates(c, px, nx),
-        }
-    });
-    // What an accepted evaluation returns is finite: the FMU refuses non-finite states and
-    // puts itself in the Error state rather than pass on NaN.
-    if matches!(status, Status::Ok | Status::Warning) && (6..=9).contains(&which) && !null_array {
-        let count = if which == 7 { nz } else { nx };
-        if let Some(v) = x[..count].iter().find(|v| !v.is_finite()) {
-            calls.fail(format!("{what} returned OK with {v}"));
-        }
-    }
-    if status == Status::Ok && which == 3 && (enter, terminate) != (0, 0) {
-        calls.fail(format!(
-            "{what}: no step event and no termination, but {enter} {terminate}"
-        ));
     }
 }

@@ -2,11 +2,11 @@
 //! interface ([`Fmi3Cs`]) with the operations only FMI 3.0 has (fmi3EnterStepMode, the Binary
 //! and Clock accessors).
 
-use super::calls::{draw_reals, Calls, Op, Type, Values};
+use super::calls::{self, draw_reals, Calls, Op, Type, Values};
 use super::source::{instance_name, maybe_null, token_argument, Source, KNOWN_BUGS};
 use super::state_machine::{Path, State, Table};
 use super::{ins, out, Api, Call, Experiment, Fixture, FmuState, Importer, Instance};
-use super::{Instantiation, Interface, Names, Status, Step};
+use super::{Exchanged, Instantiation, Interface, Names, Status, Step};
 use crate::master3::{self, log_message, vr};
 use aeroelastic_wing_fmu::fmi3_exports::*;
 use aeroelastic_wing_fmu::WingFmu;
@@ -259,13 +259,46 @@ impl Api for Fmi3 {
     unsafe fn enter_event_mode(c: Instance) -> fmi3Status {
         fmi3EnterEventMode(c)
     }
-    unsafe fn update_discrete_states(c: Instance) -> fmi3Status {
+    unsafe fn event_iteration(c: Instance, null: bool) -> fmi3Status {
         let (mut a, mut b, mut d, mut e, mut f) = (false, false, false, false, false);
-        fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut f, &mut 0.0)
+        let first: *mut bool = if null { null_mut() } else { &mut a };
+        fmi3UpdateDiscreteStates(c, first, &mut b, &mut d, &mut e, &mut f, &mut 0.0)
     }
     unsafe fn enter_continuous_time_mode(c: Instance) -> fmi3Status {
         fmi3EnterContinuousTimeMode(c)
     }
+    unsafe fn completed_integrator_step(c: Instance, asked: &mut bool) -> fmi3Status {
+        let (mut enter, mut terminate) = (false, false);
+        let status = fmi3CompletedIntegratorStep(c, true, &mut enter, &mut terminate);
+        *asked = enter || terminate;
+        status
+    }
+    unsafe fn set_time(c: Instance, t: f64) -> fmi3Status {
+        fmi3SetTime(c, t)
+    }
+    unsafe fn set_continuous_states(c: Instance, x: *const f64, n: usize) -> fmi3Status {
+        fmi3SetContinuousStates(c, x, n)
+    }
+    unsafe fn get_exchanged(c: Instance, what: Exchanged, x: *mut f64, n: usize) -> fmi3Status {
+        match what {
+            Exchanged::Derivatives => fmi3GetContinuousStateDerivatives(c, x, n),
+            Exchanged::EventIndicators => fmi3GetEventIndicators(c, x, n),
+            Exchanged::States => fmi3GetContinuousStates(c, x, n),
+            Exchanged::Nominals => fmi3GetNominalsOfContinuousStates(c, x, n),
+        }
+    }
+    const EXCHANGE_NAMES: [&'static str; 10] = [
+        "fmi3EnterEventMode",
+        "fmi3UpdateDiscreteStates",
+        "fmi3EnterContinuousTimeMode",
+        "fmi3CompletedIntegratorStep",
+        "fmi3SetTime",
+        "fmi3SetContinuousStates",
+        "fmi3GetContinuousStateDerivatives",
+        "fmi3GetEventIndicators",
+        "fmi3GetContinuousStates",
+        "fmi3GetNominalsOfContinuousStates",
+    ];
 
     fn every_function() -> Vec<(&'static str, Call<Self>)> {
         plain_calls![Fmi3, f:
@@ -712,85 +745,8 @@ impl Interface for Fmi3Me {
 
     fn operate(calls: &mut Calls<Self>, op: Op, slot: Option<usize>, source: &mut Source) {
         match op {
-            Op::Exchange => exchange(calls, slot, source),
+            Op::Exchange => calls::exchange(calls, slot, source),
             _ => panic!("{op:?} is no operation of {}", Self::NAME),
         }
-    }
-}
-
-/// One Model Exchange function with drawn arguments (as FMI 2.0's, with FMI 3.0's counts).
-fn exchange(calls: &mut Calls<Fmi3Me>, slot: Option<usize>, source: &mut Source) {
-    let c = calls.component(slot);
-    let which = source.below(11);
-    let n = |source: &mut Source, right: usize| match source.below(8) {
-        0 => 0,
-        1 => right + 1,
-        _ => right,
-    };
-    let (nx, nz) = (n(source, 10), n(source, 6));
-    let null_array = source.one_in(12);
-    let value = |source: &mut Source, scale: f64| {
-        if source.one_in(10) {
-            super::source::special_real(source)
-        } else {
-            scale * (2.0 * source.unit() - 1.0)
-        }
-    };
-    let mut x = [0.0f64; 11];
-    for v in &mut x {
-        *v = value(source, 0.05);
-    }
-    let t = value(source, 1.0);
-    let px = if null_array {
-        null_mut()
-    } else {
-        x.as_mut_ptr()
-    };
-    let (mut a, mut b, mut d, mut e, mut f) = (false, false, false, false, false);
-    let mut count = 0usize;
-    let names = [
-        "fmi3EnterEventMode",
-        "fmi3UpdateDiscreteStates",
-        "fmi3EnterContinuousTimeMode",
-        "fmi3CompletedIntegratorStep",
-        "fmi3SetTime",
-        "fmi3SetContinuousStates",
-        "fmi3GetContinuousStateDerivatives",
-        "fmi3GetEventIndicators",
-        "fmi3GetContinuousStates",
-        "fmi3GetNominalsOfContinuousStates",
-        "fmi3GetNumberOfContinuousStates",
-    ];
-    let what = format!(
-        "{}(nx {nx}, nz {nz}, t {t}, NULL {null_array})",
-        names[which]
-    );
-    // SAFETY: c is NULL or live; every array is NULL or holds 11 values (more than any count).
-    let status = calls.call(slot, what.clone(), || unsafe {
-        match which {
-            0 => fmi3EnterEventMode(c),
-            1 if null_array => {
-                fmi3UpdateDiscreteStates(c, null_mut(), &mut b, &mut d, &mut e, &mut f, &mut 0.0)
-            }
-            1 => fmi3UpdateDiscreteStates(c, &mut a, &mut b, &mut d, &mut e, &mut f, &mut 0.0),
-            2 => fmi3EnterContinuousTimeMode(c),
-            3 => fmi3CompletedIntegratorStep(c, true, &mut a, &mut b),
-            4 => fmi3SetTime(c, t),
-            5 => fmi3SetContinuousStates(c, px, nx),
-            6 => fmi3GetContinuousStateDerivatives(c, px, nx),
-            7 => fmi3GetEventIndicators(c, px, nz),
-            8 => fmi3GetContinuousStates(c, px, nx),
-            9 => fmi3GetNominalsOfContinuousStates(c, px, nx),
-            _ => fmi3GetNumberOfContinuousStates(c, &mut count),
-        }
-    });
-    if matches!(status, Status::Ok | Status::Warning) && (6..=9).contains(&which) && !null_array {
-        let count = if which == 7 { nz } else { nx };
-        if let Some(v) = x[..count].iter().find(|v| !v.is_finite()) {
-            calls.fail(format!("{what} returned OK with {v}"));
-        }
-    }
-    if status == Status::Ok && which == 10 && count != 10 {
-        calls.fail(format!("{what}: {count} continuous states, not 10"));
     }
 }

@@ -79,6 +79,15 @@ pub use state_machine::{Fixture, Path, State, Table};
 use std::ffi::{c_char, c_void, CStr};
 use std::fmt::Debug;
 
+/// The arrays a Model Exchange instance fills.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Exchanged {
+    Derivatives,
+    EventIndicators,
+    States,
+    Nominals,
+}
+
 /// An instance (`fmi2Component`, `fmi3Instance`), NULL when there is none.
 pub type Instance = *mut c_void;
 
@@ -191,9 +200,24 @@ pub trait Api: Sized + 'static {
     /// Model Exchange: fmi2EnterEventMode, fmi3EnterEventMode.
     unsafe fn enter_event_mode(c: Instance) -> Self::Status;
     /// Model Exchange: one event iteration (fmi2NewDiscreteStates, fmi3UpdateDiscreteStates).
-    unsafe fn update_discrete_states(c: Instance) -> Self::Status;
+    unsafe fn update_discrete_states(c: Instance) -> Self::Status {
+        Self::event_iteration(c, false)
+    }
+    /// An event iteration whose first out-argument is NULL when `null`.
+    unsafe fn event_iteration(c: Instance, null: bool) -> Self::Status;
     /// Model Exchange: EnterContinuousTimeMode.
     unsafe fn enter_continuous_time_mode(c: Instance) -> Self::Status;
+    /// Model Exchange: CompletedIntegratorStep; `asked` says whether it asked for an event or
+    /// for termination.
+    unsafe fn completed_integrator_step(c: Instance, asked: &mut bool) -> Self::Status;
+    unsafe fn set_time(c: Instance, t: f64) -> Self::Status;
+    unsafe fn set_continuous_states(c: Instance, x: *const f64, n: usize) -> Self::Status;
+    /// One of the Model Exchange arrays ([`Exchanged`]) into the `n` values at `x`.
+    unsafe fn get_exchanged(c: Instance, what: Exchanged, x: *mut f64, n: usize) -> Self::Status;
+    /// The names of the Model Exchange functions [`calls::exchange`] calls, in its order:
+    /// enter event mode, event iteration, enter continuous-time mode, completed integrator
+    /// step, set time, set states, then the [`Exchanged`] arrays.
+    const EXCHANGE_NAMES: [&'static str; 10];
 
     /// Every function of the header that takes an instance, by its name in [`Interface::TABLE`],
     /// with valid arguments (no NULL pointers, counts of 0 where that is simplest), but those
