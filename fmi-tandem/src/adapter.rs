@@ -529,6 +529,24 @@ pub struct Derivative {
     pub sensitivity: (*mut f64, usize),
 }
 
+impl Derivative {
+    /// The arrays of a request, each a pointer and its count.
+    #[must_use]
+    pub fn new(
+        unknowns: (*const u32, usize),
+        knowns: (*const u32, usize),
+        seed: (*const f64, usize),
+        sensitivity: (*mut f64, usize),
+    ) -> Self {
+        Derivative {
+            unknowns,
+            knowns,
+            seed,
+            sensitivity,
+        }
+    }
+}
+
 /// GetDirectionalDerivative (`adjoint` false: seed per known, sensitivity per unknown) or
 /// fmi3GetAdjointDerivative (`adjoint` true: seed per unknown, sensitivity per known).
 ///

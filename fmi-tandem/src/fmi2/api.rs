@@ -397,12 +397,12 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: TandemModel>(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    let arrays = adapter::Derivative {
-        unknowns: (vUnknown_ref, nUnknown),
-        knowns: (vKnown_ref, nKnown),
-        seed: (dvKnown, nKnown),
-        sensitivity: (dvUnknown, nUnknown),
-    };
+    let arrays = adapter::Derivative::new(
+        (vUnknown_ref, nUnknown),
+        (vKnown_ref, nKnown),
+        (dvKnown, nKnown),
+        (dvUnknown, nUnknown),
+    );
     adapter::derivative::<M>(c, Function::fmi2GetDirectionalDerivative, arrays, false).into()
 }
 

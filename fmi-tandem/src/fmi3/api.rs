@@ -554,17 +554,17 @@ pub unsafe fn fmi3GetDirectionalDerivative<M: TandemModel>(
     sensitivity: *mut fmi3Float64,
     nSensitivity: usize,
 ) -> fmi3Status {
-    let arrays = adapter::Derivative {
-        unknowns: (unknowns, nUnknowns),
-        knowns: (knowns, nKnowns),
-        seed: (seed, nSeed),
-        sensitivity: (sensitivity, nSensitivity),
-    };
+    let arrays = adapter::Derivative::new(
+        (unknowns, nUnknowns),
+        (knowns, nKnowns),
+        (seed, nSeed),
+        (sensitivity, nSensitivity),
+    );
     adapter::derivative::<M>(c, Function::fmi3GetDirectionalDerivative, arrays, false).into()
 }
 
 /// `fmi3GetAdjointDerivative`: the transposed product, seed per unknown and sensitivity per
-/// known (providesAdjointDerivatives).
+/// known (providesAdjointDerivatives). The same arrays as fmi3GetDirectionalDerivative.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn fmi3GetAdjointDerivative<M: TandemModel>(
     c: fmi3Instance,
@@ -577,12 +577,12 @@ pub unsafe fn fmi3GetAdjointDerivative<M: TandemModel>(
     sensitivity: *mut fmi3Float64,
     nSensitivity: usize,
 ) -> fmi3Status {
-    let arrays = adapter::Derivative {
-        unknowns: (unknowns, nUnknowns),
-        knowns: (knowns, nKnowns),
-        seed: (seed, nSeed),
-        sensitivity: (sensitivity, nSensitivity),
-    };
+    let arrays = adapter::Derivative::new(
+        (unknowns, nUnknowns),
+        (knowns, nKnowns),
+        (seed, nSeed),
+        (sensitivity, nSensitivity),
+    );
     adapter::derivative::<M>(c, Function::fmi3GetAdjointDerivative, arrays, true).into()
 }
 
