@@ -12,10 +12,15 @@ Only fmpy and numpy are needed here; plotting lives in ``figures.py``.
 
 from __future__ import annotations
 
+import atexit
+import ctypes
+import itertools
 import math
 import os
 import shutil
 import sys
+import tempfile
+import threading
 from ctypes import byref
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,19 +40,87 @@ SOLVER = {"rk4": 1, "houbolt": 2}
 AERO_MODEL = {"quasi_steady": 1, "unsteady": 2}
 
 
-_warned_no_logger_proxy = False
+class _MessageRouter:
+    """Delivers each FMU instance's log messages to that instance's list, from one logger.
+
+    fmpy's native logger proxy formats the variadic arguments that ctypes cannot receive, but it
+    forwards to a single process-wide function pointer that every ``addLoggerProxy`` call
+    re-points. With one Python logger per instance, every instance's messages went to the logger
+    of the instance made last, and once that one was freed, to freed memory: a later warning
+    from a long-lived instance (the per-thread sweep instances of lco_map.py) crashed the process.
+    So WingFMU loads a private copy of the proxy library, points it once at one logger that lives
+    as long as the process, and tells instances apart by their ``componentEnvironment``, which the
+    FMU passes back with every message. Other fmpy users in the process keep fmpy's own copy.
+    """
+
+    def __init__(self):
+        from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+
+        self._sinks: dict[int, list[tuple[int, str]]] = {}
+        self._next_id = itertools.count(1)
+        self._lock = threading.Lock()
+        self._logger = fmi2CallbackLoggerTYPE(self._deliver)  # referenced for the process's life
+        try:
+            template = fmi2CallbackFunctions()
+            template.logger = self._logger
+            _private_logger_proxy()(byref(template))
+            self.entry = template.logger  # the private proxy, forwarding to self._logger
+            self._template = template
+        except Exception as error:  # pragma: no cover - proxy missing on exotic platforms
+            self.entry = self._logger
+            print(
+                f"wingfmu: fmpy's logger proxy is unavailable ({error!r}); "
+                "FMU log messages will show as '%s' instead of their text",
+                file=sys.stderr,
+            )
+
+    def _deliver(self, env, _name, status, _category, message):
+        sink = self._sinks.get(env or 0)
+        if sink is not None:
+            sink.append((int(status), message.decode("utf-8", "replace")))
+
+    def register(self, sink: list) -> int:
+        """A new componentEnvironment whose messages are appended to ``sink``."""
+        with self._lock:
+            key = next(self._next_id)
+            self._sinks[key] = sink
+        return key
+
+    def unregister(self, key: int) -> None:
+        with self._lock:
+            self._sinks.pop(key, None)
 
 
-def _warn_no_logger_proxy(error: Exception) -> None:
-    """Says once per process that FMU messages will arrive unformatted, and why."""
-    global _warned_no_logger_proxy
-    if not _warned_no_logger_proxy:
-        _warned_no_logger_proxy = True
-        print(
-            f"wingfmu: fmpy's logger proxy is unavailable ({error!r}); "
-            "FMU log messages will show as '%s' instead of their text",
-            file=sys.stderr,
-        )
+def _private_logger_proxy():
+    """``addLoggerProxy`` of a copy of fmpy's proxy library, loaded under a path of its own so
+    that its forwarding pointer is not the one fmpy's other users re-point."""
+    import fmpy
+    import fmpy.logging
+
+    name = "logging" + fmpy.sharedLibraryExtension
+    source = Path(fmpy.logging.__file__).parent / fmpy.platform / name
+    directory = tempfile.mkdtemp(prefix="wingfmu-logging-")
+    copy = Path(directory) / name
+    shutil.copyfile(source, copy)
+    library = ctypes.CDLL(str(copy))
+    # The mapping outlives the file on POSIX; Windows keeps a loaded DLL, so remove it at exit.
+    atexit.register(shutil.rmtree, directory, ignore_errors=True)
+    add = library.addLoggerProxy
+    add.argtypes = [ctypes.c_void_p]
+    add.restype = None
+    return add
+
+
+_router: _MessageRouter | None = None
+_router_lock = threading.Lock()
+
+
+def _message_router() -> _MessageRouter:
+    global _router
+    with _router_lock:
+        if _router is None:
+            _router = _MessageRouter()
+        return _router
 
 
 def fmu_path(arg: str | os.PathLike | None = None) -> Path:
@@ -123,31 +196,20 @@ class WingFMU:
 
     # -- life cycle -------------------------------------------------------------------------
     def _make_callbacks(self):
+        from fmpy import calloc, free
         from fmpy.fmi2 import (
             fmi2CallbackAllocateMemoryTYPE,
             fmi2CallbackFreeMemoryTYPE,
             fmi2CallbackFunctions,
-            fmi2CallbackLoggerTYPE,
         )
-        from fmpy import calloc, free
 
-        def logger(_env, _name, status, _category, message):
-            self.messages.append((int(status), message.decode("utf-8", "replace")))
-
+        router = _message_router()
+        self._environment = router.register(self.messages)
         cb = fmi2CallbackFunctions()
-        # Kept alive here: once the proxy replaces cb.logger, nothing else refers to it.
-        self._logger_ref = fmi2CallbackLoggerTYPE(logger)
-        cb.logger = self._logger_ref
+        cb.logger = router.entry
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        # ctypes cannot receive C variadic arguments, so without fmpy's native proxy (which
-        # formats the message in C, as fmpy's own callbacks do) `message` is the bare "%s".
-        try:
-            from fmpy.logging import addLoggerProxy
-
-            addLoggerProxy(byref(cb))
-        except Exception as error:  # pragma: no cover - proxy missing on exotic platforms
-            _warn_no_logger_proxy(error)
+        cb.componentEnvironment = self._environment
         return cb
 
     def close(self):
@@ -156,6 +218,7 @@ class WingFMU:
         except Exception:
             pass
         self.slave.freeInstance()
+        _message_router().unregister(self._environment)
         shutil.rmtree(self.unzipdir, ignore_errors=True)
 
     def __enter__(self):

@@ -4,6 +4,8 @@ The FMU comes from $AEROELASTIC_FMU or target/fmu/2.0/AeroelasticWing.fmu (`carg
 Run: /path/to/python -m pytest tests/python -q
 """
 
+import ctypes
+import gc
 import math
 import sys
 from pathlib import Path
@@ -109,6 +111,55 @@ def test_a_reused_instance_reproduces_a_fresh_one():
         reused.run({"zeta": 500.0, "alpha0": 0.3}, V_inf=12.0, t_end=2.0)
         again = reused.run(params, V_inf=15.0, t_end=3.0)["alpha"]
     np.testing.assert_array_equal(ref, again)
+
+
+_FMPY_DEFAULT_LOGGER = []
+
+
+def _point_fmpys_proxy_back_at_its_default_logger():
+    """simulate_fmu(logger=...) leaves fmpy's proxy pointing at that run's freed logger; later
+    instances on fmpy's default callbacks would log through it. Point it at fmpy's printer again,
+    held here for the process's life."""
+    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage
+    from fmpy.logging import addLoggerProxy
+
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+    addLoggerProxy(ctypes.byref(callbacks))
+    _FMPY_DEFAULT_LOGGER.append(callbacks)
+
+
+def test_each_instance_keeps_its_own_messages_whatever_is_made_and_freed_after_it():
+    """fmpy's logger proxy forwards every message through one process-wide pointer that each
+    instantiation re-points. A long-lived instance's warning once went to the logger of an
+    instance made and freed after it: lost, or a segfault when that memory was reused (CI,
+    in the serial sweep). It must reach its own instance's list, after fmpy's own callbacks
+    have been made and dropped too."""
+    import fmpy
+
+    past_stall = {"alpha0": math.radians(17.0)}  # above alpha_stall: one warning per initialization
+    first = wingfmu.WingFMU(FMU)
+    try:
+        first.initialize(past_stall)
+        with wingfmu.WingFMU(FMU) as second:
+            second.initialize(past_stall)
+            second_messages = second.messages
+        del second
+        try:  # fmpy's own proxy re-pointed at a logger that is freed when the run returns
+            fmpy.simulate_fmu(
+                str(FMU), stop_time=0.01, output_interval=0.01, start_values=past_stall,
+                logger=lambda *args: None,
+            )
+        finally:
+            _point_fmpys_proxy_back_at_its_default_logger()
+        gc.collect()
+        first.initialize(past_stall)
+        warnings = [m for s, m in first.messages if s == 1 and "alpha_stall" in m]
+        assert len(warnings) == 2, first.messages
+        assert len(second_messages) == 1 and "alpha_stall" in second_messages[0][1]
+        assert all("%s" not in m for _, m in first.messages)  # formatted by the proxy
+    finally:
+        first.close()
 
 
 def test_dask_sweep_equals_a_serial_run_of_the_same_grid():
