@@ -51,7 +51,6 @@ masters() { CARGO_TARGET_DIR=$tools masters_build "$@"; }
 for target in "${targets[@]}"; do
   step "examples/closed_loop.rs for $target"
   if [ "$target" = "$host" ]; then
-    # The tests built it already (cargo test builds the examples).
     cargo build --quiet --release --example closed_loop
   else
     # The same source as a binary of its own (masters/), built with the fmi crate alone.

@@ -35,8 +35,8 @@ cargo clippy --workspace --all-targets -- -D warnings
 step "building the FMUs (cargo build-fmu)"
 cargo build-fmu
 
-step "Rust tests"
-cargo test --workspace --release
+step "Rust tests (the ci profile: release without fat LTO, see Cargo.toml)"
+cargo test --workspace --profile ci
 step "valgrind memcheck over the packaged FMU (scripts/valgrind.sh)"
 scripts/valgrind.sh
 # Built and linked without the release profile's fat LTO (which took 6 minutes here): CI checks
