@@ -42,6 +42,8 @@ from xml.etree import ElementTree
 
 import numpy as np
 
+import wingfmu
+
 ROOT = Path(__file__).resolve().parent.parent
 SSD = ROOT / "examples" / "closed_loop.ssd"
 SSP = ROOT / "examples" / "closed_loop.ssp"
@@ -315,7 +317,7 @@ def run_rust(fmi_version: int = 2, law: str = "linear", stop_time: float | None 
             "--stop", repr(system.stop_time if stop_time is None else stop_time)]
     for name, value in scenario(system, law, **overrides).items():
         args += ["--set", f"{name}={value!r}"]
-    csv = subprocess.run(["cargo", "run", "--release", "-q", "--example", "closed_loop", "--", *args],
+    csv = subprocess.run(wingfmu.cargo_example("closed_loop", *args),
                          cwd=ROOT, check=True, capture_output=True, text=True).stdout
     data = np.genfromtxt(io.StringIO(csv), delimiter=",", names=True, deletechars="")
     return {name: np.asarray(data[name], dtype=float) for name in data.dtype.names}

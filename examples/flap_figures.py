@@ -32,7 +32,7 @@ FIGURES = cl.ROOT / "docs" / "figures"
 
 def effectiveness() -> tuple[dict, dict[str, float]]:
     """The CSV of examples/flap_effectiveness.rs, and its speeds from the comment lines."""
-    out = subprocess.run(["cargo", "run", "--release", "-q", "--example", "flap_effectiveness"],
+    out = subprocess.run(wingfmu.cargo_example("flap_effectiveness"),
                          cwd=cl.ROOT, check=True, capture_output=True, text=True).stdout
     speeds = {}
     for line in out.splitlines():

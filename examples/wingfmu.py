@@ -123,6 +123,18 @@ def _message_router() -> _MessageRouter:
         return _router
 
 
+#: The cargo profile the scripts run the library's examples under (``cargo_example``).
+CARGO_PROFILE_ENV = "AEROELASTIC_CARGO_PROFILE"
+
+
+def cargo_example(name: str, *args: str) -> list[str]:
+    """The command that runs the library's example ``name`` with ``args``: under the release
+    profile, or under $AEROELASTIC_CARGO_PROFILE (scripts/test-all.sh sets ``ci``, the profile
+    whose examples ``cargo test`` has just built)."""
+    profile = os.environ.get(CARGO_PROFILE_ENV) or "release"
+    return ["cargo", "run", "--profile", profile, "-q", "--example", name, "--", *args]
+
+
 def fmu_path(arg: str | os.PathLike | None = None) -> Path:
     """The FMU to use: ``--fmu`` argument, else $AEROELASTIC_FMU, else the default build path."""
     if arg:

@@ -48,10 +48,13 @@ tools=$root/target/tools
 # The masters' profile (fmi-sim.env) in a target folder of their own, which leaves the FMUs'
 # builds under target/<triple>/release alone.
 masters() { CARGO_TARGET_DIR=$tools masters_build "$@"; }
+# The host's reference run under $AEROELASTIC_CARGO_PROFILE when set (test-all.sh sets ci, whose
+# examples `cargo test` has built), else release; its folder is the profile's name.
+host_profile=${AEROELASTIC_CARGO_PROFILE:-release}
 for target in "${targets[@]}"; do
   step "examples/closed_loop.rs for $target"
   if [ "$target" = "$host" ]; then
-    cargo build --quiet --release --example closed_loop
+    cargo build --quiet --profile "$host_profile" --example closed_loop
   else
     # The same source as a binary of its own (masters/), built with the fmi crate alone.
     masters cargo build --quiet --release -p closed-loop-master --target "$target"
@@ -84,7 +87,7 @@ run_on() {
 }
 closed_loop() {
   local dir=$tools/$1/release
-  [ "$1" = "$host" ] && dir=target/release/examples
+  [ "$1" = "$host" ] && dir=target/$host_profile/examples
   echo "$dir/closed_loop$([ "$1" = x86_64-pc-windows-gnu ] && echo .exe)"
 }
 

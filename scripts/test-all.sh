@@ -45,6 +45,8 @@ step "benchmarks build (dev profile)"
 cargo build --workspace --benches
 
 step "Python tests (fmpy)"
+# The library's examples the tests run: under the ci profile too, already built.
+export AEROELASTIC_CARGO_PROFILE=ci
 AEROELASTIC_FMU="$PWD/target/fmu/2.0/AeroelasticWing.fmu" \
   AEROELASTIC_FMU3="$PWD/target/fmu/3.0/AeroelasticWing.fmu" \
   "$venv/bin/python" -m pytest tests/python -q

@@ -9,11 +9,12 @@ import numpy as np
 
 import closed_loop as cl
 import flap_lqr
+import wingfmu
 
 
 def linear_model(speed: float) -> dict:
     args = ["--speed", repr(speed), "--set", "plunge_hardening=0.09", "--set", "pitch_hardening=50"]
-    out = subprocess.run(["cargo", "run", "--release", "-q", "--example", "linear_model", "--", *args],
+    out = subprocess.run(wingfmu.cargo_example("linear_model", *args),
                          cwd=cl.ROOT, check=True, capture_output=True, text=True).stdout
     return json.loads(out)
 

@@ -16,6 +16,8 @@ import numpy as np
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
+import wingfmu
+
 ROOT = Path(__file__).resolve().parents[2]
 OUTPUTS = ["y", "alpha", "y_dot", "alpha_dot", "y_ddot", "alpha_ddot", "lift", "moment"]
 
@@ -60,7 +62,7 @@ def test_every_variable_of_the_spec_is_declared(fmu):
 def library_ramp():
     """The library's run of the same case (examples/ramp.rs) as a structured array."""
     csv = subprocess.run(
-        ["cargo", "run", "--release", "-q", "--example", "ramp"],
+        wingfmu.cargo_example("ramp"),
         cwd=ROOT, check=True, capture_output=True, text=True,
     ).stdout
     return np.genfromtxt(io.StringIO(csv), delimiter=",", names=True)

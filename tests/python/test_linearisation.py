@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import linearise
+import wingfmu
 from conftest import ROOT
 
 #: The library's names of the states its linear model has, and the FMU's.
@@ -20,8 +21,8 @@ STATE_NAMES = {"y": "y", "alpha": "alpha", "y_dot": "y_dot", "alpha_dot": "alpha
 
 
 def library_model(speed, unsteady):
-    command = ["cargo", "run", "--release", "-q", "--example", "linear_model", "--",
-               "--speed", str(speed)] + (["--unsteady"] if unsteady else [])
+    command = wingfmu.cargo_example("linear_model", "--speed", str(speed),
+                                    *(["--unsteady"] if unsteady else []))
     out = subprocess.run(command, cwd=ROOT, check=True, capture_output=True, text=True).stdout
     return json.loads(out)
 

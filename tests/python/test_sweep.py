@@ -14,13 +14,13 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "examples"))
 
 import lco_map  # noqa: E402
+import wingfmu  # noqa: E402
 
 
 def test_rust_sweep_equals_the_fmpy_dask_map(fmu, tmp_path):
     out = tmp_path / "quick.csv"
     subprocess.run(
-        ["cargo", "run", "--release", "-q", "--example", "lco_map", "--",
-         "--quick", "--no-progress", "--out", str(out)],
+        wingfmu.cargo_example("lco_map", "--quick", "--no-progress", "--out", str(out)),
         cwd=ROOT, check=True, capture_output=True, text=True,
     )
     V_r, a0_r, labels_r, amps_r = lco_map.read_rust_csv(out)

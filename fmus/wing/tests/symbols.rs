@@ -158,6 +158,26 @@ fn cargo_build(args: &[&str]) -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
 }
 
+/// The cargo profile this test was built with and its folder under the target directory, read
+/// from where the test binary is (`<target>/<folder>/deps/symbols-<hash>`): the dev profile's
+/// folder is `debug`, every other profile's is its name.
+fn own_profile() -> (String, String) {
+    let exe = std::env::current_exe().expect("the test binary's path");
+    let folder = exe
+        .parent()
+        .and_then(Path::parent)
+        .and_then(Path::file_name)
+        .and_then(|name| name.to_str())
+        .expect("the test binary is in <target>/<profile>/deps")
+        .to_owned();
+    let profile = if folder == "debug" {
+        "dev".to_owned()
+    } else {
+        folder.clone()
+    };
+    (profile, folder)
+}
+
 #[test]
 fn the_library_defines_no_fmi_symbol() {
     // The object code of the root library, built without LTO (a release rlib holds only LLVM
@@ -189,14 +209,18 @@ fn the_library_defines_no_fmi_symbol() {
 
 #[test]
 fn a_program_linking_the_library_exports_no_fmi_symbol() {
+    // Under this test's own profile, whose dependencies `cargo test` has built already (the
+    // release profile would build the examples' dev-dependencies again: 4 minutes in CI).
+    let (profile, directory) = own_profile();
     let target = cargo_build(&[
-        "--release",
+        "--profile",
+        &profile,
         "-p",
         "aeroelastic-wing",
         "--example",
         "flutter",
     ]);
-    let binary = target.join("release/examples/flutter");
+    let binary = target.join(directory).join("examples/flutter");
     // Neither its dynamic symbol table (empty: an executable exports nothing) nor its full
     // one, which keeps the C-level symbols the program links, as std's rust_eh_personality.
     // (An unused `#[no_mangle]` function of the library would not be linked in at all, which
