@@ -273,6 +273,20 @@ impl Api for Fmi2 {
 
 /// An fmi2Instantiate drawn from `source` (some arguments invalid, some asking for the other
 /// interface); an instance of `interface` is kept, one of the other freed at once.
+/// A valid `fmi2Instantiate` of the wing as `interface`: no resources, not visible, no logging.
+unsafe fn instantiate_as(importer: &Master, token: &CStr, interface: fmi2Type) -> Instance {
+    let name = c"wing".as_ptr();
+    fmi2Instantiate(
+        name,
+        interface,
+        token.as_ptr(),
+        null(),
+        &importer.functions,
+        0,
+        0,
+    )
+}
+
 fn instantiation<'a>(
     source: &mut Source,
     token: &'a CStr,
@@ -435,16 +449,7 @@ impl Interface for Fmi2Cs {
     }
 
     unsafe fn instantiate(importer: &Master, token: &CStr) -> Instance {
-        let name = c"wing".as_ptr();
-        fmi2Instantiate(
-            name,
-            FMI2_CO_SIMULATION,
-            token.as_ptr(),
-            null(),
-            &importer.functions,
-            0,
-            0,
-        )
+        instantiate_as(importer, token, FMI2_CO_SIMULATION)
     }
 
     unsafe fn unsupported(c: Instance, which: usize, n: usize) -> fmi2Status {
@@ -670,16 +675,7 @@ impl Interface for Fmi2Me {
     }
 
     unsafe fn instantiate(importer: &Master, token: &CStr) -> Instance {
-        let name = c"wing".as_ptr();
-        fmi2Instantiate(
-            name,
-            FMI2_MODEL_EXCHANGE,
-            token.as_ptr(),
-            null(),
-            &importer.functions,
-            0,
-            0,
-        )
+        instantiate_as(importer, token, FMI2_MODEL_EXCHANGE)
     }
 
     /// The directional derivative, then what Model Exchange does not offer: co-simulation.
