@@ -16,9 +16,9 @@
 # Usage: scripts/foreign-platforms.sh   (installs its toolchains: scripts/install-toolchains.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# shellcheck source=common.sh
+source scripts/common.sh
 root=$PWD
-
-step() { printf '\n==> %s\n' "$*"; }
 
 scripts/install-toolchains.sh
 export PATH="$root/.venv/bin:$PATH"

@@ -12,11 +12,8 @@
 # Idempotent: what is there already is not installed again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-
-step() { printf '\n==> %s\n' "$*"; }
-as_root() {
-  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
-}
+# shellcheck source=common.sh
+source scripts/common.sh
 
 targets=(x86_64-pc-windows-gnu aarch64-unknown-linux-gnu x86_64-apple-darwin aarch64-apple-darwin)
 installed=$(rustup target list --installed)
@@ -49,16 +46,34 @@ if ! "$venv/bin/python" -c 'import ziglang' 2>/dev/null; then
   step "pip install ziglang (the zig toolchain, for macOS)"
   "$venv/bin/python" -m pip install -q --disable-pip-version-check 'ziglang==0.17.1'
 fi
-if ! command -v cargo-zigbuild >/dev/null; then
-  step "cargo install cargo-zigbuild"
-  cargo install --locked cargo-zigbuild --version 0.25.0
-fi
-
 # shellcheck source=fmi-sim.env
 source scripts/fmi-sim.env
+if ! command -v cargo-zigbuild >/dev/null; then
+  step "cargo install cargo-zigbuild"
+  cargo_install --locked cargo-zigbuild --version 0.25.0
+fi
+
+# The install step itself, proved on every run whether the masters are here already or not (a
+# machine that has them would otherwise hide a broken step, as it once did): a crate with no
+# dependencies, installed outside the workspace for every target exactly as fmi-sim is below.
+# It takes seconds, and fails where the fmi-sim build would fail after many minutes.
+probe=$(mktemp -d)
+trap 'rm -rf "$probe"' EXIT
+cargo new --quiet --vcs none --bin "$probe/install-probe"
+for target in "${fmi_sim_targets[@]}"; do
+  step "cargo install (a probe crate) --target $target"
+  masters_build cargo_install --quiet --offline --path "$probe/install-probe" --target "$target" \
+    --root "$probe/$target"
+done
+
+# The three builds share one target folder, so what they have in common (the build scripts,
+# bindgen, the proc macros, which run on the host) is compiled once; it is removed after.
+shared_build=$fmi_sim_root/build
 for target in "${fmi_sim_targets[@]}"; do
   [ -x "$(fmi_sim_exe "$target")" ] && continue
   step "cargo install fmi-sim $fmi_sim_version --target $target"
-  masters_build cargo install --quiet fmi-sim --version "$fmi_sim_version" --locked \
-    --no-default-features --features fmi2,fmi3,cs --target "$target" --root "$fmi_sim_root/$target"
+  CARGO_TARGET_DIR=$shared_build masters_build cargo_install --quiet fmi-sim \
+    --version "$fmi_sim_version" --locked --no-default-features --features fmi2,fmi3,cs \
+    --target "$target" --root "$fmi_sim_root/$target"
 done
+rm -rf "$shared_build"

@@ -6,12 +6,8 @@
 # macOS ones (scripts/foreign-platforms.sh, which installs the cross toolchains).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-
-step() { printf '\n==> %s\n' "$*"; }
-
-as_root() {
-  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
-}
+# shellcheck source=common.sh
+source scripts/common.sh
 
 if ! ldconfig -p 2>/dev/null | grep -q 'libclang\(-[0-9.]*\)\?\.so'; then
   step "installing libclang-dev (bindgen in the fmi crate needs it)"

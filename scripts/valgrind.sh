@@ -9,10 +9,8 @@
 # Needs the FMU: run `cargo build-fmu` first (done here when it is missing).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-
-as_root() {
-  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
-}
+# shellcheck source=common.sh
+source scripts/common.sh
 
 if ! command -v valgrind >/dev/null; then
   echo "installing valgrind"
