@@ -31,7 +31,7 @@ pub struct Dialect {
     /// Which standard's semantics the instance follows where they differ.
     pub version: Version,
     /// Whether the independent variable `time` has a value reference (FMI 3.0 declares it at
-    /// [`variables::time_value_reference`]; FMI 2.0 does not declare it).
+    /// [`variables::TIME_VALUE_REFERENCE`]; FMI 2.0 does not declare it).
     pub declares_time: bool,
 }
 
@@ -234,7 +234,7 @@ pub unsafe fn get_values<M: TandemModel, T>(
             return Err(null_argument(instance, function, dialect.values));
         };
         let mut store = |i: usize, x: f64| values[i] = convert(x);
-        match time_position::<M>(dialect, vrs) {
+        match time_position(dialect, vrs) {
             None => instance.get(function.name(), kind, vrs, store),
             Some(_) => get_with_time(instance, function, kind, vrs, &mut store),
         }
@@ -259,7 +259,7 @@ pub unsafe fn set_values<M: TandemModel, T: Copy>(
             return Err(null_argument(instance, function, dialect.values));
         };
         // The values before a refused one are set; time, the independent variable, is refused.
-        let settable = time_position::<M>(dialect, vrs).unwrap_or(vrs.len());
+        let settable = time_position(dialect, vrs).unwrap_or(vrs.len());
         instance.set(function.name(), kind, &vrs[..settable], |i| {
             convert(values[i])
         })?;
@@ -276,8 +276,8 @@ pub unsafe fn set_values<M: TandemModel, T: Copy>(
 
 /// Where the first value reference of the independent variable stands in `vrs`, if the
 /// version declares one.
-fn time_position<M: TandemModel>(dialect: &Dialect, vrs: &[u32]) -> Option<usize> {
-    let time = variables::time_value_reference::<M>();
+fn time_position(dialect: &Dialect, vrs: &[u32]) -> Option<usize> {
+    let time = variables::TIME_VALUE_REFERENCE;
     dialect
         .declares_time
         .then(|| vrs.iter().position(|&vr| vr == time))
@@ -293,7 +293,7 @@ fn get_with_time<M: TandemModel>(
     vrs: &[u32],
     store: &mut impl FnMut(usize, f64),
 ) -> CallResult {
-    let time = variables::time_value_reference::<M>();
+    let time = variables::TIME_VALUE_REFERENCE;
     if kind != Kind::Real {
         return Err(instance.fail(&format!(
             "{function}: {} (value reference {time}) is a Float64 variable",

@@ -28,7 +28,8 @@
 //! - [`fmi2`], [`fmi3`]: the C APIs, generic over the model, exported for one model by
 //!   [`export_fmi2!`] and [`export_fmi3!`] (or both at once by [`export_tandem_fmu!`]); what they
 //!   share beyond their signatures is in [`adapter`];
-//! - [`description`]: modelDescription.xml and documentation/index.html.
+//! - [`description`]: modelDescription.xml and documentation/index.html;
+//! - [`released`]: the check that no released value reference moves.
 //!
 //! The FMU crate of a model is then a table, a trait impl and one line:
 //! `fmi_tandem::export_tandem_fmu!(MyModel);`. All `unsafe` code lives in this crate's adapters.
@@ -44,6 +45,7 @@ pub mod fmu_state;
 pub mod instance;
 pub mod logging;
 pub mod model;
+pub mod released;
 pub mod saved_states;
 pub mod state_machine;
 pub mod variables;

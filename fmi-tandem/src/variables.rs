@@ -402,12 +402,12 @@ pub fn variable<M: TandemModel>(vr: u32) -> Option<&'static Variable<M>> {
 /// declare (FMI 3.0 section 2.4.7.4); FMI 2.0 leaves it implicit.
 pub const TIME: &str = "time";
 
-/// The value reference of the independent variable [`TIME`] in FMI 3.0: the first after the
-/// table's, so that the table's value references stay their positions.
-#[must_use]
-pub fn time_value_reference<M: TandemModel>() -> u32 {
-    M::variables().len() as u32
-}
+/// The value reference of the independent variable [`TIME`] in FMI 3.0. A value reference is
+/// part of the interface that masters and saved configurations store, so it must never move:
+/// while `time` was numbered after the table, every appended variable moved it (45, 56, then
+/// 78). This number is far above any table's length ([`released`] checks that), so appending
+/// leaves it where it is.
+pub const TIME_VALUE_REFERENCE: u32 = 65_535;
 
 /// The continuous states of Model Exchange, in the order of the state vector: (position of
 /// the state, position of its derivative), in the table's order of the derivatives.

@@ -696,3 +696,31 @@ fn the_table_rules_hold_for_a_good_table_and_name_each_mistake_of_a_bad_one() {
         );
     }
 }
+
+#[test]
+fn released_value_references_hold_and_every_move_gone_or_unlisted_variable_is_named() {
+    let released = "# the lag's first release\n0 u\n1 x\n2 tau   # seconds\n\n3 x0\n65535 time\n";
+    assert_eq!(fmi_tandem::released::check::<Lag>(released), Ok(()));
+
+    let problems =
+        fmi_tandem::released::check::<Lag>("1 u\n2 x\n0 tau\n3 gone\n3 x0\n45 time\nfour tau\n")
+            .expect_err("a table that moved its value references");
+    for expected in [
+        "`u` was released with value reference 1 and now has 0",
+        "`x` was released with value reference 2 and now has 1",
+        "`tau` was released with value reference 0 and now has 2",
+        "`gone` (value reference 3) was released and is gone from the table",
+        "line 5: `3 x0` repeats the value reference or the name of line 4",
+        "`time` was released with value reference 45 and now has 65535",
+        "line 7: `four tau` is not `<value reference> <name>`",
+    ] {
+        assert!(problems.contains(expected), "{expected}:\n{problems}");
+    }
+    let unlisted = fmi_tandem::released::check::<Lag>("0 u\n1 x\n2 tau\n").unwrap_err();
+    assert!(
+        unlisted.contains(
+            "`x0` (value reference 3) is not in the released list: append the line `3 x0`"
+        ) && unlisted.contains("append the line `65535 time`"),
+        "{unlisted}"
+    );
+}

@@ -141,7 +141,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="78" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="time" valueReference="65535" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="V_inf" valueReference="0" description="Freestream velocity (from a tunnel or flight model), &gt;= 0" causality="input" variability="continuous" declaredType="m/s" start="0" min="0" max="1000"/>
     <Float64 name="F_ext" valueReference="1" description="External force on the elastic axis along +y (downward)" causality="input" variability="continuous" declaredType="N" start="0" min="-1000000" max="1000000"/>
     <Float64 name="M_ext" valueReference="2" description="External moment about the elastic axis, nose-up (e.g. from a control law)" causality="input" variability="continuous" declaredType="N.m" start="0" min="-100000" max="100000"/>

@@ -56,7 +56,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="11" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="time" valueReference="65535" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="V_inf" valueReference="0" description="Airspeed, &gt;= 0: connect the tunnel's V_inf (gusts are defined in space)" causality="input" variability="continuous" declaredType="m/s" start="15" min="0"/>
     <Float64 name="w_gust" valueReference="1" description="Vertical gust velocity at the wing, positive up: connect to the wing's w_gust" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
     <Float64 name="s_gust" valueReference="2" description="Penetration distance, the integral of V_inf from t_start (0 before)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>

@@ -89,7 +89,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="30" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="time" valueReference="65535" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="alpha" valueReference="0" description="Measured pitch angle, positive nose-up (the wing's alpha)" causality="input" variability="continuous" declaredType="rad shown in deg" start="0"/>
     <Float64 name="alpha_dot" valueReference="1" description="Measured pitch rate (the wing's alpha_dot)" causality="input" variability="continuous" declaredType="rad/s shown in deg/s" start="0"/>
     <Float64 name="y" valueReference="2" description="Measured plunge, positive down (the wing's y)" causality="input" variability="continuous" declaredType="m" start="0"/>

@@ -51,7 +51,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="11" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="time" valueReference="65535" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="V_inf" valueReference="0" description="Test-section speed, the setpoint through the fan lag: connect to the wing's V_inf" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
     <Float64 name="V_setpoint" valueReference="1" description="The schedule's setpoint now (at a step, the new level)" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
     <Enumeration name="schedule" valueReference="2" description="Setpoint schedule: constant = 1, ramp = 2, steps = 3, up_and_down = 4" causality="parameter" variability="fixed" initial="exact" declaredType="Schedule" start="1"/>

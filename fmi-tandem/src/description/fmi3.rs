@@ -160,7 +160,7 @@ fn model_variables<M: TandemModel>(xml: &mut String) {
         "    <Float64 name=\"{}\" valueReference=\"{}\" description=\"Simulation time\" \
          causality=\"independent\" variability=\"continuous\" declaredType=\"{}\"/>",
         variables::TIME,
-        variables::time_value_reference::<M>(),
+        variables::TIME_VALUE_REFERENCE,
         TIME_TYPE.name()
     );
     for (vr, v) in M::variables().iter().enumerate() {

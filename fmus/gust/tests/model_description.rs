@@ -14,3 +14,11 @@ fn committed_model_description_is_not_stale() {
         );
     }
 }
+
+#[test]
+fn released_value_references_never_move() {
+    let released = include_str!("../../../modelDescription/Gust/released-value-references.txt");
+    if let Err(problems) = fmi_tandem::released::check::<gust_fmu::GustFmu>(released) {
+        panic!("{problems}");
+    }
+}

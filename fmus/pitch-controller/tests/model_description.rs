@@ -17,3 +17,14 @@ fn committed_model_description_is_not_stale() {
         );
     }
 }
+
+#[test]
+fn released_value_references_never_move() {
+    let released =
+        include_str!("../../../modelDescription/PitchController/released-value-references.txt");
+    if let Err(problems) =
+        fmi_tandem::released::check::<pitch_controller_fmu::PitchControllerFmu>(released)
+    {
+        panic!("{problems}");
+    }
+}

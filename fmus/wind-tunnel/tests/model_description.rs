@@ -17,3 +17,12 @@ fn committed_model_description_is_not_stale() {
         );
     }
 }
+
+#[test]
+fn released_value_references_never_move() {
+    let released =
+        include_str!("../../../modelDescription/WindTunnel/released-value-references.txt");
+    if let Err(problems) = fmi_tandem::released::check::<wind_tunnel_fmu::WindTunnelFmu>(released) {
+        panic!("{problems}");
+    }
+}

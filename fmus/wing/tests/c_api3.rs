@@ -189,7 +189,7 @@ fn time_is_the_independent_variable() {
     let c = importer.instantiate();
     assert_eq!(c.initialize(), OK);
     assert_eq!(c.step(0.0, 0.125).status, OK);
-    let time = variables::time_value_reference::<WingFmu>();
+    let time = variables::TIME_VALUE_REFERENCE;
     let vrs = [time, vr("m_T"), time];
     let mut values = [f64::NAN; 3];
     let status = unsafe { fmi3GetFloat64(c.0, vrs.as_ptr(), 3, values.as_mut_ptr(), 3) };

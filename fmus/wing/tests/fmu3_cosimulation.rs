@@ -207,13 +207,8 @@ fn fig8_through_fmi3_is_bitwise_the_fmi2_fmu_and_the_library() {
     );
     // time, the independent variable, is the last communication point.
     let mut time = [f64::NAN];
-    inst.get_float64(
-        &[variables::time_value_reference::<
-            aeroelastic_wing_fmu::WingFmu,
-        >()],
-        &mut time,
-    )
-    .expect("time is read");
+    inst.get_float64(&[variables::TIME_VALUE_REFERENCE], &mut time)
+        .expect("time is read");
     assert_eq!(time[0], fmi3.last().unwrap()[0]);
 }
 

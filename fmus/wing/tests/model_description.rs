@@ -67,3 +67,12 @@ fn readme_lists_every_variable_with_its_causality_and_unit() {
         "README.md lists variables the FMU does not have"
     );
 }
+
+#[test]
+fn released_value_references_never_move() {
+    let released =
+        include_str!("../../../modelDescription/AeroelasticWing/released-value-references.txt");
+    if let Err(problems) = fmi_tandem::released::check::<WingFmu>(released) {
+        panic!("{problems}");
+    }
+}

@@ -111,7 +111,7 @@ fn allocations_while_stepping(solver: i32, aero_model: i32) -> usize {
 fn allocations_while_stepping_fmi3(solver: i64, aero_model: i64) -> usize {
     let token = CString::new(variables::token::<WingFmu>()).unwrap();
     let inputs = [vr("V_inf"), vr("F_ext"), vr("M_ext")];
-    let time = variables::time_value_reference::<WingFmu>();
+    let time = variables::TIME_VALUE_REFERENCE;
     let outputs = [
         vr("y"),
         time,

@@ -134,7 +134,7 @@ impl Api for Fmi3 {
         status(s)
     }
     fn time() -> Option<u32> {
-        Some(variables::time_value_reference::<WingFmu>())
+        Some(variables::TIME_VALUE_REFERENCE)
     }
 
     fn boolean(source: &mut Source, _: &[i32]) -> bool {
@@ -253,7 +253,7 @@ impl Api for Fmi3 {
         fmi3DoStep(c, t, h, s.no_set_prior, event, terminate, early, last)
     }
     unsafe fn current_time(c: Instance, t: *mut f64) -> fmi3Status {
-        let time = variables::time_value_reference::<WingFmu>();
+        let time = variables::TIME_VALUE_REFERENCE;
         fmi3GetFloat64(c, &time, 1, t, 1)
     }
     unsafe fn enter_event_mode(c: Instance) -> fmi3Status {
