@@ -22,16 +22,17 @@
 pub mod aero;
 pub mod flap;
 pub mod friction;
+pub mod outputs;
 pub mod servo;
 pub mod state;
 mod tangent;
 mod trig;
 
 use crate::params::Params;
-use crate::wing::Outputs;
 use aero::{Aerodynamics, Loads};
 use friction::Contacts;
 use nalgebra::{Matrix2, Vector2};
+use outputs::Outputs;
 use servo::Servo;
 pub use state::{Inputs, State, StateRate, INPUT_COUNT, PITCH, PLUNGE, STATE_COUNT};
 pub use tangent::Jacobians;

@@ -28,11 +28,11 @@
 
 use super::aero::{Aerodynamics, JONES_A, JONES_B, KUSSNER_A, KUSSNER_B};
 use super::friction::{self, Contacts};
+use super::outputs::{Outputs, OUTPUT_COUNT};
 use super::servo::Servo;
 use super::state::{Inputs, State, StateRate, INPUT_COUNT, PITCH, PLUNGE, STATE_COUNT};
 use super::Model;
 use crate::params::AeroModel;
-use crate::wing::{Outputs, OUTPUT_COUNT};
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 
 /// The linearisation of the wing at one point, d(rate) = A dx + B du and d(outputs) = C dx +
