@@ -3,6 +3,10 @@
 //! `Wing::integrate` (which does not) over one internal step, and the packaged FMU's
 //! `fmi2DoStep` over its C ABI with the communication step equal to the internal step.
 //!
+//! And one Model Exchange evaluation two ways: the library's `Model::derivative` against the
+//! FMU's `fmi2SetContinuousStates` + `fmi2GetDerivatives`, what an outside integrator calls per
+//! stage.
+//!
 //! `cargo build-fmu && cargo bench --bench fmu_step` (the FMU from `AEROELASTIC_FMU` or
 //! `target/fmu/2.0/`). The target is one `fmi2DoStep` substep within 1.3x of the native step.
 
@@ -11,8 +15,8 @@ mod fmu_ffi;
 #[path = "support/paired.rs"]
 mod paired;
 
-use aeroelastic_wing::model::friction::contacts_from_velocity;
-use aeroelastic_wing::model::Model;
+use aeroelastic_wing::model::friction::{contacts_from_velocity, Contacts};
+use aeroelastic_wing::model::{Model, State, STATE_COUNT};
 use aeroelastic_wing::solver::Integrator;
 use aeroelastic_wing::{Inputs, Params, Solver, Wing};
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -98,7 +102,7 @@ fn benches(c: &mut Criterion) {
             })
         });
         let mut failed = 0_usize;
-        let (ratio, native, fmu) = paired::paired_ratio(
+        let (ratio, native, do_step) = paired::paired_ratio(
             &mut rk4_step,
             || {
                 if instance.do_step(black_box(time), black_box(h)) != fmi2Status::fmi2OK {
@@ -111,7 +115,7 @@ fn benches(c: &mut Criterion) {
         );
         assert_eq!(failed, 0, "fmi2DoStep failed while timed");
         println!(
-            "paired blocks: fmi2DoStep / rk4 step = {ratio:.3} (fastest blocks {fmu:.1} ns / {native:.1} ns)"
+            "paired blocks: fmi2DoStep / rk4 step = {ratio:.3} (fastest blocks {do_step:.1} ns / {native:.1} ns)"
         );
         let (ratio, native, integrate) = paired::paired_ratio(
             &mut rk4_step,
@@ -124,12 +128,74 @@ fn benches(c: &mut Criterion) {
         println!(
             "paired blocks: Wing::integrate / rk4 step = {ratio:.3} (fastest blocks {integrate:.1} ns / {native:.1} ns)"
         );
+        drop(instance);
+        group.finish();
+        model_exchange(c, &fmu, &model, &state, &contacts, &inputs);
     } else {
         eprintln!(
             "fmu_step: no FMU at {} (run `cargo build-fmu`); fmi2DoStep not measured",
             path.display()
         );
+        group.finish();
     }
+}
+
+/// One derivative evaluation of the library against one through the FMU's Model Exchange C API,
+/// at the state the co-simulation warm-up reached.
+fn model_exchange(
+    c: &mut Criterion,
+    fmu: &fmu_ffi::LoadedFmu,
+    model: &Model,
+    state: &State,
+    contacts: &Contacts,
+    inputs: &Inputs,
+) {
+    let params = fig8();
+    let mut instance = fmu
+        .instantiate_model_exchange()
+        .expect("the FMU instantiates for Model Exchange");
+    instance
+        .initialize(&[
+            ("xi", params.plunge_hardening),
+            ("zeta", params.pitch_hardening),
+            ("V_inf", AIRSPEED),
+        ])
+        .expect("the FMU initializes");
+    instance
+        .enter_continuous_time_mode()
+        .expect("the event iteration ends");
+    assert_eq!(instance.set_time(1.0), fmi2Status::fmi2OK);
+    let x = state.to_array();
+    let mut dx = [0.0; STATE_COUNT];
+    assert_eq!(instance.set_continuous_states(&x), fmi2Status::fmi2OK);
+    assert_eq!(instance.get_derivatives(&mut dx), fmi2Status::fmi2OK);
+    let native = model.derivative(state, inputs, contacts).to_array();
+    // The FMU decides the friction modes by its events, the library here from the velocities:
+    // the same at a state whose degrees of freedom both slide.
+    println!("model exchange: the FMU's derivatives {dx:?}\n          the library's {native:?}");
+
+    let mut group = c.benchmark_group("model_exchange");
+    let mut library = || {
+        black_box(model.derivative(black_box(state), black_box(inputs), contacts));
+    };
+    group.bench_function("derivative_native", |b| b.iter(&mut library));
+    let mut failed = 0_usize;
+    let mut through_fmu = || {
+        if instance.set_continuous_states(black_box(&x)) != fmi2Status::fmi2OK
+            || instance.get_derivatives(black_box(&mut dx)) != fmi2Status::fmi2OK
+        {
+            failed += 1;
+        }
+    };
+    group.bench_function("fmi2SetContinuousStates_fmi2GetDerivatives", |b| {
+        b.iter(&mut through_fmu)
+    });
+    let (ratio, native, exchange) =
+        paired::paired_ratio(&mut library, &mut through_fmu, 201, 20_000);
+    assert_eq!(failed, 0, "a Model Exchange call failed while timed");
+    println!(
+        "paired blocks: fmi2SetContinuousStates + fmi2GetDerivatives / Model::derivative = {ratio:.3} (fastest blocks {exchange:.1} ns / {native:.1} ns)"
+    );
     group.finish();
 }
 

@@ -8,8 +8,8 @@
 
 use aeroelastic_wing_fmu::WingFmu;
 use fmi_tandem::fmi2::{
-    fmi2CallbackFunctions, fmi2Component, fmi2Status, fmi2String, fmi2ValueReference,
-    FMI2_CO_SIMULATION,
+    fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2Status, fmi2String, fmi2Type,
+    fmi2ValueReference, FMI2_CO_SIMULATION, FMI2_MODEL_EXCHANGE,
 };
 use fmi_tandem::variables;
 
@@ -37,6 +37,10 @@ type SetReal =
     unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const f64) -> fmi2Status;
 type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, c_int) -> fmi2Status;
 type Free = unsafe extern "C" fn(fmi2Component);
+type NewDiscreteStates = unsafe extern "C" fn(fmi2Component, *mut fmi2EventInfo) -> fmi2Status;
+type SetTime = unsafe extern "C" fn(fmi2Component, f64) -> fmi2Status;
+type SetStates = unsafe extern "C" fn(fmi2Component, *const f64, usize) -> fmi2Status;
+type GetStates = unsafe extern "C" fn(fmi2Component, *mut f64, usize) -> fmi2Status;
 
 /// The FMU at `AEROELASTIC_FMU`, else `target/fmu/2.0/AeroelasticWing.fmu` (`cargo build-fmu`).
 pub fn default_fmu() -> PathBuf {
@@ -62,6 +66,12 @@ pub struct LoadedFmu {
     set_real: SetReal,
     do_step: DoStep,
     free: Free,
+    new_discrete_states: NewDiscreteStates,
+    enter_continuous_time_mode: Transition,
+    set_time: SetTime,
+    set_continuous_states: SetStates,
+    get_continuous_states: GetStates,
+    get_derivatives: GetStates,
     // Last: the function pointers above are valid while the library stays loaded.
     _library: Library,
 }
@@ -102,6 +112,12 @@ impl LoadedFmu {
                 set_real: *library.get(b"fmi2SetReal")?,
                 do_step: *library.get(b"fmi2DoStep")?,
                 free: *library.get(b"fmi2FreeInstance")?,
+                new_discrete_states: *library.get(b"fmi2NewDiscreteStates")?,
+                enter_continuous_time_mode: *library.get(b"fmi2EnterContinuousTimeMode")?,
+                set_time: *library.get(b"fmi2SetTime")?,
+                set_continuous_states: *library.get(b"fmi2SetContinuousStates")?,
+                get_continuous_states: *library.get(b"fmi2GetContinuousStates")?,
+                get_derivatives: *library.get(b"fmi2GetDerivatives")?,
                 _library: library,
             })
         }
@@ -109,6 +125,15 @@ impl LoadedFmu {
 
     /// A co-simulation instance (no logger, logging off).
     pub fn instantiate(&self) -> Result<Instance<'_>, Box<dyn Error>> {
+        self.instantiate_as(FMI2_CO_SIMULATION)
+    }
+
+    /// A Model Exchange instance (no logger, logging off).
+    pub fn instantiate_model_exchange(&self) -> Result<Instance<'_>, Box<dyn Error>> {
+        self.instantiate_as(FMI2_MODEL_EXCHANGE)
+    }
+
+    fn instantiate_as(&self, kind: fmi2Type) -> Result<Instance<'_>, Box<dyn Error>> {
         let guid = CString::new(variables::token::<WingFmu>())?;
         let functions = fmi2CallbackFunctions {
             logger: None,
@@ -121,7 +146,7 @@ impl LoadedFmu {
         let component = unsafe {
             (self.instantiate)(
                 c"bench".as_ptr(),
-                FMI2_CO_SIMULATION,
+                kind,
                 guid.as_ptr(),
                 std::ptr::null(),
                 &functions,
@@ -185,6 +210,61 @@ impl Instance<'_> {
         assert_eq!(refs.len(), out.len());
         // SAFETY: `component` is live; both arrays hold `refs.len()` elements.
         unsafe { (self.fmu.get_real)(self.component, refs.as_ptr(), refs.len(), out.as_mut_ptr()) }
+    }
+
+    /// Model Exchange after [`Instance::initialize`]: the event iteration at the start
+    /// (fmi2NewDiscreteStates until no new discrete states are needed), then
+    /// fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> Result<(), Box<dyn Error>> {
+        let mut info = fmi2EventInfo {
+            newDiscreteStatesNeeded: 1,
+            terminateSimulation: 0,
+            nominalsOfContinuousStatesChanged: 0,
+            valuesOfContinuousStatesChanged: 0,
+            nextEventTimeDefined: 0,
+            nextEventTime: 0.0,
+        };
+        // SAFETY: `component` is live; `info` outlives each call.
+        unsafe {
+            while info.newDiscreteStatesNeeded != 0 {
+                check(
+                    (self.fmu.new_discrete_states)(self.component, &mut info),
+                    "fmi2NewDiscreteStates",
+                )?;
+            }
+            check(
+                (self.fmu.enter_continuous_time_mode)(self.component),
+                "fmi2EnterContinuousTimeMode",
+            )
+        }
+    }
+
+    /// fmi2SetTime.
+    #[inline]
+    pub fn set_time(&mut self, time: f64) -> fmi2Status {
+        // SAFETY: `component` is live.
+        unsafe { (self.fmu.set_time)(self.component, time) }
+    }
+
+    /// fmi2SetContinuousStates with `x`.
+    #[inline]
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> fmi2Status {
+        // SAFETY: `component` is live; `x` holds `x.len()` elements.
+        unsafe { (self.fmu.set_continuous_states)(self.component, x.as_ptr(), x.len()) }
+    }
+
+    /// fmi2GetContinuousStates into `x`.
+    #[inline]
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> fmi2Status {
+        // SAFETY: `component` is live; `x` holds `x.len()` elements.
+        unsafe { (self.fmu.get_continuous_states)(self.component, x.as_mut_ptr(), x.len()) }
+    }
+
+    /// fmi2GetDerivatives into `dx`.
+    #[inline]
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> fmi2Status {
+        // SAFETY: `component` is live; `dx` holds `dx.len()` elements.
+        unsafe { (self.fmu.get_derivatives)(self.component, dx.as_mut_ptr(), dx.len()) }
     }
 
     /// fmi2Terminate.
