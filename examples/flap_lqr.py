@@ -9,8 +9,8 @@ beta_cmd. The law is full state feedback beta_cmd = -K x, K minimising
 
 with Bryson's weights: Q = diag(1/y_m^2, 1/alpha_m^2, 0, 0, 0, 0) and R = 1/beta_m^2, where
 y_m, alpha_m and beta_m are the plunge, pitch and flap deflection one is prepared to see
-(DESIGNS below). The Riccati equation is solved by the stable invariant subspace of the
-Hamiltonian matrix (numpy only). Two designs:
+(DESIGNS below). The Riccati equation is solved by python-control (`control.lqr`). Two
+designs:
 
 - "flutter" (the controller's defaults): at 15 m/s, 20 mm, 5 deg, 15 deg. It suppresses the
   Fig. 8 limit cycle and keeps the linear wing stable from 0.5 to 28 m/s, but does little
@@ -25,7 +25,8 @@ Hamiltonian matrix (numpy only). Two designs:
 
 prints the gains in the controller's parameter names (Kb_y, Kb_alpha, Kb_ydot, Kb_alphadot,
 Kb_beta, Kb_betadot) and the closed loop's eigenvalues; with `--json` the gains as JSON. The
-linear model must be at the design's speed.
+linear model must be at the design's speed. The same design at every speed of a grid is the
+controller's gain schedule, `flap_schedule.py`.
 """
 
 import json
@@ -33,6 +34,7 @@ import re
 import sys
 from pathlib import Path
 
+import control
 import numpy as np
 
 #: The designs: airspeed of the linear model (m/s) and Bryson's largest acceptable plunge (m),
@@ -57,20 +59,6 @@ def controller_gains(constant: str) -> dict[str, float]:
     return {name: float(fields[field]) for name, field in zip(GAIN_NAMES, GAIN_FIELDS)}
 
 
-def care(a, b, q, r):
-    """The stabilising solution P of A'P + PA - P B R^-1 B' P + Q = 0."""
-    n = a.shape[0]
-    r_inv = np.linalg.inv(r)
-    hamiltonian = np.block([[a, -b @ r_inv @ b.T], [-q, -a.T]])
-    values, vectors = np.linalg.eig(hamiltonian)
-    stable = vectors[:, values.real < 0]
-    if stable.shape[1] != n:
-        raise ValueError("the Hamiltonian has eigenvalues on the imaginary axis")
-    x1, x2 = stable[:n, :], stable[n:, :]
-    p = np.real(x2 @ np.linalg.inv(x1))
-    return 0.5 * (p + p.T)
-
-
 def design(model, weights=DESIGNS["flutter"]):
     """The LQR gains K (one row) and the closed loop's eigenvalues for a linear-model dict."""
     states = model["states"]
@@ -83,10 +71,8 @@ def design(model, weights=DESIGNS["flutter"]):
         raise ValueError(f"the linear model is at {model['airspeed']} m/s, the design at {weights['speed']}")
     q = np.diag([1 / weights["y_m"] ** 2, 1 / weights["alpha_m"] ** 2, 0, 0, 0, 0])
     r = np.array([[1 / weights["beta_m"] ** 2]])
-    p = care(a, b, q, r)
-    k = np.linalg.inv(r) @ b.T @ p
-    closed = np.linalg.eigvals(a - b @ k)
-    return k[0], closed
+    k, _, closed = control.lqr(a, b, q, r)
+    return np.asarray(k)[0], closed
 
 
 def main(argv):

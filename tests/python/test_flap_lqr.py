@@ -9,6 +9,7 @@ import numpy as np
 
 import closed_loop as cl
 import flap_lqr
+import riccati
 import wingfmu
 
 
@@ -41,13 +42,16 @@ def test_the_gust_gains_are_the_gust_design():
         assert abs(preset[name] - designed) <= 1e-3 * abs(designed), (name, preset[name], designed)
 
 
-def test_the_riccati_solution_satisfies_its_equation():
-    model = linear_model(flap_lqr.DESIGNS["flutter"]["speed"])
+def test_the_design_is_the_optimal_gain_of_its_weights():
+    """The library's Riccati solution (control.lqr) against the Kleinman check of riccati.py,
+    and a gain off by 1 % against the same check, which must see it."""
+    weights = flap_lqr.DESIGNS["flutter"]
+    model = linear_model(weights["speed"])
     a = np.array(model["A"])
     b = np.array(model["B"])[:, [0]]
-    q = np.diag([1.0, 2.0, 0.0, 0.5, 0.0, 0.0])
-    r = np.array([[3.0]])
-    p = flap_lqr.care(a, b, q, r)
-    residual = a.T @ p + p @ a - p @ b @ np.linalg.inv(r) @ b.T @ p + q
-    assert np.max(np.abs(residual)) < 1e-8 * np.max(np.abs(p))
-    assert np.all(np.linalg.eigvalsh(p) > 0)
+    q = np.diag([1 / weights["y_m"] ** 2, 1 / weights["alpha_m"] ** 2, 0, 0, 0, 0])
+    r = np.array([[1 / weights["beta_m"] ** 2]])
+    gains, _ = flap_lqr.design(model, weights)
+    assert max(riccati.riccati_residuals(a, b, q, r, gains)) < 1e-8
+    assert np.all(np.linalg.eigvalsh(riccati.cost_matrix(a, b, q, r, gains)) > 0)
+    assert max(riccati.riccati_residuals(a, b, q, r, 1.01 * gains)) > 1e-3
