@@ -35,14 +35,21 @@ the gain destabilises too), phase margins at |L| = 1, the delay margin the small
 that closes the phase gap at a gain crossover, min over crossovers of (PM mod 360 deg)/w_c
 (`control.stability_margins(..., returnall=True)`).
 
-Grid. 0.5 to 30 m/s, every 0.5 m/s from 10 to 16 m/s (around V_reversal = 12.03 m/s and the
-flutter speed 13.58 m/s, where the gains bend most) and wider away from them (GRID). The FMU
+Grid (GRID). 0.5 to 30 m/s, chosen by the interpolation error: halfway between rows the
+interpolated gains are within 0.5 % of each gain's largest value in the table of a fresh design
+there (`interpolation_error`). The gains bend most below 10 m/s, where the flap's loads grow
+from nothing as V^2, hence rows every 0.5 m/s up to 7 m/s; around V_reversal = 12.03 m/s and
+the flutter speed 13.58 m/s they are nearly linear in V (0.1 % with rows 1 m/s apart), and the
+0.5 m/s rows from 12 to 14 m/s are there only so that the table holds both neighbourhoods. The FMU
 interpolates linearly between rows and holds the end rows outside; `interpolated_gains` does
-the same, and `check` verifies the interpolated loop on a 0.1 m/s grid.
+the same, and the margins and the closed loop's stability are also computed with the
+interpolated gains on a 0.1 m/s grid (FINE_GRID): the lines of the margins figure.
 
     .venv/bin/python examples/flap_schedule.py            # the table, docs/control.md's margins, the figures
     .venv/bin/python examples/flap_schedule.py --no-write # prints the margins only
+    .venv/bin/python examples/flap_schedule.py --sample-period 0.004   # margins for a 4 ms master step
 
+exits with 1 when a target is missed or a speed of the fine grid is unstable. It
 writes fmus/pitch-controller/resources/flap_schedule.csv, the margins table of docs/control.md
 (between its markers) and docs/figures/flap_schedule_margins.png, flap_schedule_poles.png.
 """
@@ -69,9 +76,12 @@ FIGURES = ROOT / "docs" / "figures"
 MARGINS_BEGIN = "<!-- flap_schedule.py margins: begin -->"
 MARGINS_END = "<!-- flap_schedule.py margins: end -->"
 
-#: The design speeds (m/s): 0.5 m/s apart around V_reversal and V_flutter, wider elsewhere.
-GRID = np.array([0.5, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14,
-                 14.5, 15, 15.5, 16, 17, 18, 19, 20, 22, 24, 26, 28, 30], dtype=float)
+#: The design speeds (m/s): 0.5 m/s apart up to 7 m/s, where the gains bend most, and from 12
+#: to 14 m/s, around V_reversal and V_flutter; wider elsewhere. 15 m/s is the default gains' row.
+GRID = np.array([0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 8, 9, 10, 11, 12, 12.5,
+                 13, 13.5, 14, 15, 16, 17, 18, 20, 22, 24, 26, 28, 30], dtype=float)
+#: Halfway between the rows: where linear interpolation is furthest from the designs.
+MIDPOINTS = 0.5 * (GRID[1:] + GRID[:-1])
 #: The fine grid on which the interpolated schedule is checked (m/s).
 FINE_GRID = np.round(np.arange(0.5, 30.0 + 1e-9, 0.1), 10)
 #: The speed range over which the margins must meet MARGIN_TARGETS (m/s).
@@ -148,7 +158,6 @@ def loop_transfer(ad, bd, k, h=SAMPLE_PERIOD) -> control.StateSpace:
 
 def closed_loop(ad, bd, k) -> np.ndarray:
     """Phi of the sampled loop with beta_cmd = -K x one sample late: (x, w) -> (Ad x + Bd w, -K x)."""
-    n = ad.shape[0]
     return np.block([[ad, bd], [-np.atleast_2d(k), np.zeros((1, 1))]])
 
 
@@ -196,8 +205,9 @@ def loop_frequencies(ad, h=SAMPLE_PERIOD) -> np.ndarray:
 
 def margins(ad, bd, k, speed, h=SAMPLE_PERIOD) -> Margins:
     """The margins of L(z) by control.stability_margins on the loop's frequency response
-    (method "frd": python-control's polynomial method, which "best" picks here, loses the
-    crossings of this loop, whose poles crowd near z = 1 at h = 1 ms, to rounding)."""
+    (method "frd": the polynomial method, which method="best" picks at most speeds, loses
+    crossings of this loop, whose poles crowd near z = 1 at h = 1 ms, to rounding: at 15 m/s it
+    found a 6 dB gain margin where the frequency response has -13.1 and +32.1 dB)."""
     response = control.frd(loop_transfer(ad, bd, k, h), loop_frequencies(ad, h))
     gm, pm, _, w_180, w_c, _ = control.stability_margins(response, returnall=True, method="frd")
     gm, pm, w_180, w_c = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (gm, pm, w_180, w_c))
@@ -241,7 +251,8 @@ def table_header() -> str:
         "# (control.lqr) on the library's linear model (examples/linear_model.rs --speeds ...",
         f"# {' '.join(WING_SETTINGS)}): the Fig. 8 wing, quasi-steady, default servo.",
         f"# Bryson's weights Q = diag(1/y_m^2, 1/alpha_m^2, 0, 0, 0, 0), R = 1/beta_m^2 with {weights}.",
-        f"# Grid (m/s): {', '.join(f'{v:g}' for v in GRID)}.",
+        f"# Grid (m/s): {', '.join(f'{v:g}' for v in GRID)}",
+        "# (halfway between rows the interpolated gains are within 0.5 % of full scale of a fresh design).",
         f"# Margins of the loop broken at beta_cmd, sampled at {SAMPLE_PERIOD * 1e3:g} ms with the command one sample late: docs/control.md.",
         "# columns: V_inf [m/s], " + ", ".join(f"{n} [{u}]" for n, u in zip(GAIN_NAMES, GAIN_UNITS)),
     ])
@@ -280,6 +291,19 @@ def static_flap_plunge(a, b) -> float:
     return float(np.linalg.solve(a[:4, :4], -(a[:4, 4] + b[:4, 0]))[0])
 
 
+def interpolation_error(table, midpoint_models) -> tuple[float, float, str]:
+    """The largest difference between the interpolated gains and a fresh design at the given
+    speeds, as a fraction of each gain's largest |value| in the table: (error, speed, gain)."""
+    full_scale = np.max(np.abs(table[:, 1:]), axis=0)
+    worst = (0.0, np.nan, "")
+    for m in midpoint_models:
+        fresh = design(*plant(m))
+        errors = np.abs(interpolated_gains(table, m["airspeed"]) - fresh) / full_scale
+        if errors.max() > worst[0]:
+            worst = (float(errors.max()), m["airspeed"], GAIN_NAMES[int(np.argmax(errors))])
+    return worst
+
+
 def sign_change(speeds, values) -> float:
     """The speed where `values` first changes sign, by linear interpolation."""
     values = np.asarray(values)
@@ -287,19 +311,19 @@ def sign_change(speeds, values) -> float:
     return float(speeds[i] - values[i] * (speeds[i + 1] - speeds[i]) / (values[i + 1] - values[i]))
 
 
-def evaluate(table, models) -> list[Margins]:
+def evaluate(table, models, h=SAMPLE_PERIOD) -> list[Margins]:
     """The margins of the table's interpolated gains on each model."""
     out = []
     for m in models:
         a, b = plant(m)
-        ad, bd = sampled_plant(a, b)
-        out.append(margins(ad, bd, interpolated_gains(table, m["airspeed"]), m["airspeed"]))
+        ad, bd = sampled_plant(a, b, h)
+        out.append(margins(ad, bd, interpolated_gains(table, m["airspeed"]), m["airspeed"], h))
     return out
 
 
-def margins_markdown(at_grid: list[Margins], on_fine: list[Margins]) -> str:
+def margins_markdown(at_grid: list[Margins], on_fine: list[Margins], interpolation) -> str:
     def db(v):
-        return "inf" if np.isinf(v) else f"{v:+.1f}"
+        return "none" if np.isinf(v) else f"{v:+.1f}"
 
     def hz(w):
         return "-" if np.isnan(w) else f"{w / (2 * np.pi):.2f}"
@@ -309,14 +333,19 @@ def margins_markdown(at_grid: list[Margins], on_fine: list[Margins]) -> str:
              "|---|---|---|---|---|---|---|---|---|"]
     for m in at_grid:
         lines.append(f"| {m.speed:g} | {db(m.gain_up_db)} | {hz(m.w_up)} | {db(m.gain_down_db)} | "
-                     f"{hz(m.w_down)} | {m.phase_deg:.1f} | {hz(m.w_phase)} | {m.delay * 1e3:.1f} | "
+                     f"{hz(m.w_down)} | {'none' if np.isinf(m.phase_deg) else f'{m.phase_deg:.1f}'} | {hz(m.w_phase)} | "
+                     f"{'none' if np.isinf(m.delay) else f'{m.delay * 1e3:.1f}'} | "
                      f"{m.radius:.6f} |")
     in_range = [m for m in on_fine if TARGET_SPEEDS[0] - 1e-9 <= m.speed <= TARGET_SPEEDS[1] + 1e-9]
     worst_gain = min(in_range, key=lambda m: m.gain_db())
     worst_phase = min(in_range, key=lambda m: abs(m.phase_deg))
     worst_delay = min(in_range, key=lambda m: m.delay)
     unstable = [m.speed for m in on_fine if m.radius >= 1]
+    error, error_speed, error_gain = interpolation
     lines += [
+        "",
+        f"Halfway between rows the interpolated gains differ from a fresh design by at most "
+        f"{100 * error:.2f} % of each gain's largest value in the table ({error_gain} at {error_speed:g} m/s).",
         "",
         f"On the {FINE_GRID[1] - FINE_GRID[0]:.1f} m/s grid from {FINE_GRID[0]:g} to {FINE_GRID[-1]:g} m/s "
         f"with the interpolated gains: the closed loop is "
@@ -346,10 +375,13 @@ def draw_figures(table, fine_models, on_fine, at_grid, v_reversal, v_flutter, fo
     speeds = np.array([m.speed for m in on_fine])
     grid = np.array([m.speed for m in at_grid])
 
-    def marks(ax):
-        for v, name in ((v_reversal, "$V_{reversal}$"), (v_flutter, "$V_{flutter}$")):
-            ax.axvline(v, color="0.6", lw=0.8, ls=":")
-            ax.text(v, 1.0, name, transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=8)
+    def marks(ax, labelled=False):
+        # V_reversal and V_flutter are 1.5 m/s apart: the labels go to either side of their lines.
+        for v, name, side in ((v_reversal, f"$V_{{reversal}}$ {v_reversal:.2f} ", "right"),
+                              (v_flutter, f" $V_{{flutter}}$ {v_flutter:.2f}", "left")):
+            ax.axvline(v, color="0.5", lw=0.8, ls=":")
+            if labelled:
+                ax.text(v, 1.01, name, transform=ax.get_xaxis_transform(), ha=side, va="bottom", fontsize=8)
 
     fig, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
     ax = axes[0]
@@ -360,21 +392,22 @@ def draw_figures(table, fine_models, on_fine, at_grid, v_reversal, v_flutter, fo
     for target in (MARGIN_TARGETS["gain_db"], -MARGIN_TARGETS["gain_db"]):
         ax.axhline(target, color="k", lw=0.8, ls="--")
     ax.set_ylabel("gain margin (dB)")
-    ax.set_ylim(-40, 40)
-    ax.legend(fontsize=8, loc="lower right")
+    ax.set_ylim(-40, 110)
+    ax.legend(fontsize=8, loc="upper right")
     ax = axes[1]
     ax.plot(speeds, [abs(m.phase_deg) for m in on_fine], "C2")
     ax.plot(grid, [abs(m.phase_deg) for m in at_grid], "C2o", ms=3)
     ax.axhline(MARGIN_TARGETS["phase_deg"], color="k", lw=0.8, ls="--")
-    ax.set_ylabel("phase margin (deg)")
+    first_crossover = min(m.speed for m in on_fine if np.isfinite(m.phase_deg))
+    ax.set_ylabel(f"phase margin (deg)\n(none below {first_crossover:g} m/s: |L| < 1)")
     ax = axes[2]
     ax.plot(speeds, [m.delay * 1e3 for m in on_fine], "C3")
     ax.plot(grid, [m.delay * 1e3 for m in at_grid], "C3o", ms=3)
     ax.set_ylabel("delay margin (ms)")
     ax.set_yscale("log")
     ax.set_xlabel("airspeed V (m/s)")
-    for ax in axes:
-        marks(ax)
+    for i, ax in enumerate(axes):
+        marks(ax, labelled=i == 0)
         ax.grid(True, lw=0.3)
     fig.suptitle(f"Flap schedule: loop broken at beta_cmd, sampled at {SAMPLE_PERIOD * 1e3:g} ms\n"
                  "(dots: design speeds; lines: interpolated gains, every 0.1 m/s; dashed: targets)", fontsize=9)
@@ -393,23 +426,24 @@ def draw_figures(table, fine_models, on_fine, at_grid, v_reversal, v_flutter, fo
         open_s = np.linalg.eigvals(a)
         open_s = open_s[open_s.imag >= 0]
         v = m["airspeed"]
-        axes[0].plot(np.full(open_s.size, v), open_s.real, ".", color="0.7", ms=2)
+        axes[0].plot(np.full(open_s.size, v), open_s.real, ".", color="C3", ms=1.5)
         axes[0].plot(np.full(s.size, v), s.real, ".", color="C0", ms=2)
-        axes[1].plot(np.full(open_s.size, v), open_s.imag / (2 * np.pi), ".", color="0.7", ms=2)
+        axes[1].plot(np.full(open_s.size, v), open_s.imag / (2 * np.pi), ".", color="C3", ms=1.5)
         axes[1].plot(np.full(s.size, v), s.imag / (2 * np.pi), ".", color="C0", ms=2)
-    axes[0].plot([], [], ".", color="0.7", label="open loop (A)")
-    axes[0].plot([], [], ".", color="C0", label="closed loop, sampled, interpolated gains")
+    axes[0].plot([], [], ".", color="C3", label="open loop (eigenvalues of A)")
+    axes[0].plot([], [], ".", color="C0", label="closed loop: sampled at h, command one sample late, interpolated gains")
     axes[0].axhline(0, color="k", lw=0.8)
     axes[0].set_ylabel("real part (1/s)")
-    axes[0].set_ylim(-90, 15)
-    axes[0].legend(fontsize=8, loc="lower left")
+    axes[0].set_ylim(-80, 5)
+    axes[0].legend(fontsize=8, loc="center left")
     axes[1].set_ylabel("frequency (Hz)")
     axes[1].set_ylim(0, 20)
     axes[1].set_xlabel("airspeed V (m/s)")
-    for ax in axes:
-        marks(ax)
+    for i, ax in enumerate(axes):
+        marks(ax, labelled=i == 0)
         ax.grid(True, lw=0.3)
-    fig.suptitle("Closed-loop poles against airspeed (s = ln z / h; upper half plane)", fontsize=9)
+    fig.suptitle(f"Poles against airspeed, every {FINE_GRID[1] - FINE_GRID[0]:.1f} m/s "
+                 "(s = ln(z) / h; upper half plane; the delay's pole near z = 0 left out)", fontsize=9)
     fig.tight_layout()
     fig.savefig(folder / "flap_schedule_poles.png", dpi=120)
     plt.close(fig)
@@ -420,19 +454,26 @@ def main(argv=None) -> int:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--no-write", action="store_true",
                         help="print the margins; write neither the table, nor the doc, nor the figures")
+    parser.add_argument("--sample-period", type=float, default=SAMPLE_PERIOD, metavar="H",
+                        help="the margins for a master stepping at H s rather than h_controller's "
+                             "default (implies --no-write: the committed margins are at the default)")
     args = parser.parse_args(argv)
+    h = args.sample_period
+    if h != SAMPLE_PERIOD:
+        args.no_write = True
 
-    models = linear_models(np.union1d(GRID, FINE_GRID))
+    models = linear_models(np.union1d(np.union1d(GRID, MIDPOINTS), FINE_GRID))
     by_speed = {m["airspeed"]: m for m in models}
     grid_models = [by_speed[v] for v in GRID]
     fine_models = [by_speed[v] for v in FINE_GRID]
     table = design_schedule(grid_models)
-    at_grid = evaluate(table, grid_models)
-    on_fine = evaluate(table, fine_models)
+    at_grid = evaluate(table, grid_models, h)
+    on_fine = evaluate(table, fine_models, h)
     plants = [plant(m) for m in fine_models]
     v_reversal = sign_change(FINE_GRID, [static_flap_plunge(a, b) for a, b in plants])
     v_flutter = sign_change(FINE_GRID, [np.max(np.linalg.eigvals(a).real) for a, _ in plants])
-    text = margins_markdown(at_grid, on_fine)
+    text = margins_markdown(at_grid, on_fine,
+                            interpolation_error(table, [by_speed[v] for v in MIDPOINTS]))
     print(f"V_reversal = {v_reversal:.2f} m/s, V_flutter = {v_flutter:.2f} m/s (from the linear models)")
     print(text)
     if not args.no_write:

@@ -134,6 +134,16 @@ def test_the_interpolated_gains_keep_every_speed_stable(models):
         assert np.max(np.abs(np.linalg.eigvals(phi))) < 1, speed
 
 
+def test_halfway_between_rows_the_interpolated_gains_are_the_design_within_half_a_percent(models):
+    """Of each gain's largest |value| in the table: the grid is fine enough where the gains bend."""
+    full_scale = np.max(np.abs(TABLE_ROWS[:, 1:]), axis=0)
+    for speed in MIDPOINTS:
+        a, b = models[speed]
+        fresh = np.linalg.solve(R, b.T @ scipy.linalg.solve_continuous_are(a, b, Q, R))[0]
+        error = np.abs(interpolated(speed) - fresh) / full_scale
+        assert np.all(error < 5e-3), (speed, error)
+
+
 def test_the_margins_are_those_of_a_frequency_sweep(models):
     for speed in GRID:
         a, b = models[speed]
