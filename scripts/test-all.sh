@@ -20,7 +20,7 @@ if [ ! -x "$venv/bin/python" ]; then
   step "creating the Python venv $venv"
   python3 -m venv "$venv"
 fi
-step "installing the Python requirements (fmpy, numpy, matplotlib, dask, pytest)"
+step "installing the Python requirements (fmpy, numpy, matplotlib, dask, pytest, python-control)"
 "$venv/bin/python" -m pip install -q --disable-pip-version-check -r examples/requirements.txt
 
 step "cargo fmt --check"
