@@ -6,6 +6,7 @@
 
 #![warn(missing_docs)]
 
+pub mod adaptive;
 pub mod control;
 pub mod variables;
 

@@ -1,0 +1,538 @@
+//! Adaptive feedback linearisation through the flap (SPEC section 10, `flap_law = adaptive`),
+//! after Ko, Kurdila & Strganac (J. Guidance 20(6), 1997) and Ko, Strganac & Kurdila (Nonlinear
+//! Dynamics 18, 1999): the law does not assume it knows the wing's pitch stiffness K_alpha and
+//! hardening zeta; it estimates the stiffness terms online and cancels them through the flap.
+//!
+//! # The law
+//!
+//! The pitch equation of SPEC section 2, reduced (plunge coupling, damping and the quasi-steady
+//! aerodynamic moment lumped in F(x)), with the flap's moment written as its steady part
+//! u = M_beta beta:
+//!
+//! ```text
+//!     I alpha'' = -theta^T phi(alpha) + F(x) + u,
+//!     theta = (K_alpha, K_alpha zeta),  phi(alpha) = (alpha, alpha^3)
+//! ```
+//!
+//! theta is unknown, linear in the parameters through the regressor phi. With the estimate
+//! theta_hat = (K_hat, Kz_hat) the law is
+//!
+//! ```text
+//!     u        = (K_hat - K_ref) alpha + Kz_hat alpha^3 - (K_a alpha + K_ad alpha' + K_y y + K_yd y')
+//!     beta_cmd = clip(u / M_beta, +-beta_cmd_max)
+//!     s        = alpha' + lambda alpha
+//!     theta_hat' = Proj[theta_min, theta_max]( -Gamma phi(alpha) s / I_nom )
+//! ```
+//!
+//! The first two terms replace the estimated spring theta_hat^T phi by the nominal linear
+//! spring K_ref alpha (K_ref = the nominal K_alpha): once theta_hat = theta the closed loop is the
+//! nominal *linear* wing under the linear law (K_a, K_ad, K_y, K_yd), the loop those gains are
+//! designed for. With theta_hat = (K_ref, K_ref zeta_nom) and Gamma = 0 the law is, to the bit,
+//! [`crate::control::FlapLaw::FeedbackLinearisation`].
+//!
+//! # Why V' <= 0 (the reduced pitch dynamics)
+//!
+//! With theta_tilde = theta_hat - theta the reduced closed loop is linear in alpha with an input
+//! that is linear in the estimation error:
+//!
+//! ```text
+//!     alpha'' + c alpha' + k alpha = theta_tilde^T phi(alpha) / I,
+//! ```
+//!
+//! c = (C_alpha + K_ad + aerodynamic pitch damping) / I > 0 and k = (K_ref + K_a - M_alpha) / I
+//! > 0 (M_alpha the aerodynamic moment per radian; the plunge terms are left out of the
+//! reduced model). Take
+//!
+//! ```text
+//!     V = 1/2 alpha'^2 + 1/2 k alpha^2 + lambda (alpha alpha' + 1/2 c alpha^2)
+//!         + 1/2 theta_tilde^T Gamma^-1 theta_tilde.
+//! ```
+//!
+//! V is positive definite for 0 <= lambda < c (then k + lambda c > lambda^2). Along the
+//! solutions, theta constant,
+//!
+//! ```text
+//!     V' = -(c - lambda) alpha'^2 - lambda k alpha^2 + (theta_tilde^T phi / I) s
+//!          + theta_tilde^T Gamma^-1 theta_hat',
+//! ```
+//!
+//! and the update theta_hat' = -Gamma phi s / I cancels the cross term:
+//! V' = -(c - lambda) alpha'^2 - lambda k alpha^2 <= 0. The projection onto the box
+//! [theta_min, theta_max] (a component at its bound stops when the update pushes it out) only
+//! adds theta_tilde_i Gamma_i^-1 (proj - raw)_i <= 0 for each component when the true theta lies
+//! in the box (Gamma diagonal), so V' <= 0 still and the estimates never leave the box. V is
+//! bounded, alpha, alpha' and theta_hat are bounded; by Barbalat's lemma alpha, alpha' -> 0. The
+//! estimates converge to theta only if phi is persistently exciting: alpha must visit at least
+//! two different amplitudes so that alpha and alpha^3 are not proportional.
+//!
+//! On the full wing the plunge coupling, the flap's lift and unsteady terms, the servo's lag,
+//! Coulomb friction and the sample-and-hold are left out of this argument: they act on the
+//! reduced dynamics as disturbances, which bias the estimates (the projection keeps them
+//! bounded whatever the disturbance) and which the linear law's plunge terms are there to hold.
+//!
+//! # What it measures and what it needs
+//!
+//! Measures alpha and alpha' (the regressor and s), and y and y' for the linear law's plunge
+//! terms (set K_y = K_yd = 0 to use pitch alone). The flap and its rate are not used.
+//!
+//! Of the servo: its bandwidth well above the pitch mode (the law assumes the flap's moment is
+//! M_beta beta_cmd at once; the default servo is ~ 10x the 3 Hz limit cycle), and the flap limit:
+//! the command is clipped to +-beta_cmd_max, and while it is clipped the cancellation asked for is
+//! not applied, so s does not measure the estimation error. The update is then frozen
+//! (`freeze_when_clipped`, default true), otherwise the estimates are driven by the saturation,
+//! not by the wing (they stay in the box either way).
+//!
+//! Assumptions: the nominal inertia I_nom and the flap's steady moment per radian M_beta are
+//! known (M_beta is quasi-steady and depends on V^2: the default is the Fig. 8 wing's at 15 m/s);
+//! the aerodynamics are quasi-steady; the unknown terms are exactly linear in (alpha, alpha^3).
+//!
+//! # Gains
+//!
+//! lambda (1/s): the weight of alpha against alpha' in the error; 0 <= lambda < c (c ~ 8 1/s for
+//! the default gains at 15 m/s), default 4. Gamma = diag(gamma_K, gamma_Kz): the adaptation
+//! rates, in (N m/rad)^2 s / (kg m^2 ... ) such that theta_hat' = -Gamma phi s / I_nom; larger
+//! Gamma adapts faster but lets the disturbances move the estimates more. Defaults 0.05 and 20:
+//! K_hat moves ~ 0.1 N m/rad per second at 5 deg of pitch and 1 rad/s of s.
+//!
+//! # Integration
+//!
+//! Over a communication step the measurements are held (sampled at its start, as in
+//! [`crate::control::Controller::advance`]), so theta_hat' is constant and the update is
+//! integrated exactly: theta_hat += rate * (time on within the step), then clipped to the box
+//! (the exact solution of a constant rate stopped at a bound). The command is computed from the
+//! measurements and the estimates at the start of the step and held. Deterministic, no heap
+//! allocation in a step.
+
+use crate::control::{Gains, Measurements, DEFAULT_FLAP_LIMIT, DEFAULT_FLAP_MOMENT, DEFAULT_GAINS};
+use serde::{Deserialize, Serialize};
+
+/// The stiffness estimates theta_hat.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Estimates {
+    /// K_hat: the linear pitch stiffness K_alpha (N m/rad).
+    pub stiffness: f64,
+    /// Kz_hat: the cubic pitch stiffness K_alpha zeta (N m/rad^3).
+    pub cubic_stiffness: f64,
+}
+
+impl Estimates {
+    /// zeta_hat = Kz_hat / K_hat (1/rad^2): the hardening these estimates imply.
+    #[must_use]
+    pub fn hardening(&self) -> f64 {
+        self.cubic_stiffness / self.stiffness
+    }
+}
+
+/// Everything that defines the adaptive flap law.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AdaptiveParams {
+    /// The linear law's gains (K_a, K_ad, K_y, K_yd), moment per state as in
+    /// [`crate::control::Gains`].
+    pub gains: Gains,
+    /// The nominal pitch stiffness K_ref (N m/rad): the reference spring and the first K_hat.
+    pub nominal_stiffness: f64,
+    /// The nominal hardening zeta_nom (1/rad^2): the first Kz_hat = K_ref zeta_nom.
+    pub nominal_hardening: f64,
+    /// The nominal pitch inertia I_nom (kg m^2), which scales the update.
+    pub nominal_inertia: f64,
+    /// lambda (1/s): s = alpha' + lambda alpha.
+    pub error_weight: f64,
+    /// gamma_K: the adaptation rate of K_hat (>= 0; 0 freezes it).
+    pub stiffness_rate: f64,
+    /// gamma_Kz: the adaptation rate of Kz_hat (>= 0; 0 freezes it).
+    pub cubic_stiffness_rate: f64,
+    /// theta_min: the lower corner of the box the estimates stay in.
+    pub lower: Estimates,
+    /// theta_max: the upper corner of the box.
+    pub upper: Estimates,
+    /// Whether the update stops while the flap command is clipped.
+    pub freeze_when_clipped: bool,
+    /// M_beta (N m/rad): the flap's steady pitching moment per radian; not 0.
+    pub flap_moment: f64,
+    /// beta_cmd_max (rad): the command is clipped to +-beta_cmd_max; > 0.
+    pub flap_limit: f64,
+    /// Whether the law acts at all (false: beta_cmd = 0, no adaptation).
+    pub enabled: bool,
+    /// When the law switches on (s from the start of the run).
+    pub switch_on_time: f64,
+}
+
+impl Default for AdaptiveParams {
+    /// The Fig. 8 wing's nominal values (K_alpha = 2.57 N m/rad, zeta = 50, I_e = 0.0174 kg m^2),
+    /// the default linear gains, M_beta and flap limit of [`crate::control`], lambda = 4 1/s,
+    /// Gamma = diag(0.05, 20), the box K in [1, 6] N m/rad and K zeta in [0, 600] N m/rad^3.
+    fn default() -> Self {
+        AdaptiveParams {
+            gains: DEFAULT_GAINS,
+            nominal_stiffness: 2.57,
+            nominal_hardening: 50.0,
+            nominal_inertia: 0.0174,
+            error_weight: 4.0,
+            stiffness_rate: 0.05,
+            cubic_stiffness_rate: 20.0,
+            lower: Estimates {
+                stiffness: 1.0,
+                cubic_stiffness: 0.0,
+            },
+            upper: Estimates {
+                stiffness: 6.0,
+                cubic_stiffness: 600.0,
+            },
+            freeze_when_clipped: true,
+            flap_moment: DEFAULT_FLAP_MOMENT,
+            flap_limit: DEFAULT_FLAP_LIMIT,
+            enabled: true,
+            switch_on_time: 0.0,
+        }
+    }
+}
+
+impl AdaptiveParams {
+    /// Checks that the parameters describe a law that can run.
+    ///
+    /// # Errors
+    /// A message naming the first parameter that cannot be used.
+    pub fn validate(&self) -> Result<(), String> {
+        let finite = [
+            ("K_a", self.gains.pitch),
+            ("K_ad", self.gains.pitch_rate),
+            ("K_y", self.gains.plunge),
+            ("K_yd", self.gains.plunge_rate),
+            ("K_alpha_nominal", self.nominal_stiffness),
+            ("zeta_nominal", self.nominal_hardening),
+            ("I_nominal", self.nominal_inertia),
+            ("lambda_adaptive", self.error_weight),
+            ("gamma_K", self.stiffness_rate),
+            ("gamma_Kzeta", self.cubic_stiffness_rate),
+            ("K_alpha_min", self.lower.stiffness),
+            ("K_zeta_min", self.lower.cubic_stiffness),
+            ("K_alpha_max", self.upper.stiffness),
+            ("K_zeta_max", self.upper.cubic_stiffness),
+            ("M_beta", self.flap_moment),
+            ("beta_cmd_max", self.flap_limit),
+            ("t_on", self.switch_on_time),
+        ];
+        if let Some((name, value)) = finite.iter().find(|(_, v)| !v.is_finite()) {
+            return Err(format!("parameter {name} = {value} is not a finite number"));
+        }
+        for (name, value) in [
+            ("lambda_adaptive", self.error_weight),
+            ("gamma_K", self.stiffness_rate),
+            ("gamma_Kzeta", self.cubic_stiffness_rate),
+        ] {
+            if value < 0.0 {
+                return Err(format!("parameter {name} = {value} must be >= 0"));
+            }
+        }
+        for (name, value) in [
+            ("I_nominal", self.nominal_inertia),
+            ("beta_cmd_max", self.flap_limit),
+        ] {
+            if value <= 0.0 {
+                return Err(format!("parameter {name} = {value} must be > 0"));
+            }
+        }
+        if self.flap_moment == 0.0 {
+            return Err("parameter M_beta = 0: the flap must make a moment to be used".to_owned());
+        }
+        let first = self.initial_estimates();
+        for (name, low, value, high) in [
+            (
+                "K_alpha",
+                self.lower.stiffness,
+                first.stiffness,
+                self.upper.stiffness,
+            ),
+            (
+                "K_zeta",
+                self.lower.cubic_stiffness,
+                first.cubic_stiffness,
+                self.upper.cubic_stiffness,
+            ),
+        ] {
+            if !(low <= value && value <= high) {
+                return Err(format!(
+                    "the nominal {name} = {value} must lie in the box [{name}_min, {name}_max] \
+                     = [{low}, {high}]"
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The estimates at the start: the nominal (K_ref, K_ref zeta_nom).
+    #[must_use]
+    pub fn initial_estimates(&self) -> Estimates {
+        Estimates {
+            stiffness: self.nominal_stiffness,
+            cubic_stiffness: self.nominal_stiffness * self.nominal_hardening,
+        }
+    }
+
+    /// The moment u (N m) the law asks for at `m` with the estimates `e`, before the flap.
+    #[must_use]
+    pub fn moment(&self, e: &Estimates, m: &Measurements) -> f64 {
+        let g = &self.gains;
+        let linear = -(g.pitch * m.pitch
+            + g.pitch_rate * m.pitch_rate
+            + g.plunge * m.plunge
+            + g.plunge_rate * m.plunge_rate);
+        // In this order the law with the nominal estimates gives the bits of control.rs's
+        // feedback linearisation ((K_hat - K_ref) alpha is then +0).
+        e.cubic_stiffness * m.pitch.powi(3)
+            + (e.stiffness - self.nominal_stiffness) * m.pitch
+            + linear
+    }
+
+    /// The flap command (rad) before the clip, u / M_beta.
+    #[must_use]
+    pub fn unclipped_command(&self, e: &Estimates, m: &Measurements) -> f64 {
+        self.moment(e, m) / self.flap_moment
+    }
+
+    /// theta_hat' = -Gamma phi(alpha) s / I_nom at `m`, before the projection.
+    #[must_use]
+    pub fn update_rate(&self, m: &Measurements) -> Estimates {
+        let s = m.pitch_rate + self.error_weight * m.pitch;
+        let scale = -s / self.nominal_inertia;
+        Estimates {
+            stiffness: self.stiffness_rate * m.pitch * scale,
+            cubic_stiffness: self.cubic_stiffness_rate * m.pitch.powi(3) * scale,
+        }
+    }
+
+    /// Whether the law acts at `t`, with the tolerance of [`crate::control::ControllerParams::is_on`].
+    #[must_use]
+    pub fn is_on(&self, t: f64) -> bool {
+        let tolerance = 1e-9 * self.switch_on_time.abs().max(1.0);
+        self.enabled && t >= self.switch_on_time - tolerance
+    }
+}
+
+/// The adaptive flap law: its parameters, clock, estimates and held command.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AdaptiveFlap {
+    params: AdaptiveParams,
+    /// Time since the start of the run (s).
+    time: f64,
+    /// theta_hat now.
+    estimates: Estimates,
+    /// The flap command now (rad), held over the last step.
+    flap_command: f64,
+}
+
+impl AdaptiveFlap {
+    /// The law at the start of a run: nominal estimates, no command.
+    ///
+    /// # Errors
+    /// As [`AdaptiveParams::validate`].
+    pub fn new(params: AdaptiveParams) -> Result<Self, String> {
+        params.validate()?;
+        Ok(AdaptiveFlap {
+            params,
+            time: 0.0,
+            estimates: params.initial_estimates(),
+            flap_command: 0.0,
+        })
+    }
+
+    /// The parameters.
+    #[must_use]
+    pub fn params(&self) -> &AdaptiveParams {
+        &self.params
+    }
+
+    /// Time since the start of the run (s).
+    #[must_use]
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The estimates theta_hat now.
+    #[must_use]
+    pub fn estimates(&self) -> Estimates {
+        self.estimates
+    }
+
+    /// The flap command now (rad, trailing edge down), for the wing's `beta_cmd`.
+    #[must_use]
+    pub fn flap_command(&self) -> f64 {
+        self.flap_command
+    }
+
+    /// Whether the restored state is one the law can be in: valid parameters, finite time,
+    /// estimates in the box and a command within the limit.
+    ///
+    /// # Errors
+    /// A message saying what is out of range.
+    pub fn check(&self) -> Result<(), String> {
+        let p = &self.params;
+        p.validate()?;
+        let e = &self.estimates;
+        let inside = (p.lower.stiffness..=p.upper.stiffness).contains(&e.stiffness)
+            && (p.lower.cubic_stiffness..=p.upper.cubic_stiffness).contains(&e.cubic_stiffness);
+        if self.time.is_finite() && inside && self.flap_command.abs() <= p.flap_limit {
+            Ok(())
+        } else {
+            Err("the adaptive law's time, estimates or flap command are out of range".to_owned())
+        }
+    }
+
+    /// Advances by `interval` with the measurements `m` held: the command from `m` and the
+    /// estimates at the start of the step (0 while off), then the estimates integrated exactly
+    /// over the part of the step during which the law is on, and projected on the box.
+    ///
+    /// # Errors
+    /// A non-finite measurement or a step that is not finite and > 0; the law is then left as
+    /// it was.
+    pub fn advance(&mut self, interval: f64, m: &Measurements) -> Result<(), String> {
+        if !m.is_finite() {
+            return Err(format!("a measurement is not a finite number: {m:?}"));
+        }
+        if !(interval.is_finite() && interval > 0.0) {
+            return Err(format!(
+                "communication step {interval} s must be a finite number > 0"
+            ));
+        }
+        let p = &self.params;
+        let end = self.time + interval;
+        let on_now = p.is_on(self.time);
+        let raw = p.unclipped_command(&self.estimates, m);
+        let command = raw.clamp(-p.flap_limit, p.flap_limit);
+        self.flap_command = if on_now { command } else { 0.0 };
+        // The time within the step during which the law is on.
+        let active = if on_now {
+            interval
+        } else if p.is_on(end) {
+            end - p.switch_on_time
+        } else {
+            0.0
+        };
+        let clipped = raw.abs() > p.flap_limit;
+        if active > 0.0 && !(clipped && p.freeze_when_clipped) {
+            let rate = p.update_rate(m);
+            self.estimates = Estimates {
+                stiffness: (self.estimates.stiffness + rate.stiffness * active)
+                    .clamp(p.lower.stiffness, p.upper.stiffness),
+                cubic_stiffness: (self.estimates.cubic_stiffness + rate.cubic_stiffness * active)
+                    .clamp(p.lower.cubic_stiffness, p.upper.cubic_stiffness),
+            };
+        }
+        self.time = end;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::{ControllerParams, FlapLaw, Law};
+
+    fn measured(pitch: f64, pitch_rate: f64, plunge: f64, plunge_rate: f64) -> Measurements {
+        Measurements {
+            pitch,
+            pitch_rate,
+            plunge,
+            plunge_rate,
+            ..Measurements::default()
+        }
+    }
+
+    /// With the nominal estimates the law is control.rs's feedback linearisation, to the bit.
+    #[test]
+    fn nominal_estimates_give_the_feedback_linearisation_of_control() {
+        let fl = ControllerParams {
+            law: Law::Off,
+            flap_law: FlapLaw::FeedbackLinearisation,
+            ..ControllerParams::default()
+        };
+        let p = AdaptiveParams::default();
+        for m in [
+            measured(0.2, -1.0, 0.01, 0.1),
+            measured(-0.05, 3.0, -0.02, 0.0),
+            measured(0.001, 0.0, 0.0, -0.3),
+        ] {
+            let e = p.initial_estimates();
+            let ours = p
+                .unclipped_command(&e, &m)
+                .clamp(-p.flap_limit, p.flap_limit);
+            assert_eq!(ours.to_bits(), fl.flap_command(&m).to_bits());
+        }
+    }
+
+    /// The update against theta_hat' = -Gamma phi s / I by hand, and exact over a held step.
+    #[test]
+    fn the_update_is_the_gradient_law_integrated_exactly() {
+        let p = AdaptiveParams {
+            freeze_when_clipped: false,
+            ..AdaptiveParams::default()
+        };
+        let m = measured(0.05, 0.3, 0.0, 0.0);
+        let s = 0.3 + 4.0 * 0.05;
+        let rate = p.update_rate(&m);
+        assert!((rate.stiffness - (-0.05 * 0.05 * s / 0.0174)).abs() < 1e-15);
+        assert!((rate.cubic_stiffness - (-20.0 * 0.05f64.powi(3) * s / 0.0174)).abs() < 1e-15);
+        let mut law = AdaptiveFlap::new(p).unwrap();
+        law.advance(0.25, &m).unwrap();
+        let e = law.estimates();
+        assert!((e.stiffness - (2.57 + 0.25 * rate.stiffness)).abs() < 1e-14);
+        assert!((e.cubic_stiffness - (128.5 + 0.25 * rate.cubic_stiffness)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_estimates_stop_at_the_box() {
+        let p = AdaptiveParams {
+            freeze_when_clipped: false,
+            stiffness_rate: 1e3,
+            cubic_stiffness_rate: 1e6,
+            ..AdaptiveParams::default()
+        };
+        let mut law = AdaptiveFlap::new(p).unwrap();
+        law.advance(1.0, &measured(0.3, 5.0, 0.0, 0.0)).unwrap();
+        assert_eq!(law.estimates(), p.lower);
+        law.advance(1.0, &measured(0.3, -50.0, 0.0, 0.0)).unwrap();
+        assert_eq!(law.estimates(), p.upper);
+        law.check().unwrap();
+    }
+
+    #[test]
+    fn off_commands_nothing_and_adapts_from_the_switch_on() {
+        let p = AdaptiveParams {
+            switch_on_time: 0.75,
+            freeze_when_clipped: false,
+            ..AdaptiveParams::default()
+        };
+        let m = measured(0.05, 0.3, 0.0, 0.0);
+        let mut law = AdaptiveFlap::new(p).unwrap();
+        law.advance(0.5, &m).unwrap();
+        assert_eq!(law.flap_command(), 0.0);
+        assert_eq!(law.estimates(), p.initial_estimates());
+        law.advance(0.5, &m).unwrap(); // on for the last 0.25 s
+        let rate = p.update_rate(&m);
+        assert!((law.estimates().stiffness - (2.57 + 0.25 * rate.stiffness)).abs() < 1e-14);
+        assert_eq!(law.flap_command(), 0.0);
+        law.advance(0.5, &m).unwrap();
+        assert!(law.flap_command() != 0.0);
+    }
+
+    #[test]
+    fn bad_parameters_and_inputs_are_refused() {
+        let bad = AdaptiveParams {
+            stiffness_rate: -1.0,
+            ..AdaptiveParams::default()
+        };
+        assert!(AdaptiveFlap::new(bad).unwrap_err().contains("gamma_K"));
+        let bad = AdaptiveParams {
+            nominal_stiffness: 10.0,
+            ..AdaptiveParams::default()
+        };
+        assert!(AdaptiveFlap::new(bad).unwrap_err().contains("box"));
+        let mut law = AdaptiveFlap::new(AdaptiveParams::default()).unwrap();
+        let before = law.clone();
+        assert!(law
+            .advance(0.01, &measured(f64::NAN, 0.0, 0.0, 0.0))
+            .is_err());
+        assert!(law.advance(0.0, &Measurements::default()).is_err());
+        assert_eq!(law, before);
+    }
+}
