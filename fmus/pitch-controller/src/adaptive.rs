@@ -39,9 +39,9 @@
 //!     alpha'' + c alpha' + k alpha = theta_tilde^T phi(alpha) / I,
 //! ```
 //!
-//! c = (C_alpha + K_ad + aerodynamic pitch damping) / I > 0 and k = (K_ref + K_a - M_alpha) / I
-//! > 0 (M_alpha the aerodynamic moment per radian; the plunge terms are left out of the
-//! reduced model). Take
+//! with c = (C_alpha + K_ad + aerodynamic pitch damping) / I and k = (K_ref + K_a - M_alpha) / I,
+//! both positive (M_alpha the aerodynamic moment per radian; the plunge terms are left out of
+//! the reduced model). Take
 //!
 //! ```text
 //!     V = 1/2 alpha'^2 + 1/2 k alpha^2 + lambda (alpha alpha' + 1/2 c alpha^2)
@@ -61,9 +61,17 @@
 //! [theta_min, theta_max] (a component at its bound stops when the update pushes it out) only
 //! adds theta_tilde_i Gamma_i^-1 (proj - raw)_i <= 0 for each component when the true theta lies
 //! in the box (Gamma diagonal), so V' <= 0 still and the estimates never leave the box. V is
-//! bounded, alpha, alpha' and theta_hat are bounded; by Barbalat's lemma alpha, alpha' -> 0. The
-//! estimates converge to theta only if phi is persistently exciting: alpha must visit at least
-//! two different amplitudes so that alpha and alpha^3 are not proportional.
+//! bounded, alpha, alpha' and theta_hat are bounded; by Barbalat's lemma alpha, alpha' -> 0.
+//!
+//! The argument gives stability and bounded estimates, not convergence to theta: s is an error
+//! against alpha = 0, not against a reference trajectory, so a transient of the reference loop
+//! itself (theta_tilde = 0) moves the estimates too (the mean of phi s over a forced motion is
+//! lambda <alpha^2> > 0, over a decay it is not 0 either). Convergence would need a reference
+//! model driven by the known excitation, the tracking error e = alpha - alpha_m in s and the
+//! nominal aerodynamic moment in it (otherwise the aerodynamic stiffness and K_alpha, both
+//! linear in alpha, cannot be told apart). `tests/adaptive.rs` shows it: under persistent
+//! excitation the estimates drift to the box's lower corner, where the law cancels less and the
+//! wing is stiffer than the reference.
 //!
 //! On the full wing the plunge coupling, the flap's lift and unsteady terms, the servo's lag,
 //! Coulomb friction and the sample-and-hold are left out of this argument: they act on the
@@ -90,9 +98,10 @@
 //!
 //! lambda (1/s): the weight of alpha against alpha' in the error; 0 <= lambda < c (c ~ 8 1/s for
 //! the default gains at 15 m/s), default 4. Gamma = diag(gamma_K, gamma_Kz): the adaptation
-//! rates, in (N m/rad)^2 s / (kg m^2 ... ) such that theta_hat' = -Gamma phi s / I_nom; larger
-//! Gamma adapts faster but lets the disturbances move the estimates more. Defaults 0.05 and 20:
-//! K_hat moves ~ 0.1 N m/rad per second at 5 deg of pitch and 1 rad/s of s.
+//! rates in theta_hat' = -Gamma phi s / I_nom (gamma_K in N m kg m^2 s / rad^3 ... in practice:
+//! K_hat moves by gamma_K alpha s / I_nom N m/rad per second); larger Gamma adapts faster but
+//! lets the disturbances move the estimates more. Defaults 0.05 and 20: at 5 deg of pitch and
+//! s = 1 rad/s, K_hat moves 0.25 N m/rad per second and Kz_hat 0.8 N m/rad^3 per second.
 //!
 //! # Integration
 //!

@@ -1,0 +1,370 @@
+//! The adaptive flap law (`pitch_controller_fmu::adaptive`) on the wing of the `aeroelastic-wing`
+//! library (no FMUs), the loop closed through the flap alone, Jacobi coupling as in
+//! `tests/flap_suppression.rs`: the Fig. 8 wing with a pitch spring the controller does not know
+//! (K_alpha +25 %, zeta x2), against the non-adaptive feedback linearisation of `control.rs`
+//! which assumes the nominal spring.
+
+use aeroelastic_wing::{Inputs, Params, Wing};
+use pitch_controller_fmu::adaptive::{AdaptiveFlap, AdaptiveParams, Estimates};
+use pitch_controller_fmu::control::{Controller, ControllerParams, FlapLaw, Law, Measurements};
+
+mod support;
+
+use support::{fig8_wing, STEP, SWITCH_ON};
+
+/// The end of the limit-cycle runs (s): 25 s of control after the switch-on.
+const STOP: f64 = support::STOP + 10.0;
+
+/// The wing the controller is not told about: the Fig. 8 wing with K_alpha +25 % and zeta x2.
+fn wrong_wing() -> Params {
+    let nominal = fig8_wing();
+    Params {
+        pitch_stiffness: 1.25 * nominal.pitch_stiffness,
+        pitch_hardening: 2.0 * nominal.pitch_hardening,
+        ..nominal
+    }
+}
+
+/// The wing's true (K_alpha, K_alpha zeta).
+fn truth(wing: &Params) -> Estimates {
+    Estimates {
+        stiffness: wing.pitch_stiffness,
+        cubic_stiffness: wing.pitch_stiffness * wing.pitch_hardening,
+    }
+}
+
+/// The flap law of a run.
+#[derive(Clone, Copy)]
+enum Flap {
+    /// No control at all.
+    Open,
+    /// control.rs's feedback linearisation through the flap, nominal K_alpha and zeta.
+    Fixed,
+    /// The adaptive law.
+    Adaptive(AdaptiveParams),
+}
+
+/// What a closed-loop run shows.
+#[derive(Debug)]
+struct Run {
+    /// max |alpha| over the 5 s before the switch-on (rad): the limit cycle.
+    before: f64,
+    /// max |alpha| over the last 5 s (rad).
+    last: f64,
+    /// max alpha - min alpha over the last 5 s (rad).
+    last_swing: f64,
+    /// max |alpha| over the whole run (rad).
+    peak: f64,
+    /// max |beta| (rad).
+    peak_flap: f64,
+    /// The smallest and largest estimates met during the run, component by component.
+    lowest: Estimates,
+    highest: Estimates,
+    /// The estimates at the end.
+    last_estimates: Estimates,
+    /// The estimates every second.
+    history: Vec<(f64, Estimates)>,
+}
+
+fn adaptive(switch_on: f64) -> AdaptiveParams {
+    AdaptiveParams {
+        switch_on_time: switch_on,
+        ..AdaptiveParams::default()
+    }
+}
+
+/// Runs `wing` at 15 m/s with `flap` for `stop` s, the external moment `moment(t)` (N m).
+fn run(wing: Params, flap: Flap, stop: f64, moment: impl Fn(f64) -> f64) -> Run {
+    let nominal = AdaptiveParams::default().initial_estimates();
+    let mut plant = Wing::new(wing).expect("valid wing");
+    let mut fixed = Controller::new(ControllerParams {
+        law: Law::Off,
+        flap_law: FlapLaw::FeedbackLinearisation,
+        switch_on_time: SWITCH_ON,
+        enabled: matches!(flap, Flap::Fixed),
+        ..ControllerParams::default()
+    })
+    .expect("valid controller");
+    let mut law = AdaptiveFlap::new(match flap {
+        Flap::Adaptive(p) => p,
+        _ => AdaptiveParams {
+            enabled: false,
+            ..AdaptiveParams::default()
+        },
+    })
+    .expect("valid adaptive law");
+    let steps = (stop / STEP).round() as u32;
+    let mut r = Run {
+        before: 0.0,
+        last: 0.0,
+        last_swing: 0.0,
+        peak: 0.0,
+        peak_flap: 0.0,
+        lowest: nominal,
+        highest: nominal,
+        last_estimates: nominal,
+        history: Vec::new(),
+    };
+    let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
+    for k in 1..=steps {
+        let t0 = f64::from(k - 1) * STEP;
+        let s = *plant.state();
+        let measured = Measurements {
+            pitch: s.pitch(),
+            pitch_rate: s.velocity[1],
+            plunge: s.plunge(),
+            plunge_rate: s.velocity[0],
+            flap: s.flap(),
+            flap_rate: s.flap_rate(),
+        };
+        let command = match flap {
+            Flap::Open => 0.0,
+            Flap::Fixed => fixed.flap_command(),
+            Flap::Adaptive(_) => law.flap_command(),
+        };
+        let inputs = Inputs {
+            airspeed: 15.0,
+            external_moment: moment(t0),
+            flap_command: command,
+            ..Inputs::default()
+        };
+        plant.advance(STEP, inputs).expect("the wing steps");
+        fixed
+            .advance(STEP, &measured)
+            .expect("the controller steps");
+        law.advance(STEP, &measured)
+            .expect("the adaptive law steps");
+        let t = f64::from(k) * STEP;
+        let e = law.estimates();
+        r.lowest.stiffness = r.lowest.stiffness.min(e.stiffness);
+        r.lowest.cubic_stiffness = r.lowest.cubic_stiffness.min(e.cubic_stiffness);
+        r.highest.stiffness = r.highest.stiffness.max(e.stiffness);
+        r.highest.cubic_stiffness = r.highest.cubic_stiffness.max(e.cubic_stiffness);
+        if k % 1024 == 0 {
+            r.history.push((t, e));
+        }
+        let s = plant.state();
+        let pitch = s.pitch().abs();
+        if t > SWITCH_ON - 5.0 && t <= SWITCH_ON {
+            r.before = r.before.max(pitch);
+        }
+        if t > stop - 5.0 {
+            r.last = r.last.max(pitch);
+            low = low.min(s.pitch());
+            high = high.max(s.pitch());
+        }
+        r.peak = r.peak.max(pitch);
+        r.peak_flap = r.peak_flap.max(s.flap().abs());
+    }
+    r.last_swing = high - low;
+    r.last_estimates = law.estimates();
+    r
+}
+
+fn no_moment(_: f64) -> f64 {
+    0.0
+}
+
+/// Kicks: a moment pulse of `amp` N m for 40 ms every 2 s, sign and size alternating.
+fn kicks(amp: f64) -> impl Fn(f64) -> f64 {
+    move |t: f64| {
+        let n = (t / 2.0).floor() as i64;
+        let phase = t - 2.0 * n as f64;
+        let size = [1.0, -0.5, 0.75, -1.0][(n.rem_euclid(4)) as usize];
+        if phase < 0.04 {
+            amp * size
+        } else {
+            0.0
+        }
+    }
+}
+
+/// A sum of three sinusoids of `amp` N m each on M_ext, at 0.9, 2.3 and 4.1 Hz (below, near
+/// and above the 3 Hz pitch mode).
+fn sinusoids(amp: f64) -> impl Fn(f64) -> f64 {
+    use std::f64::consts::TAU;
+    move |t: f64| {
+        amp * ((TAU * 0.9 * t).sin() + (TAU * 2.3 * t + 1.0).sin() + (TAU * 4.1 * t + 2.0).sin())
+    }
+}
+
+fn in_box(p: &AdaptiveParams, r: &Run) -> bool {
+    r.lowest.stiffness >= p.lower.stiffness
+        && r.lowest.cubic_stiffness >= p.lower.cubic_stiffness
+        && r.highest.stiffness <= p.upper.stiffness
+        && r.highest.cubic_stiffness <= p.upper.cubic_stiffness
+}
+
+/// Faster adaptation than the default, for the excitation runs.
+fn fast(switch_on: f64) -> AdaptiveParams {
+    AdaptiveParams {
+        stiffness_rate: 2.0,
+        cubic_stiffness_rate: 2000.0,
+        ..adaptive(switch_on)
+    }
+}
+
+/// The wing at rest, for the excitation runs.
+fn resting(wing: Params) -> Params {
+    Params {
+        initial_pitch: 0.0,
+        initial_plunge: 0.0,
+        ..wing
+    }
+}
+
+#[test]
+fn the_adaptive_law_suppresses_the_limit_cycle_of_a_wing_it_was_not_told_about() {
+    let wing = wrong_wing();
+    let open = run(wing, Flap::Open, STOP, no_moment);
+    let p = adaptive(SWITCH_ON);
+    let closed = run(wing, Flap::Adaptive(p), STOP, no_moment);
+    println!(
+        "wrong wing (K_alpha {:.4} N m/rad, zeta {}), 15 m/s: LCO {:.3} deg; adaptive law, last \
+         5 s {:.4} deg (swing {:.1e} deg, {:.2} % less), peak flap {:.2} deg; estimates {:.4} \
+         N m/rad, {:.2} N m/rad^3 (truth {:?})",
+        wing.pitch_stiffness,
+        wing.pitch_hardening,
+        open.before.to_degrees(),
+        closed.last.to_degrees(),
+        closed.last_swing.to_degrees(),
+        100.0 * (1.0 - closed.last / open.before),
+        closed.peak_flap.to_degrees(),
+        closed.last_estimates.stiffness,
+        closed.last_estimates.cubic_stiffness,
+        truth(&wing)
+    );
+    // The limit cycle has formed before the switch-on, and the open loop keeps it.
+    assert!(open.before > 5f64.to_radians(), "{}", open.before);
+    assert!(open.last > 0.95 * open.before);
+    assert_eq!(closed.before, open.before);
+    assert!(closed.last <= 0.05 * open.before);
+    assert!(closed.peak_flap <= wing.flap_limit);
+    assert!(in_box(&p, &closed));
+}
+
+/// What the non-adaptive feedback linearisation (nominal K_alpha and zeta) does on the wing it
+/// was not designed for, and that the adaptive law with Gamma = 0 is that law, to the bit.
+#[test]
+fn the_nominal_feedback_linearisation_on_the_wrong_wing() {
+    let wing = wrong_wing();
+    let open = run(wing, Flap::Open, STOP, no_moment);
+    let fixed = run(wing, Flap::Fixed, STOP, no_moment);
+    let adaptive_law = run(wing, Flap::Adaptive(adaptive(SWITCH_ON)), STOP, no_moment);
+    let frozen = run(
+        wing,
+        Flap::Adaptive(AdaptiveParams {
+            stiffness_rate: 0.0,
+            cubic_stiffness_rate: 0.0,
+            ..adaptive(SWITCH_ON)
+        }),
+        STOP,
+        no_moment,
+    );
+    println!(
+        "wrong wing, LCO {:.3} deg: nominal feedback linearisation leaves {:.4} deg (swing \
+         {:.1e} deg, {:.2} % less, peak flap {:.2} deg); adaptive {:.4} deg (swing {:.1e} deg)",
+        open.before.to_degrees(),
+        fixed.last.to_degrees(),
+        fixed.last_swing.to_degrees(),
+        100.0 * (1.0 - fixed.last / open.before),
+        fixed.peak_flap.to_degrees(),
+        adaptive_law.last.to_degrees(),
+        adaptive_law.last_swing.to_degrees()
+    );
+    // Found: the wrong cubic does not matter near alpha = 0 and the linear loop with the
+    // stiffer spring is stable, so the nominal law also brings the wing to rest (held by
+    // friction): the model error is not one this law needs adaptation for.
+    assert!(fixed.last <= 0.05 * open.before);
+    assert!(fixed.last_swing < 1e-3f64.to_radians());
+    // Gamma = 0 is the nominal law: the same command at every step, so the same motion.
+    assert_eq!(frozen.last.to_bits(), fixed.last.to_bits());
+    assert_eq!(frozen.peak_flap.to_bits(), fixed.peak_flap.to_bits());
+    assert_eq!(
+        frozen.last_estimates,
+        AdaptiveParams::default().initial_estimates()
+    );
+}
+
+/// Under persistent excitation (moment kicks of varying size, a sum of sinusoids) and fast
+/// adaptation, the estimates stay in the box and the wing stays bounded.
+#[test]
+fn the_estimates_stay_in_their_box_under_persistent_excitation() {
+    let wing = resting(wrong_wing());
+    let p = fast(0.0);
+    for (name, r) in [
+        ("kicks", run(wing, Flap::Adaptive(p), 120.0, kicks(4.0))),
+        (
+            "sinusoids",
+            run(wing, Flap::Adaptive(p), 120.0, sinusoids(0.2)),
+        ),
+    ] {
+        println!(
+            "{name}: estimates in [{:.3}, {:.3}] N m/rad and [{:.2}, {:.2}] N m/rad^3, final \
+             ({:.3}, {:.2}), truth ({}, {}); peak pitch {:.2} deg, peak flap {:.2} deg",
+            r.lowest.stiffness,
+            r.highest.stiffness,
+            r.lowest.cubic_stiffness,
+            r.highest.cubic_stiffness,
+            r.last_estimates.stiffness,
+            r.last_estimates.cubic_stiffness,
+            truth(&wing).stiffness,
+            truth(&wing).cubic_stiffness,
+            r.peak.to_degrees(),
+            r.peak_flap.to_degrees()
+        );
+        assert!(in_box(&p, &r), "{name}");
+        assert!(r.peak < 20f64.to_radians(), "{name}");
+    }
+}
+
+/// The requirement of issue 22 that the law does not meet: under persistent excitation the
+/// estimates should approach the wing's (K_alpha, K_alpha zeta) within 20 %. They drift to
+/// the lower corner of the box instead (see the module docs: s is an error against alpha = 0,
+/// not against a reference trajectory, so a transient of the reference loop moves the
+/// estimates too, and the flap's lift and lag are not in the reduced model).
+#[test]
+#[ignore = "fails: the estimates do not converge to the truth on the full wing (issue 22)"]
+fn the_estimates_converge_to_the_truth_under_persistent_excitation() {
+    let wing = resting(wrong_wing());
+    let r = run(wing, Flap::Adaptive(fast(0.0)), 120.0, kicks(4.0));
+    let t = truth(&wing);
+    assert!((r.last_estimates.stiffness / t.stiffness - 1.0).abs() < 0.2);
+    assert!((r.last_estimates.cubic_stiffness / t.cubic_stiffness - 1.0).abs() < 0.2);
+}
+
+/// With Gamma = 0 the estimates never move and the wing stays bounded, from the limit cycle and
+/// under the excitation.
+#[test]
+fn without_adaptation_the_wing_stays_bounded() {
+    let p = AdaptiveParams {
+        stiffness_rate: 0.0,
+        cubic_stiffness_rate: 0.0,
+        ..adaptive(SWITCH_ON)
+    };
+    let nominal = p.initial_estimates();
+    let open = run(wrong_wing(), Flap::Open, STOP, no_moment);
+    let lco = run(wrong_wing(), Flap::Adaptive(p), STOP, no_moment);
+    let forced = run(
+        resting(wrong_wing()),
+        Flap::Adaptive(AdaptiveParams {
+            switch_on_time: 0.0,
+            ..p
+        }),
+        60.0,
+        sinusoids(0.2),
+    );
+    println!(
+        "Gamma = 0: from the LCO ({:.3} deg) peak {:.3} deg, last 5 s {:.4} deg; forced: peak \
+         {:.3} deg",
+        open.before.to_degrees(),
+        lco.peak.to_degrees(),
+        lco.last.to_degrees(),
+        forced.peak.to_degrees()
+    );
+    for r in [&lco, &forced] {
+        assert_eq!((r.lowest, r.highest), (nominal, nominal));
+        assert!(r.peak <= 1.05 * open.peak);
+    }
+    assert!(lco.last <= 0.05 * open.before);
+}
