@@ -6,10 +6,11 @@
 //! Every function here takes the C handle as `*mut c_void` and returns the version-neutral
 //! [`Status`], which each adapter converts into its own status enum.
 
-use crate::ffi::{self, null_argument, slice, slice_mut, text};
+use crate::ffi::{self, bytes, null_argument, slice, slice_mut, text};
 use crate::instance::{Instance, Interface, Version};
 use crate::logging::{CallResult, LogSink, Status};
 use crate::model::TandemModel;
+use crate::resources::Resources;
 use crate::state_machine::Function;
 use crate::variables::{self, Kind};
 use std::ffi::{c_char, c_void, CStr};
@@ -68,6 +69,8 @@ pub struct Request {
     pub token: Option<String>,
     /// loggingOn.
     pub logging_on: bool,
+    /// The FMU's resources folder as the call names it.
+    pub resources: Resources,
 }
 
 impl Request {
@@ -81,7 +84,28 @@ impl Request {
             name: text(name).map(|n| n.into_owned()),
             token: text(token).map(|t| t.into_owned()),
             logging_on,
+            resources: Resources::NotGiven,
         }
+    }
+
+    /// The same request with FMI 2.0's `fmuResourceLocation` (a URI).
+    ///
+    /// # Safety
+    /// `location` is NULL or a NUL-terminated string.
+    #[must_use]
+    pub unsafe fn with_fmi2_location(mut self, location: *const c_char) -> Self {
+        self.resources = Resources::from_fmi2_location(bytes(location));
+        self
+    }
+
+    /// The same request with FMI 3.0's `resourcePath` (a native path).
+    ///
+    /// # Safety
+    /// `path` is NULL or a NUL-terminated string.
+    #[must_use]
+    pub unsafe fn with_fmi3_path(mut self, path: *const c_char) -> Self {
+        self.resources = Resources::from_fmi3_path(bytes(path));
+        self
     }
 }
 
@@ -102,11 +126,13 @@ pub fn instantiate<M: TandemModel>(
             name,
             token,
             logging_on,
+            resources,
         } = request;
         let given = name.filter(|n| !n.trim().is_empty());
         let shown = given.as_deref().unwrap_or(M::INFO.model_identifier);
         let instance =
-            Instance::<M>::new(shown, dialect.version, interface, logging_on, sink(shown));
+            Instance::<M>::new(shown, dialect.version, interface, logging_on, sink(shown))
+                .with_resources(resources);
         let expected = variables::token_str::<M>();
         let refusal = if given.is_none() {
             Some(format!("{function}: missing instance name"))
@@ -127,10 +153,23 @@ pub fn instantiate<M: TandemModel>(
                 instance.fail(&message);
                 std::ptr::null_mut()
             }
-            None => ffi::into_handle(instance),
+            None => {
+                log_resources(&instance, function);
+                ffi::into_handle(instance)
+            }
         }
     })
     .unwrap_or(std::ptr::null_mut())
+}
+
+/// Tells the log (logEvents) where the instance's resources folder is, or why it has none:
+/// what to look at first when a model cannot find its data.
+fn log_resources<M: TandemModel>(instance: &Instance<M>, function: Function) {
+    let message = match instance.resources().folder() {
+        Ok(folder) => format!("{function}: resources folder {}", folder.display()),
+        Err(why) => format!("{function}: no resources folder: {why}"),
+    };
+    instance.log(Status::Ok, crate::logging::Category::Events, &message);
 }
 
 /// SetDebugLogging: `n` category names at `categories`.
@@ -312,6 +351,102 @@ fn get_with_time<M: TandemModel>(
     }
     instance.get(function.name(), kind, &vrs[start..], |j, x| {
         store(start + j, x)
+    })
+}
+
+/// Whether the model has String variables: without any, the String accessors refuse as for
+/// every type a model has no variables of ([`no_variables_of_type`]).
+fn has_strings<M: TandemModel>() -> bool {
+    M::variables().iter().any(|v| v.kind == Kind::String)
+}
+
+/// Refuses a String accessor's value reference of the independent variable (a Float64).
+fn refuse_time<M: TandemModel>(
+    instance: &Instance<M>,
+    function: Function,
+    dialect: &Dialect,
+    vrs: &[u32],
+) -> Result<(), Status> {
+    match time_position::<M>(dialect, vrs) {
+        None => Ok(()),
+        Some(i) => Err(instance.fail(&format!(
+            "{function}: {} (value reference {}) is a Float64 variable, not a String",
+            variables::TIME,
+            vrs[i]
+        ))),
+    }
+}
+
+/// GetString: the String variables' values as C strings, which stay valid until the master's
+/// next call to the instance. A model without String variables refuses any value reference.
+///
+/// # Safety
+/// As [`call`]; the arrays are NULL or hold their stated number of elements.
+pub unsafe fn get_strings<M: TandemModel>(
+    c: *mut c_void,
+    function: Function,
+    dialect: &Dialect,
+    arrays: Arrays<*mut *const c_char>,
+) -> Status {
+    if !has_strings::<M>() {
+        return no_variables_of_type::<M>(c, function, dialect, (arrays.vr, arrays.nvr), "String");
+    }
+    call::<M>(c, function, |instance| {
+        let vrs = value_references(instance, function, dialect, &arrays)?;
+        let Some(values) = slice_mut(arrays.values, arrays.nvalues) else {
+            return Err(null_argument(instance, function, dialect.values));
+        };
+        refuse_time(instance, function, dialect, vrs)?;
+        let texts = instance.get_texts(function.name(), vrs)?;
+        for (value, text) in values.iter_mut().zip(texts) {
+            *value = text.as_ptr();
+        }
+        Ok(Status::Ok)
+    })
+}
+
+/// SetString: the String parameters become the master's texts (UTF-8, as both standards
+/// say). A NULL or non-UTF-8 text refuses the call before anything is set; a refused value
+/// reference leaves the ones before it set. A model without String variables refuses any
+/// value reference.
+///
+/// # Safety
+/// As [`get_strings`]; each string pointer is NULL or a NUL-terminated string.
+pub unsafe fn set_strings<M: TandemModel>(
+    c: *mut c_void,
+    function: Function,
+    dialect: &Dialect,
+    arrays: Arrays<*const *const c_char>,
+) -> Status {
+    if !has_strings::<M>() {
+        return no_variables_of_type::<M>(c, function, dialect, (arrays.vr, arrays.nvr), "String");
+    }
+    call::<M>(c, function, |instance| {
+        let vrs = value_references(instance, function, dialect, &arrays)?;
+        let Some(pointers) = slice(arrays.values, arrays.nvalues) else {
+            return Err(null_argument(instance, function, dialect.values));
+        };
+        refuse_time(instance, function, dialect, vrs)?;
+        let mut texts = Vec::with_capacity(pointers.len());
+        for (i, &p) in pointers.iter().enumerate() {
+            match bytes(p).map(std::str::from_utf8) {
+                Some(Ok(text)) => texts.push(text),
+                Some(Err(e)) => {
+                    return Err(instance.fail(&format!(
+                        "{function}: {}[{i}] is not UTF-8 text ({e})",
+                        dialect.values
+                    )))
+                }
+                None => {
+                    return Err(null_argument(
+                        instance,
+                        function,
+                        &format!("{}[{i}]", dialect.values),
+                    ))
+                }
+            }
+        }
+        instance.set_texts(function.name(), vrs, &texts)
     })
 }
 

@@ -27,6 +27,15 @@ pub unsafe fn text<'a>(s: *const c_char) -> Option<Cow<'a, str>> {
     (!s.is_null()).then(|| CStr::from_ptr(s).to_string_lossy())
 }
 
+/// The bytes of a C string (without its NUL), `None` for NULL.
+///
+/// # Safety
+/// `s` is NULL or a NUL-terminated string.
+#[must_use]
+pub unsafe fn bytes<'a>(s: *const c_char) -> Option<&'a [u8]> {
+    (!s.is_null()).then(|| CStr::from_ptr(s).to_bytes())
+}
+
 /// `n` elements at `ptr`: empty for n = 0 (any pointer), `None` for NULL otherwise.
 ///
 /// # Safety

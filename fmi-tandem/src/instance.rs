@@ -5,11 +5,12 @@
 use crate::fmu_state;
 use crate::logging::{CallResult, Category, LogFilter, LogSink, Status};
 use crate::model::{Notice, StepFailure, TandemModel};
+use crate::resources::Resources;
 use crate::saved_states::SavedStates;
 use crate::state_machine::Function;
 use crate::variables::{self, Binding, Causality, Kind, Variable};
 use serde::{Deserialize, Serialize};
-use std::ffi::c_void;
+use std::ffi::{c_void, CString};
 
 pub mod exchange;
 
@@ -161,7 +162,11 @@ impl<M: TandemModel> Snapshot<M> {
             let value = match v.binding {
                 Binding::Parameter { get, .. } => get(&self.params),
                 Binding::Input { get, .. } => get(&self.inputs),
-                Binding::Output(_) | Binding::Calculated(_) | Binding::Local(_) => continue,
+                // Text has no range; the model checks what it made of it (check_restored).
+                Binding::Output(_)
+                | Binding::Calculated(_)
+                | Binding::Local(_)
+                | Binding::Text { .. } => continue,
             };
             if let Some(problem) = v.check_range(value) {
                 return Err(problem);
@@ -209,6 +214,13 @@ pub struct Instance<M: TandemModel> {
     now: Snapshot<M>,
     /// The FMU states handed to the master; freed with the instance at the latest.
     saved: SavedStates<M>,
+    /// The FMU's resources folder as the importer gave it at instantiation: a property of
+    /// the instance, like its name, not of its state (a state restored in another process
+    /// reads that process's folder, if it reads at all).
+    resources: Resources,
+    /// The texts the last GetString returned: the standards let the master read them until
+    /// its next call to the instance.
+    returned_texts: Vec<CString>,
 }
 
 impl<M: TandemModel> Instance<M> {
@@ -230,7 +242,22 @@ impl<M: TandemModel> Instance<M> {
             filter: LogFilter::at_instantiation(logging_on),
             now: Snapshot::at_start(interface),
             saved: SavedStates::default(),
+            resources: Resources::NotGiven,
+            returned_texts: Vec::new(),
         }
+    }
+
+    /// The same instance with the FMU's resources folder as the importer gave it.
+    #[must_use]
+    pub fn with_resources(mut self, resources: Resources) -> Self {
+        self.resources = resources;
+        self
+    }
+
+    /// The FMU's resources folder as the importer gave it at instantiation.
+    #[must_use]
+    pub fn resources(&self) -> &Resources {
+        &self.resources
     }
 
     /// The interface the instance was instantiated for.
@@ -414,7 +441,7 @@ impl<M: TandemModel> Instance<M> {
 
     /// The model from the current parameters at the start time.
     fn rebuild(&mut self) -> Result<Option<Notice>, String> {
-        let (model, notice) = M::initialize(&self.now.params)?;
+        let (model, notice) = M::initialize_with(&self.now.params, &self.resources)?;
         self.now.model = Some(model);
         self.now.time = self.now.start_time;
         self.now.fresh = true;
@@ -576,6 +603,10 @@ impl<M: TandemModel> Instance<M> {
                 (Binding::Output(get), _, Some(outputs)) => get(outputs),
                 (Binding::Calculated(get), Some(model), _) => get(model),
                 (Binding::Local(get), Some(model), _) => get(model, &self.now.inputs),
+                // The accessor's kind was checked against the variable's: text never gets here.
+                (Binding::Text { .. }, _, _) => {
+                    return Err(self.fail(&format!("{function}: {} is a String", v.name)))
+                }
                 _ => {
                     return Err(self.fail(&format!(
                         "{function}: {} has no value yet: the FMU computes it from valid \
@@ -627,6 +658,49 @@ impl<M: TandemModel> Instance<M> {
             _ => return Err(self.fail(&not_settable(function, v))),
         }
         Ok(())
+    }
+
+    /// GetString: the values of the String variables `vrs`, as C strings the master may read
+    /// until its next call to this instance (both standards say so).
+    ///
+    /// # Errors
+    /// An unknown value reference or one of another type; nothing is returned then.
+    pub fn get_texts(&mut self, function: &str, vrs: &[u32]) -> Result<&[CString], Status> {
+        self.returned_texts.clear();
+        for &vr in vrs {
+            let v = self.variable(function, vr, Kind::String)?;
+            let Binding::Text { get, .. } = v.binding else {
+                return Err(self.fail(&format!("{function}: {} is not text", v.name)));
+            };
+            let text = crate::ffi::c_string(get(&self.now.params));
+            self.returned_texts.push(text);
+        }
+        Ok(&self.returned_texts)
+    }
+
+    /// SetString: the String parameters `vrs` become `values` (one each).
+    ///
+    /// # Errors
+    /// An unknown value reference or one of another type, or a parameter after
+    /// initialization (String parameters are fixed). The values before the refused one are
+    /// set.
+    pub fn set_texts(&mut self, function: &str, vrs: &[u32], values: &[&str]) -> CallResult {
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let v = self.variable(function, vr, Kind::String)?;
+            match v.binding {
+                Binding::Text { set, .. }
+                    if matches!(
+                        self.now.state,
+                        LifeState::Instantiated | LifeState::InitializationMode
+                    ) =>
+                {
+                    set(&mut self.now.params, value);
+                    self.now.fresh = false;
+                }
+                _ => return Err(self.fail(&not_settable(function, v))),
+            }
+        }
+        Ok(Status::Ok)
     }
 
     /// Puts the instance into the Error state after an internal failure (a caught panic), so
@@ -812,5 +886,6 @@ fn kind_name(kind: Kind, version: Version) -> &'static str {
         (Kind::Enumeration(_), Version::Fmi2) => "Integer (Enumeration)",
         (Kind::Enumeration(_), Version::Fmi3) => "Int64 (Enumeration)",
         (Kind::Boolean, _) => "Boolean",
+        (Kind::String, _) => "String",
     }
 }

@@ -28,6 +28,8 @@
 //! - [`fmi2`], [`fmi3`]: the C APIs, generic over the model, exported for one model by
 //!   [`export_fmi2!`] and [`export_fmi3!`] (or both at once by [`export_tandem_fmu!`]); what they
 //!   share beyond their signatures is in [`adapter`];
+//! - [`resources`]: the FMU's `resources/` folder as the importer names it at instantiation,
+//!   handed to the model at initialization;
 //! - [`description`]: modelDescription.xml and documentation/index.html.
 //!
 //! The FMU crate of a model is then a table, a trait impl and one line:
@@ -44,6 +46,7 @@ pub mod fmu_state;
 pub mod instance;
 pub mod logging;
 pub mod model;
+pub mod resources;
 pub mod saved_states;
 pub mod state_machine;
 pub mod variables;
@@ -54,6 +57,7 @@ pub use logging::{CallResult, Category, Status};
 pub use model::{
     EventUpdate, ModelExchange, ModelInfo, Notice, StepFailure, StepReport, TandemModel,
 };
+pub use resources::Resources;
 pub use state_machine::Function;
 pub use variables::{Binding, Dependencies, Enumeration, Kind, Variable};
 

@@ -1,6 +1,7 @@
 //! What a model implements to become an FMU: its variable table, how it initializes, one
 //! communication step, its outputs, and (through serde) its complete state.
 
+use crate::resources::Resources;
 use crate::variables::Variable;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
@@ -95,6 +96,23 @@ pub trait TandemModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'st
     /// # Errors
     /// A message naming the first parameter that does not describe a valid model.
     fn initialize(params: &Self::Parameters) -> Result<(Self, Option<Notice>), String>;
+
+    /// [`TandemModel::initialize`] for a model that reads data of its own at initialization:
+    /// `resources` is the FMU's `resources/` folder as the importer gave it at instantiation
+    /// (see [`Resources`]). The instance calls this one; by default it is `initialize`, so
+    /// a model without data implements only that. Read and check the data here, where an
+    /// error is still a refused initialization, never in a step.
+    ///
+    /// # Errors
+    /// As [`TandemModel::initialize`]; also data that is missing or unreadable, naming the
+    /// file.
+    fn initialize_with(
+        params: &Self::Parameters,
+        resources: &Resources,
+    ) -> Result<(Self, Option<Notice>), String> {
+        let _ = resources;
+        Self::initialize(params)
+    }
 
     /// Advances the model by `interval` seconds with `inputs` held constant.
     ///

@@ -4,7 +4,8 @@
 //!
 //! The value reference of a variable is its position in the model's table, so a lookup is an
 //! index. Every value travels as `f64` inside the layer: enumerations as their item value,
-//! Booleans as 0 or 1 (exact for every value the tables use).
+//! Booleans as 0 or 1 (exact for every value the tables use). Strings are the exception: text
+//! parameters ([`Binding::Text`]), set before initialization and read as `&str`.
 
 use crate::model::TandemModel;
 use std::any::TypeId;
@@ -100,6 +101,8 @@ pub enum Kind {
     Enumeration(&'static Enumeration),
     /// fmi2Boolean / fmi3Boolean.
     Boolean,
+    /// fmi2String / fmi3String: a text parameter ([`Binding::Text`]).
+    String,
 }
 
 impl Kind {
@@ -111,6 +114,7 @@ impl Kind {
             (self, other),
             (Kind::Real, Kind::Real)
                 | (Kind::Boolean, Kind::Boolean)
+                | (Kind::String, Kind::String)
                 | (Kind::Enumeration(_), Kind::Enumeration(_))
         )
     }
@@ -151,6 +155,15 @@ pub enum Binding<M: TandemModel> {
     Calculated(fn(&M) -> f64),
     /// A value the model computes from its state and the inputs (a [`Causality::Local`]).
     Local(fn(&M, &M::Inputs) -> f64),
+    /// A text field of the model's parameters: a String parameter (variability fixed), set
+    /// before initialization only, so that the model reads it (a file name, say) where it
+    /// initializes and never in a step.
+    Text {
+        /// Reads the field.
+        get: fn(&M::Parameters) -> &str,
+        /// Writes the field.
+        set: fn(&mut M::Parameters, &str),
+    },
 }
 
 impl<M: TandemModel> Clone for Binding<M> {
@@ -169,6 +182,7 @@ impl<M: TandemModel> std::fmt::Debug for Binding<M> {
             Binding::Output(_) => "Output",
             Binding::Calculated(_) => "Calculated",
             Binding::Local(_) => "Local",
+            Binding::Text { .. } => "Text",
         })
     }
 }
@@ -230,8 +244,9 @@ impl<M: TandemModel> std::fmt::Debug for Variable<M> {
 }
 
 impl<M: TandemModel> Variable<M> {
-    /// A Real variable with the (variability, initial) pair FMI prescribes for its causality
-    /// and the dependencies FMI assumes when none are stated.
+    /// A Real variable (a String one for [`Binding::Text`]) with the (variability, initial)
+    /// pair FMI prescribes for its causality and the dependencies FMI assumes when none are
+    /// stated.
     #[must_use]
     pub const fn new(
         name: &'static str,
@@ -240,7 +255,7 @@ impl<M: TandemModel> Variable<M> {
         binding: Binding<M>,
     ) -> Self {
         let (causality, variability, initial) = match binding {
-            Binding::Parameter { .. } => (
+            Binding::Parameter { .. } | Binding::Text { .. } => (
                 Causality::Parameter,
                 Variability::Fixed,
                 Some(Initial::Exact),
@@ -267,7 +282,10 @@ impl<M: TandemModel> Variable<M> {
             causality,
             variability,
             initial,
-            kind: Kind::Real,
+            kind: match binding {
+                Binding::Text { .. } => Kind::String,
+                _ => Kind::Real,
+            },
             unit,
             display_unit: None,
             min: None,
@@ -348,13 +366,26 @@ impl<M: TandemModel> Variable<M> {
     }
 
     /// The start value written to the modelDescription: the default parameter or input;
-    /// `None` for computed variables (FMI forbids a start for initial = calculated).
+    /// `None` for computed variables (FMI forbids a start for initial = calculated) and for
+    /// text ([`Variable::start_text`]).
     #[must_use]
     pub fn start(&self) -> Option<f64> {
         match self.binding {
             Binding::Parameter { get, .. } => Some(get(&M::Parameters::default())),
             Binding::Input { get, .. } => Some(get(&M::Inputs::default())),
-            Binding::Output(_) | Binding::Calculated(_) | Binding::Local(_) => None,
+            Binding::Output(_)
+            | Binding::Calculated(_)
+            | Binding::Local(_)
+            | Binding::Text { .. } => None,
+        }
+    }
+
+    /// The start value of a text parameter: its default; `None` for every other variable.
+    #[must_use]
+    pub fn start_text(&self) -> Option<String> {
+        match self.binding {
+            Binding::Text { get, .. } => Some(get(&M::Parameters::default()).to_owned()),
+            _ => None,
         }
     }
 
@@ -491,6 +522,10 @@ pub fn canonical_text<M: TandemModel>() -> String {
         if v.derivative_of.is_some() || v.event_indicator {
             text += &format!("  {:?}|{}\n", v.derivative_of, v.event_indicator);
         }
+        // Likewise a text parameter's start.
+        if let Some(start) = v.start_text() {
+            text += &format!("  text {start:?}\n");
+        }
     }
     text
 }
@@ -554,6 +589,8 @@ fn other_value<M: TandemModel>(v: &Variable<M>, current: f64) -> f64 {
             .map(|&(_, value, _)| f64::from(value))
             .find(|&value| value != current)
             .unwrap_or(current),
+        // Text has no f64 value; the rules try it with text of their own.
+        Kind::String => current,
         Kind::Real => match (v.min, v.max) {
             (Some(min), Some(max)) => {
                 let x = min + 0.37 * (max - min);
@@ -604,6 +641,12 @@ pub fn table_problems<M: TandemModel>(table: &[Variable<M>]) -> Vec<String> {
                 set(&mut u, value);
                 (get(&u) == value, differ(&u, &M::Inputs::default()))
             }
+            Binding::Text { get, set } => {
+                let mut p = M::Parameters::default();
+                let value = format!("{}.other", get(&p));
+                set(&mut p, &value);
+                (get(&p) == value, differ(&p, &M::Parameters::default()))
+            }
             Binding::Output(_) | Binding::Calculated(_) | Binding::Local(_) => (true, true),
         };
         if !round_trip.0 {
@@ -642,6 +685,15 @@ pub fn table_problems<M: TandemModel>(table: &[Variable<M>]) -> Vec<String> {
             if table[..i].iter().any(|w| w.derivative_of == Some(state)) {
                 problems.push(format!("{state} has two derivatives"));
             }
+        }
+        if (v.kind == Kind::String) != matches!(v.binding, Binding::Text { .. }) {
+            problems.push(format!(
+                "{}: String variables and text bindings go together",
+                v.name
+            ));
+        }
+        if v.kind == Kind::String && (v.unit.is_some() || v.min.is_some() || v.max.is_some()) {
+            problems.push(format!("{}: a String has no unit, min or max", v.name));
         }
         if v.causality == Causality::Local
             && v.derivative_of.is_none()

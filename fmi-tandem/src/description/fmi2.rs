@@ -117,6 +117,12 @@ fn type_element<M: TandemModel>(v: &Variable<M>) -> String {
             let start = start.map_or(String::new(), |s| format!(" start=\"{}\"", s != 0.0));
             format!("<Boolean{start}/>")
         }
+        Kind::String => {
+            let start = v
+                .start_text()
+                .map_or(String::new(), |s| format!(" start=\"{}\"", escape(&s)));
+            format!("<String{start}/>")
+        }
     }
 }
 

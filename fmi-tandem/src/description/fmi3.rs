@@ -3,7 +3,7 @@
 //!
 //! Written from the same table as FMI 2.0's, with FMI 3.0's differences: the instantiation
 //! token, the capability flags of a co-simulation FMU without Event Mode, `<Float64>`,
-//! `<Boolean>` and `<Enumeration>` (Int64-valued) elements, enumeration types as
+//! `<Boolean>`, `<Enumeration>` (Int64-valued) and `<String>` (start as a child) elements, enumeration types as
 //! `<EnumerationType>`, the independent variable `time` declared explicitly, and a
 //! ModelStructure that names value references rather than indices.
 //!
@@ -170,12 +170,17 @@ fn model_variables<M: TandemModel>(xml: &mut String) {
 }
 
 fn variable<M: TandemModel>(xml: &mut String, vr: usize, v: &Variable<M>) {
+    if v.kind == Kind::String {
+        string_variable(xml, vr, v);
+        return;
+    }
     let (element, declared_type, number): (_, _, fn(f64) -> String) = match v.kind {
         Kind::Real => ("Float64", Float64Type::of(v).map(|t| t.name()), real_text),
         Kind::Enumeration(e) => ("Enumeration", Some(e.name.to_owned()), |x| {
             (x as i64).to_string()
         }),
         Kind::Boolean => ("Boolean", None, |x| (x != 0.0).to_string()),
+        Kind::String => unreachable!("written by string_variable"),
     };
     let mut attrs = declared_type.map_or(String::new(), |t| {
         format!(" declaredType=\"{}\"", escape(&t))
@@ -194,6 +199,24 @@ fn variable<M: TandemModel>(xml: &mut String, vr: usize, v: &Variable<M>) {
         "    <{element} {}{attrs}/>",
         variable_attributes(vr, v)
     );
+}
+
+/// A String variable: FMI 3.0 gives its start as a child element (section 2.4.7.5), one
+/// `<Start value=".."/>` per element of an array, so one for a scalar.
+fn string_variable<M: TandemModel>(xml: &mut String, vr: usize, v: &Variable<M>) {
+    let attributes = variable_attributes(vr, v);
+    match v.start_text() {
+        Some(start) => {
+            let _ = writeln!(
+                xml,
+                "    <String {attributes}>\n      <Start value=\"{}\"/>\n    </String>",
+                escape(&start)
+            );
+        }
+        None => {
+            let _ = writeln!(xml, "    <String {attributes}/>");
+        }
+    }
 }
 
 fn model_structure<M: TandemModel>(xml: &mut String) {

@@ -34,6 +34,7 @@ fn row<M: TandemModel>(vr: usize, v: &Variable<M>) -> String {
         Kind::Real => "Real".to_owned(),
         Kind::Enumeration(e) => format!("Enumeration {}", e.name),
         Kind::Boolean => "Boolean".to_owned(),
+        Kind::String => "String".to_owned(),
     };
     let opt = |x: Option<f64>| x.map_or(String::new(), real_text);
     let unit = match (v.unit, v.display_unit) {
@@ -43,6 +44,7 @@ fn row<M: TandemModel>(vr: usize, v: &Variable<M>) -> String {
     };
     let start = match v.binding {
         Binding::Parameter { .. } | Binding::Input { .. } => opt(v.start()),
+        Binding::Text { .. } => format!("\"{}\"", escape(&v.start_text().unwrap_or_default())),
         Binding::Output(_) | Binding::Calculated(_) | Binding::Local(_) => "calculated".to_owned(),
     };
     format!(

@@ -93,12 +93,13 @@ pub unsafe fn fmi2SetDebugLogging<M: TandemModel>(
 }
 
 /// `fmi2Instantiate`: a new instance, or NULL (with a logged reason) for a wrong GUID, a
-/// missing instance name or a request for an interface this FMU does not offer.
+/// missing instance name or a request for an interface this FMU does not offer. The
+/// instance keeps `fmuResourceLocation` (a `file` URI) as its resources folder for the model.
 pub unsafe fn fmi2Instantiate<M: TandemModel>(
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
-    _fmuResourceLocation: fmi2String,
+    fmuResourceLocation: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
@@ -125,7 +126,7 @@ pub unsafe fn fmi2Instantiate<M: TandemModel>(
         Function::fmi2Instantiate,
         &FMI2,
         interface,
-        Request::new(instanceName, fmuGUID, loggingOn != 0),
+        Request::new(instanceName, fmuGUID, loggingOn != 0).with_fmi2_location(fmuResourceLocation),
         |name| master_sink(callbacks, name),
         refusal,
     )
@@ -250,14 +251,16 @@ pub unsafe fn fmi2GetBoolean<M: TandemModel>(
     )
 }
 
-/// `fmi2GetString`: the layer has no String variables, so any value reference is an error.
+/// `fmi2GetString`: the String parameters; the strings stay valid until the next call to the
+/// instance.
 pub unsafe fn fmi2GetString<M: TandemModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *mut fmi2String,
+    value: *mut fmi2String,
 ) -> fmi2Status {
-    no_strings::<M>(c, Function::fmi2GetString, vr, nvr)
+    let arrays = Arrays::new(vr, nvr, value, nvr);
+    adapter::get_strings::<M>(c, Function::fmi2GetString, &FMI2, arrays).into()
 }
 
 /// `fmi2SetReal`.
@@ -308,23 +311,15 @@ pub unsafe fn fmi2SetBoolean<M: TandemModel>(
     )
 }
 
-/// `fmi2SetString`: the layer has no String variables, so any value reference is an error.
+/// `fmi2SetString`: the String parameters, before initialization ends (they are fixed).
 pub unsafe fn fmi2SetString<M: TandemModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    _value: *const fmi2String,
+    value: *const fmi2String,
 ) -> fmi2Status {
-    no_strings::<M>(c, Function::fmi2SetString, vr, nvr)
-}
-
-unsafe fn no_strings<M: TandemModel>(
-    c: fmi2Component,
-    function: Function,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-) -> fmi2Status {
-    adapter::no_variables_of_type::<M>(c, function, &FMI2, (vr, nvr), "String").into()
+    let arrays = Arrays::new(vr, nvr, value, nvr);
+    adapter::set_strings::<M>(c, Function::fmi2SetString, &FMI2, arrays).into()
 }
 
 // ---- FMU state ---------------------------------------------------------------------------

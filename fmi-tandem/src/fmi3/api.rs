@@ -102,11 +102,13 @@ pub unsafe fn fmi3SetDebugLogging<M: TandemModel>(
 /// instantiation token, a missing instance name, or a request for what this FMU declares it
 /// does not do (Event Mode, early return, intermediate variables). The intermediateUpdate
 /// callback is never called (providesIntermediateUpdate = false).
+///
+/// The instance keeps `resourcePath` as its resources folder for the model.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn fmi3InstantiateCoSimulation<M: TandemModel>(
     instanceName: fmi3String,
     instantiationToken: fmi3String,
-    _resourcePath: fmi3String,
+    resourcePath: fmi3String,
     _visible: fmi3Boolean,
     loggingOn: fmi3Boolean,
     eventModeUsed: fmi3Boolean,
@@ -137,17 +139,19 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: TandemModel>(
         Function::fmi3InstantiateCoSimulation,
         &FMI3,
         Interface::CoSimulation,
-        Request::new(instanceName, instantiationToken, loggingOn),
+        Request::new(instanceName, instantiationToken, loggingOn).with_fmi3_path(resourcePath),
         |_| importer_sink(instanceEnvironment, logMessage),
         refusal,
     )
 }
 
 /// `fmi3InstantiateModelExchange`: a new instance when the model offers Model Exchange, else
-/// NULL with the reason logged (as for a wrong token or a missing name).
+/// NULL with the reason logged (as for a wrong token or a missing name). The instance keeps
+/// `resourcePath` as its resources folder for the model.
 pub unsafe fn fmi3InstantiateModelExchange<M: TandemModel>(
     instanceName: fmi3String,
     instantiationToken: fmi3String,
+    resourcePath: fmi3String,
     loggingOn: fmi3Boolean,
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
@@ -157,7 +161,7 @@ pub unsafe fn fmi3InstantiateModelExchange<M: TandemModel>(
             Function::fmi3InstantiateModelExchange,
             &FMI3,
             Interface::ModelExchange,
-            Request::new(instanceName, instantiationToken, loggingOn),
+            Request::new(instanceName, instantiationToken, loggingOn).with_fmi3_path(resourcePath),
             |_| importer_sink(instanceEnvironment, logMessage),
             None,
         );
@@ -329,6 +333,31 @@ pub unsafe fn fmi3GetBoolean<M: TandemModel>(
     })
 }
 
+/// `fmi3GetString`: the String parameters; the strings stay valid until the next call to the
+/// instance.
+pub unsafe fn fmi3GetString<M: TandemModel>(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3String,
+    nValues: usize,
+) -> fmi3Status {
+    let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
+    adapter::get_strings::<M>(c, Function::fmi3GetString, &FMI3, arrays).into()
+}
+
+/// `fmi3SetString`: the String parameters, before initialization ends (they are fixed).
+pub unsafe fn fmi3SetString<M: TandemModel>(
+    c: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3String,
+    nValues: usize,
+) -> fmi3Status {
+    let arrays = Arrays::new(valueReferences, nValueReferences, values, nValues);
+    adapter::set_strings::<M>(c, Function::fmi3SetString, &FMI3, arrays).into()
+}
+
 /// `fmi3SetBoolean`.
 pub unsafe fn fmi3SetBoolean<M: TandemModel>(
     c: fmi3Instance,
@@ -374,7 +403,6 @@ no_variables_of_type! {
     fmi3GetInt32: "Int32";
     fmi3GetUInt32: "UInt32";
     fmi3GetUInt64: "UInt64";
-    fmi3GetString: "String";
     fmi3GetBinary: "Binary";
     fmi3GetClock: "Clock";
     fmi3SetFloat32: "Float32";
@@ -385,7 +413,6 @@ no_variables_of_type! {
     fmi3SetInt32: "Int32";
     fmi3SetUInt32: "UInt32";
     fmi3SetUInt64: "UInt64";
-    fmi3SetString: "String";
     fmi3SetBinary: "Binary";
     fmi3SetClock: "Clock";
 }

@@ -220,13 +220,13 @@ macro_rules! export_fmi3 {
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
                 name: Str,
                 token: Str,
-                _resources: Str,
+                resources: Str,
                 _visible: B,
                 logging: B,
                 env: Env,
                 log: Log,
             ) -> C {
-                f::fmi3InstantiateModelExchange::<M>(name, token, logging, env, log)
+                f::fmi3InstantiateModelExchange::<M>(name, token, resources, logging, env, log)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
@@ -374,8 +374,28 @@ macro_rules! export_fmi3 {
                 fmi3GetInt32(*mut fmi3Int32), fmi3SetInt32(*const fmi3Int32),
                 fmi3GetUInt32(*mut fmi3UInt32), fmi3SetUInt32(*const fmi3UInt32),
                 fmi3GetUInt64(*mut fmi3UInt64), fmi3SetUInt64(*const fmi3UInt64),
-                fmi3GetString(*mut Str), fmi3SetString(*const Str),
             );
+            // ... String, which a model may have (text parameters), ...
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetString(
+                c: C,
+                vr: *const Vr,
+                n: usize,
+                v: *mut Str,
+                nv: usize,
+            ) -> St {
+                f::fmi3GetString::<M>(c, vr, n, v, nv)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetString(
+                c: C,
+                vr: *const Vr,
+                n: usize,
+                v: *const Str,
+                nv: usize,
+            ) -> St {
+                f::fmi3SetString::<M>(c, vr, n, v, nv)
+            }
             // ... Binary, with the sizes of its values, ...
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetBinary(

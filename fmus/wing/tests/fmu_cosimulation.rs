@@ -325,6 +325,7 @@ fn assert_at_start_values(inst: &mut InstanceCS) {
                 inst.get_boolean(&vr, &mut x).expect("a Boolean is read");
                 f64::from(x[0])
             }
+            Kind::String => panic!("{} is a String, which the wing has none of", v.name),
         };
         assert_eq!(Some(value), v.start(), "{} after fmi2Reset", v.name);
     }

@@ -52,6 +52,7 @@ fn readme_lists_every_variable_with_its_causality_and_unit() {
             Kind::Enumeration(_) => "enum",
             Kind::Boolean => "Boolean",
             Kind::Real => v.unit.unwrap_or("1"),
+            Kind::String => "String",
         };
         assert_eq!(
             row[1],
