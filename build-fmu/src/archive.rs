@@ -35,12 +35,14 @@ pub const VERSIONS: [Version; 2] = [
     },
 ];
 
-/// The files of one FMU archive, sorted by path: the modelDescription, the documentation and
-/// `binaries`, each given as (folder under `binaries/`, file name, bytes).
+/// The files of one FMU archive, sorted by path: the modelDescription, the documentation,
+/// `binaries`, each given as (folder under `binaries/`, file name, bytes), and `resources`
+/// (path under `resources/`, bytes: see [`resources`]).
 pub fn entries(
     model_description: &str,
     binaries: Vec<(&str, String, Vec<u8>)>,
     documentation: &str,
+    resources: &[Entry],
 ) -> Vec<Entry> {
     let mut entries = vec![
         (
@@ -57,8 +59,55 @@ pub fn entries(
             .into_iter()
             .map(|(folder, file, bytes)| (format!("binaries/{folder}/{file}"), bytes)),
     );
+    entries.extend(
+        resources
+            .iter()
+            .map(|(path, bytes)| (format!("{RESOURCES}/{path}"), bytes.clone())),
+    );
     entries.sort();
     entries
+}
+
+/// The archive's folder of the model's data (FMI 2.0 section 2.4, FMI 3.0 section 2.5), which
+/// the importer extracts and names at instantiation.
+pub const RESOURCES: &str = "resources";
+
+/// The files under `folder` (a model crate's `resources/`), recursively, as (path relative to
+/// it with `/` separators, bytes), sorted by path so that the archive does not depend on the
+/// order the file system lists them in. Hidden files and folders (names starting with '.',
+/// an editor's or the OS's) are left out. No folder: no files.
+///
+/// # Errors
+/// A file that cannot be read, or a name that is not UTF-8 (zip names are).
+pub fn resources(folder: &Path) -> Result<Vec<Entry>, Box<dyn Error>> {
+    let mut files = Vec::new();
+    if folder.is_dir() {
+        collect(folder, "", &mut files)?;
+    }
+    files.sort();
+    Ok(files)
+}
+
+fn collect(dir: &Path, prefix: &str, files: &mut Vec<Entry>) -> Result<(), Box<dyn Error>> {
+    for item in std::fs::read_dir(dir)? {
+        let path = item?.path();
+        let name = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .ok_or_else(|| format!("{}: the name is not UTF-8", path.display()))?;
+        if name.starts_with('.') {
+            continue;
+        }
+        let relative = format!("{prefix}{name}");
+        if path.is_dir() {
+            collect(&path, &format!("{relative}/"), files)?;
+        } else {
+            let bytes =
+                std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            files.push((relative, bytes));
+        }
+    }
+    Ok(())
 }
 
 /// Zips `entries` in order with a fixed timestamp (1980-01-01) and fixed permissions, so that
@@ -76,7 +125,8 @@ pub fn zip(entries: &[Entry]) -> Result<Vec<u8>, Box<dyn Error>> {
     Ok(writer.finish()?.into_inner())
 }
 
-/// Re-opens the written FMU and checks that it holds exactly `entries`, byte for byte.
+/// Re-opens the written FMU and checks that it holds exactly `entries`, byte for byte: the
+/// binaries, the descriptions and every file of the model's resources folder.
 pub fn check(fmu: &Path, entries: &[Entry]) -> Result<(), Box<dyn Error>> {
     let mut archive = ZipArchive::new(std::fs::File::open(fmu)?)?;
     let names: Vec<String> = archive.file_names().map(str::to_owned).collect();
@@ -110,7 +160,7 @@ mod tests {
                 (f.name, file, f.name.as_bytes().to_vec())
             })
             .collect();
-        entries(xml, binaries, "<html/>")
+        entries(xml, binaries, "<html/>", &[])
     }
 
     fn linux() -> Vec<&'static Platform> {
@@ -180,6 +230,91 @@ mod tests {
         assert_eq!(
             VERSIONS.map(|v| (v.name, v.model_description)),
             [("2.0", "FMI2.xml"), ("3.0", "FMI3.xml")]
+        );
+    }
+
+    /// A folder of its own under the system's temporary folder, removed when dropped.
+    struct Folder(std::path::PathBuf);
+
+    impl Folder {
+        /// `files` (relative path, text) written in the order given.
+        fn with(name: &str, files: &[(&str, &str)]) -> Self {
+            let dir = std::env::temp_dir().join(format!("build-fmu-{name}-{}", std::process::id()));
+            let _ = std::fs::remove_dir_all(&dir);
+            for (path, text) in files {
+                let path = dir.join(path);
+                std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+                std::fs::write(path, text).unwrap();
+            }
+            Folder(dir)
+        }
+    }
+
+    impl Drop for Folder {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+
+    const FILES: [(&str, &str); 5] = [
+        ("schedule.csv", "1, 2\n"),
+        ("polars/naca0012.csv", "0, 0\n"),
+        ("a.txt", "a"),
+        (".hidden", "left out"),
+        (".git/objects/x", "left out"),
+    ];
+
+    #[test]
+    fn a_models_resources_are_archived_sorted_and_checked_byte_for_byte() {
+        let folder = Folder::with("resources", &FILES);
+        let files = resources(&folder.0).unwrap();
+        assert_eq!(
+            files,
+            [
+                ("a.txt".to_owned(), b"a".to_vec()),
+                ("polars/naca0012.csv".to_owned(), b"0, 0\n".to_vec()),
+                ("schedule.csv".to_owned(), b"1, 2\n".to_vec()),
+            ]
+        );
+        let all = entries("<xml/>", Vec::new(), "<html/>", &files);
+        let paths: Vec<&str> = all.iter().map(|(p, _)| p.as_str()).collect();
+        assert_eq!(
+            paths,
+            [
+                "documentation/index.html",
+                "modelDescription.xml",
+                "resources/a.txt",
+                "resources/polars/naca0012.csv",
+                "resources/schedule.csv"
+            ]
+        );
+        // Written and checked as the packager does: a changed or missing resource fails.
+        let fmu = folder.0.join("Model.fmu");
+        std::fs::write(&fmu, zip(&all).unwrap()).unwrap();
+        check(&fmu, &all).unwrap();
+        let mut other = all.clone();
+        other[4].1 = b"1, 3\n".to_vec();
+        let error = check(&fmu, &other).unwrap_err().to_string();
+        assert!(error.contains("resources/schedule.csv"), "{error}");
+        assert!(check(&fmu, &all[..4]).is_err());
+        // The same files written in another order give the same archive.
+        let mut reversed = FILES;
+        reversed.reverse();
+        let again = Folder::with("resources-reversed", &reversed);
+        assert_eq!(
+            zip(&entries(
+                "<x/>",
+                Vec::new(),
+                "<h/>",
+                &resources(&again.0).unwrap()
+            ))
+            .unwrap(),
+            zip(&entries("<x/>", Vec::new(), "<h/>", &files)).unwrap()
+        );
+        // No folder, no resources.
+        assert_eq!(
+            resources(&folder.0.join("none")).unwrap(),
+            Vec::<Entry>::new()
         );
     }
 

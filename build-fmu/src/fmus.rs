@@ -10,6 +10,9 @@ pub struct Fmu {
     pub describe: &'static str,
     /// The model identifier: the archive's and the binary's name.
     pub identifier: &'static str,
+    /// The crate's folder in the workspace; its `resources/` folder, when it has one, goes
+    /// into both archives under `resources/`.
+    pub dir: &'static str,
     /// Whether `cargo build-fmu` runs the demonstration on it.
     pub demonstrate: bool,
 }
@@ -21,6 +24,7 @@ pub const FMUS: &[Fmu] = &[
         lib: "aeroelastic_wing_fmu",
         describe: "describe-aeroelastic-wing",
         identifier: "AeroelasticWing",
+        dir: "fmus/wing",
         demonstrate: true,
     },
     Fmu {
@@ -28,6 +32,7 @@ pub const FMUS: &[Fmu] = &[
         lib: "pitch_controller_fmu",
         describe: "describe-pitch-controller",
         identifier: "PitchController",
+        dir: "fmus/pitch-controller",
         demonstrate: false,
     },
     Fmu {
@@ -35,6 +40,7 @@ pub const FMUS: &[Fmu] = &[
         lib: "wind_tunnel_fmu",
         describe: "describe-wind-tunnel",
         identifier: "WindTunnel",
+        dir: "fmus/wind-tunnel",
         demonstrate: false,
     },
     Fmu {
@@ -42,6 +48,7 @@ pub const FMUS: &[Fmu] = &[
         lib: "gust_fmu",
         describe: "describe-gust",
         identifier: "Gust",
+        dir: "fmus/gust",
         demonstrate: false,
     },
 ];

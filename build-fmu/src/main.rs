@@ -104,6 +104,7 @@ fn package(
     }
     let described = root.join("modelDescription").join(fmu.identifier);
     describe(fmu, target, &described)?;
+    let resources = archive::resources(&root.join(fmu.dir).join(archive::RESOURCES))?;
     let mut written = Vec::new();
     for version in &archive::VERSIONS {
         let mut binaries = Vec::new();
@@ -125,7 +126,7 @@ fn package(
         }
         let xml = std::fs::read_to_string(described.join(version.model_description))?;
         let html = std::fs::read_to_string(described.join("index.html"))?;
-        let entries = archive::entries(&xml, binaries, &html);
+        let entries = archive::entries(&xml, binaries, &html, &resources);
         let bytes = archive::zip(&entries)?;
         let path = target
             .join("fmu")

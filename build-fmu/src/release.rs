@@ -113,9 +113,18 @@ fn entry(
 }
 
 /// The entries of an FMI 2.0 archive for aarch64 Linux alone: its binary both in
-/// `aarch64-linux` and in `linux64`, the modelDescription and documentation unchanged.
+/// `aarch64-linux` and in `linux64`, the modelDescription, documentation and resources
+/// unchanged.
 fn aarch64_linux_variant(fmi2: &[u8], identifier: &str) -> Result<Vec<Entry>, Box<dyn Error>> {
     let mut zip = zip::ZipArchive::new(std::io::Cursor::new(fmi2))?;
+    let prefix = format!("{}/", archive::RESOURCES);
+    let names: Vec<String> = zip.file_names().map(str::to_owned).collect();
+    let mut resources = Vec::new();
+    for name in names.iter().filter(|n| n.starts_with(&prefix)) {
+        let mut bytes = Vec::new();
+        std::io::copy(&mut zip.by_name(name)?, &mut bytes)?;
+        resources.push((name[prefix.len()..].to_owned(), bytes));
+    }
     let mut read = |path: &str| -> Result<Vec<u8>, Box<dyn Error>> {
         let mut bytes = Vec::new();
         std::io::copy(&mut zip.by_name(path)?, &mut bytes)?;
@@ -129,7 +138,7 @@ fn aarch64_linux_variant(fmi2: &[u8], identifier: &str) -> Result<Vec<Entry>, Bo
         ("aarch64-linux", file.clone(), binary.clone()),
         ("linux64", file, binary),
     ];
-    Ok(archive::entries(&xml, binaries, &html))
+    Ok(archive::entries(&xml, binaries, &html, &resources))
 }
 
 /// `<model>-<crate version>-fmi<major>.fmu`.
@@ -223,7 +232,9 @@ mod tests {
             ("linux64", "W.so".to_owned(), b"intel".to_vec()),
             ("win64", "W.dll".to_owned(), b"windows".to_vec()),
         ];
-        let full = archive::zip(&archive::entries("<xml/>", binaries, "<html/>")).unwrap();
+        let resources = [("table.csv".to_owned(), b"1, 2".to_vec())];
+        let full =
+            archive::zip(&archive::entries("<xml/>", binaries, "<html/>", &resources)).unwrap();
         let variant = aarch64_linux_variant(&full, "W").unwrap();
         assert_eq!(
             variant,
@@ -232,6 +243,7 @@ mod tests {
                 ("binaries/linux64/W.so".to_owned(), b"arm".to_vec()),
                 ("documentation/index.html".to_owned(), b"<html/>".to_vec()),
                 ("modelDescription.xml".to_owned(), b"<xml/>".to_vec()),
+                ("resources/table.csv".to_owned(), b"1, 2".to_vec()),
             ]
         );
     }
