@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PitchController"
-  guid="{7575c26e-f694-227f-f50c-1da5aff5bcae}"
+  guid="{c9a49dca-1dc1-01e3-741e-86acd4b9d16e}"
   description="Pitch-moment controller for the aeroelastic wing: linear state feedback or feedback linearisation of the cubic pitch spring, with a saturated first-order actuator"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -66,6 +66,7 @@
         <Item name="none" value="1" description="no flap command, beta_cmd = 0"/>
         <Item name="state_feedback" value="2" description="beta_cmd = -(Kb_y y + Kb_alpha alpha + Kb_ydot y_dot + Kb_alphadot alpha_dot + Kb_beta beta + Kb_betadot beta_dot), LQR gains"/>
         <Item name="feedback_linearisation" value="3" description="beta_cmd = u / M_beta, u the feedback-linearisation moment law made by the flap"/>
+        <Item name="scheduled" value="4" description="the state feedback with gains interpolated in V_inf from the table flap_schedule"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -163,7 +164,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="flap_law" valueReference="21" description="Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="flap_law" valueReference="21" description="Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3, scheduled = 4" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FlapLaw" start="1"/>
     </ScalarVariable>
     <!-- index 23 -->
@@ -197,6 +198,14 @@
     <!-- index 30 -->
     <ScalarVariable name="beta_cmd_max" valueReference="29" description="The flap command is clipped to [-beta_cmd_max, beta_cmd_max], &gt; 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.2618" min="0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="V_inf" valueReference="30" description="Airspeed, &gt;= 0 (the tunnel's V_inf): the scheduled flap law interpolates its gains in it; the other laws ignore it" causality="input" variability="continuous">
+      <Real unit="m/s" start="0" min="0" max="1000"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="flap_schedule" valueReference="31" description="Gain table of flap_law = scheduled, read at initialization: a file name, relative names in the FMU's resources folder, absolute paths as they are; empty: the default table flap_schedule.csv in the resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

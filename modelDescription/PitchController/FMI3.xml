@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="PitchController"
-  instantiationToken="{7575c26e-f694-227f-f50c-1da5aff5bcae}"
+  instantiationToken="{c9a49dca-1dc1-01e3-741e-86acd4b9d16e}"
   description="Pitch-moment controller for the aeroelastic wing: linear state feedback or feedback linearisation of the cubic pitch spring, with a saturated first-order actuator"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -78,6 +78,7 @@
       <Item name="none" value="1" description="no flap command, beta_cmd = 0"/>
       <Item name="state_feedback" value="2" description="beta_cmd = -(Kb_y y + Kb_alpha alpha + Kb_ydot y_dot + Kb_alphadot alpha_dot + Kb_beta beta + Kb_betadot beta_dot), LQR gains"/>
       <Item name="feedback_linearisation" value="3" description="beta_cmd = u / M_beta, u the feedback-linearisation moment law made by the flap"/>
+      <Item name="scheduled" value="4" description="the state feedback with gains interpolated in V_inf from the table flap_schedule"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -89,7 +90,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="30" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="time" valueReference="32" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="alpha" valueReference="0" description="Measured pitch angle, positive nose-up (the wing's alpha)" causality="input" variability="continuous" declaredType="rad shown in deg" start="0"/>
     <Float64 name="alpha_dot" valueReference="1" description="Measured pitch rate (the wing's alpha_dot)" causality="input" variability="continuous" declaredType="rad/s shown in deg/s" start="0"/>
     <Float64 name="y" valueReference="2" description="Measured plunge, positive down (the wing's y)" causality="input" variability="continuous" declaredType="m" start="0"/>
@@ -111,7 +112,7 @@
     <Float64 name="beta" valueReference="18" description="Measured flap deflection, trailing edge down (the wing's beta)" causality="input" variability="continuous" declaredType="rad shown in deg" start="0"/>
     <Float64 name="beta_dot" valueReference="19" description="Measured flap rate (the wing's beta_dot)" causality="input" variability="continuous" declaredType="rad/s shown in deg/s" start="0"/>
     <Float64 name="beta_cmd" valueReference="20" description="Flap command, trailing edge down: connect to the wing's beta_cmd (the flap law's command from the inputs at the start of the last step, clipped to beta_cmd_max)" causality="output" variability="continuous" initial="calculated" declaredType="rad shown in deg"/>
-    <Enumeration name="flap_law" valueReference="21" description="Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3" causality="parameter" variability="fixed" initial="exact" declaredType="FlapLaw" start="1"/>
+    <Enumeration name="flap_law" valueReference="21" description="Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3, scheduled = 4" causality="parameter" variability="fixed" initial="exact" declaredType="FlapLaw" start="1"/>
     <Float64 name="Kb_y" valueReference="22" description="Flap gain on plunge: rad of beta_cmd per m of y, in rad/m" causality="parameter" variability="fixed" initial="exact" start="-17.89"/>
     <Float64 name="Kb_alpha" valueReference="23" description="Flap gain on pitch: rad of beta_cmd per rad of alpha" causality="parameter" variability="fixed" initial="exact" start="-2.293"/>
     <Float64 name="Kb_ydot" valueReference="24" description="Flap gain on plunge rate: rad of beta_cmd per m/s of y_dot, in rad.s/m" causality="parameter" variability="fixed" initial="exact" start="-0.4133"/>
@@ -120,6 +121,10 @@
     <Float64 name="Kb_betadot" valueReference="27" description="Flap gain on the flap rate: rad of beta_cmd per rad/s of beta_dot" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0.002336"/>
     <Float64 name="M_beta" valueReference="28" description="The flap's steady pitching moment per rad at the design speed, s rho V^2 b^2 (2 a T10 - T4) (&lt; 0: trailing edge down pitches nose-down), for the flap's feedback linearisation; not 0" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" start="-2.0739"/>
     <Float64 name="beta_cmd_max" valueReference="29" description="The flap command is clipped to [-beta_cmd_max, beta_cmd_max], &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0.2618" min="0"/>
+    <Float64 name="V_inf" valueReference="30" description="Airspeed, &gt;= 0 (the tunnel's V_inf): the scheduled flap law interpolates its gains in it; the other laws ignore it" causality="input" variability="continuous" declaredType="m/s" start="0" min="0" max="1000"/>
+    <String name="flap_schedule" valueReference="31" description="Gain table of flap_law = scheduled, read at initialization: a file name, relative names in the FMU's resources folder, absolute paths as they are; empty: the default table flap_schedule.csv in the resources folder" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="4" dependencies=""/>

@@ -1,6 +1,7 @@
 //! The pitch controller's physics: the two moment laws, the actuator saturation and the
-//! actuator's first-order lag, integrated exactly over each internal step; and the two flap laws,
-//! whose command drives the wing's flap servo (SPEC section 7).
+//! actuator's first-order lag, integrated exactly over each internal step; and the flap laws,
+//! whose command drives the wing's flap servo (SPEC section 7), one of them scheduled on the
+//! airspeed ([`crate::schedule`], SPEC section 10).
 //!
 //! Signs follow the wing (SPEC section 2): alpha positive nose-up, y positive down, and the
 //! command is the moment `M_ext` about the elastic axis, positive nose-up, which enters the pitch
@@ -8,6 +9,7 @@
 //! positive pitch-rate gain adds pitch damping. The flap command `beta_cmd` is positive trailing
 //! edge down, which pitches the wing nose-down: its moment per radian is negative.
 
+use crate::schedule::FlapSchedule;
 use serde::{Deserialize, Serialize};
 
 /// Which control law computes the command.
@@ -37,6 +39,10 @@ pub enum FlapLaw {
     /// beta_cmd = u / M_beta with u the feedback-linearisation moment law: the moment the
     /// cancellation asks for, made by the flap through its steady pitch effectiveness M_beta.
     FeedbackLinearisation,
+    /// beta_cmd = -(K(V_inf) . x): the state feedback of [`FlapLaw::StateFeedback`] with the
+    /// gains of a [`FlapSchedule`] at the measured airspeed, interpolated linearly between its
+    /// rows and held at the end rows outside them.
+    Scheduled,
 }
 
 /// The gains of the flap's state feedback (rad of beta_cmd per unit of each state).
@@ -54,6 +60,20 @@ pub struct FlapGains {
     pub flap: f64,
     /// Kb_betadot (rad s/rad).
     pub flap_rate: f64,
+}
+
+impl FlapGains {
+    /// The state feedback -(Kb_y y + Kb_alpha alpha + Kb_ydot y' + Kb_alphadot alpha' +
+    /// Kb_beta beta + Kb_betadot beta') of `m` (rad, before the clip).
+    #[must_use]
+    pub fn feedback(&self, m: &Measurements) -> f64 {
+        -(self.plunge * m.plunge
+            + self.pitch * m.pitch
+            + self.plunge_rate * m.plunge_rate
+            + self.pitch_rate * m.pitch_rate
+            + self.flap * m.flap
+            + self.flap_rate * m.flap_rate)
+    }
 }
 
 /// The LQR gains of `examples/flap_lqr.py` for the Fig. 8 wing at 15 m/s, quasi-steady, with
@@ -109,10 +129,15 @@ pub struct Measurements {
     /// Flap rate beta' (rad/s).
     #[serde(default)]
     pub flap_rate: f64,
+    /// Airspeed V_inf (m/s, from the tunnel), for the scheduled flap law; every other law
+    /// ignores it.
+    #[serde(default)]
+    pub airspeed: f64,
 }
 
 impl Measurements {
-    /// Whether every measurement is a finite number.
+    /// Whether every measurement of the wing's state (all but the airspeed, which only the
+    /// scheduled flap law reads and checks) is a finite number.
     #[must_use]
     pub fn is_finite(&self) -> bool {
         [
@@ -310,21 +335,16 @@ impl ControllerParams {
             + self.linear_moment(m)
     }
 
-    /// The flap law's command for `m`, clipped to +-beta_cmd_max (rad).
+    /// The flap law's command for `m`, clipped to +-beta_cmd_max (rad). `schedule` is the
+    /// gain schedule of [`FlapLaw::Scheduled`] (the other laws do not read it; without one
+    /// the scheduled law commands nothing, which [`Controller`] never lets happen).
     #[must_use]
-    pub fn flap_command(&self, m: &Measurements) -> f64 {
-        let g = &self.flap_gains;
+    pub fn flap_command(&self, m: &Measurements, schedule: Option<&FlapSchedule>) -> f64 {
         let command = match self.flap_law {
             FlapLaw::Off => 0.0,
-            FlapLaw::StateFeedback => {
-                -(g.plunge * m.plunge
-                    + g.pitch * m.pitch
-                    + g.plunge_rate * m.plunge_rate
-                    + g.pitch_rate * m.pitch_rate
-                    + g.flap * m.flap
-                    + g.flap_rate * m.flap_rate)
-            }
+            FlapLaw::StateFeedback => self.flap_gains.feedback(m),
             FlapLaw::FeedbackLinearisation => self.cancelling_moment(m) / self.flap_moment,
+            FlapLaw::Scheduled => schedule.map_or(0.0, |s| s.command(m)),
         };
         command.clamp(-self.flap_limit, self.flap_limit)
     }
@@ -381,6 +401,10 @@ pub struct Controller {
     /// at a communication point).
     #[serde(default)]
     flap_command: f64,
+    /// The gain schedule of [`FlapLaw::Scheduled`], read and checked before the run (and kept
+    /// in the FMU state, so that a restored state needs no file).
+    #[serde(default)]
+    schedule: Option<FlapSchedule>,
 }
 
 /// More internal steps than this in one communication step are refused: such a step is a
@@ -391,15 +415,42 @@ impl Controller {
     /// The controller at the start of a run: actuator at rest (moment 0).
     ///
     /// # Errors
-    /// As [`ControllerParams::validate`].
+    /// As [`ControllerParams::validate`]; also [`FlapLaw::Scheduled`], which needs a schedule
+    /// ([`Controller::with_schedule`]).
     pub fn new(params: ControllerParams) -> Result<Self, String> {
+        if params.flap_law == FlapLaw::Scheduled {
+            return Err(
+                "flap_law = scheduled needs a gain schedule (Controller::with_schedule)".to_owned(),
+            );
+        }
+        Self::start(params, None)
+    }
+
+    /// The controller of [`FlapLaw::Scheduled`] (or of any law, which then ignores the
+    /// schedule) at the start of a run.
+    ///
+    /// # Errors
+    /// As [`ControllerParams::validate`] and [`FlapSchedule::check`].
+    pub fn with_schedule(params: ControllerParams, schedule: FlapSchedule) -> Result<Self, String> {
+        schedule.check()?;
+        Self::start(params, Some(schedule))
+    }
+
+    fn start(params: ControllerParams, schedule: Option<FlapSchedule>) -> Result<Self, String> {
         params.validate()?;
         Ok(Controller {
             params,
             time: 0.0,
             actuator_moment: 0.0,
             flap_command: 0.0,
+            schedule,
         })
+    }
+
+    /// The gain schedule, if the controller has one.
+    #[must_use]
+    pub fn schedule(&self) -> Option<&FlapSchedule> {
+        self.schedule.as_ref()
     }
 
     /// The flap command now (rad, trailing edge down): the output to wire to the wing's
@@ -445,11 +496,19 @@ impl Controller {
     /// Allocates nothing.
     ///
     /// # Errors
-    /// A non-finite measurement, a step that is not finite and > 0, or one that needs more
-    /// than [`MAX_SUBSTEPS`] internal steps; the controller is then left as it was.
+    /// A non-finite measurement (the airspeed too, with the scheduled flap law), a step that
+    /// is not finite and > 0, or one that needs more than [`MAX_SUBSTEPS`] internal steps;
+    /// the controller is then left as it was.
     pub fn advance(&mut self, interval: f64, m: &Measurements) -> Result<(), String> {
         if !m.is_finite() {
             return Err(format!("a measurement is not a finite number: {m:?}"));
+        }
+        if self.params.flap_law == FlapLaw::Scheduled && !m.airspeed.is_finite() {
+            return Err(format!(
+                "V_inf = {} m/s is not a finite number, and flap_law = scheduled interpolates \
+                 its gains in it",
+                m.airspeed
+            ));
         }
         if !(interval.is_finite() && interval > 0.0) {
             return Err(format!(
@@ -474,7 +533,7 @@ impl Controller {
         }
         self.actuator_moment = moment;
         self.flap_command = if p.is_on(self.time) {
-            p.flap_command(m)
+            p.flap_command(m, self.schedule.as_ref())
         } else {
             0.0
         };
@@ -650,6 +709,155 @@ mod tests {
         assert!(c.advance(-1.0, &Measurements::default()).is_err());
         assert!(c.advance(1e6, &Measurements::default()).is_err());
         assert_eq!(c, before);
+    }
+
+    fn schedule_of(rows: &[(f64, FlapGains)]) -> FlapSchedule {
+        let rows = rows
+            .iter()
+            .map(|&(speed, gains)| crate::schedule::ScheduleRow { speed, gains })
+            .collect();
+        FlapSchedule::new(rows).unwrap()
+    }
+
+    /// Measurements that sweep the flap law's range, the airspeed below, inside and above a
+    /// schedule from 5 to 25 m/s.
+    fn sweep(k: u32) -> Measurements {
+        let phase = f64::from(k) * 0.037;
+        Measurements {
+            pitch: 0.2 * phase.sin(),
+            pitch_rate: 3.0 * phase.cos(),
+            plunge: 0.01 * (1.3 * phase).sin(),
+            plunge_rate: 0.1 * (1.3 * phase).cos(),
+            flap: 0.1 * (0.7 * phase).sin(),
+            flap_rate: 2.0 * (0.7 * phase).cos(),
+            airspeed: 15.0 + 14.0 * (0.1 * phase).sin(),
+        }
+    }
+
+    /// A schedule whose rows all hold the state feedback's gains is that law, bit for bit, at
+    /// every airspeed: the scheduled path adds nothing to the state feedback's arithmetic.
+    #[test]
+    fn a_constant_schedule_gives_the_state_feedback_bit_for_bit() {
+        let gains = DEFAULT_FLAP_GAINS;
+        let fixed = ControllerParams {
+            flap_law: FlapLaw::StateFeedback,
+            ..ControllerParams::default()
+        };
+        let scheduled = ControllerParams {
+            flap_law: FlapLaw::Scheduled,
+            ..fixed
+        };
+        let table = schedule_of(&[(5.0, gains), (12.0, gains), (25.0, gains)]);
+        let mut a = Controller::new(fixed).unwrap();
+        let mut b = Controller::with_schedule(scheduled, table).unwrap();
+        for k in 0..2000 {
+            let m = sweep(k);
+            a.advance(0.001, &m).unwrap();
+            b.advance(0.001, &m).unwrap();
+            assert_eq!(
+                a.flap_command().to_bits(),
+                b.flap_command().to_bits(),
+                "step {k}"
+            );
+            assert_eq!(a.actuator_moment().to_bits(), b.actuator_moment().to_bits());
+        }
+        assert!(a.flap_command() != 0.0);
+    }
+
+    /// The scheduled command is the state feedback with the gains at the sampled airspeed:
+    /// here a schedule of one gain from 0 at 10 m/s to 0.5 at 20 m/s, clipped as the others.
+    #[test]
+    fn the_scheduled_law_uses_the_gains_at_the_measured_airspeed() {
+        let zero = FlapGains {
+            plunge: 0.0,
+            pitch: 0.0,
+            plunge_rate: 0.0,
+            pitch_rate: 0.0,
+            flap: 0.0,
+            flap_rate: 0.0,
+        };
+        let high = FlapGains { pitch: 0.5, ..zero };
+        let table = schedule_of(&[(10.0, zero), (20.0, high)]);
+        let params = ControllerParams {
+            flap_law: FlapLaw::Scheduled,
+            flap_limit: 0.04,
+            ..ControllerParams::default()
+        };
+        // alpha = 0.1 rad: beta_cmd = -(K_alpha(V) 0.1), K_alpha(12.5) = 0.125 by hand.
+        for (speed, expected) in [(12.5, -0.0125), (5.0, 0.0), (15.0, -0.025), (40.0, -0.04)] {
+            let mut c = Controller::with_schedule(params, table.clone()).unwrap();
+            let m = Measurements {
+                airspeed: speed,
+                ..measured(0.1, 0.0, 0.0, 0.0)
+            };
+            c.advance(0.001, &m).unwrap();
+            assert!(
+                (c.flap_command() - expected).abs() < 1e-15,
+                "V_inf = {speed}: {}",
+                c.flap_command()
+            );
+        }
+    }
+
+    /// The laws that are not scheduled give the same bits whatever the airspeed, even NaN.
+    #[test]
+    fn the_other_laws_ignore_the_airspeed() {
+        for flap_law in [
+            FlapLaw::Off,
+            FlapLaw::StateFeedback,
+            FlapLaw::FeedbackLinearisation,
+        ] {
+            for law in [Law::LinearStateFeedback, Law::FeedbackLinearisation] {
+                let params = ControllerParams {
+                    law,
+                    flap_law,
+                    ..ControllerParams::default()
+                };
+                let mut still = Controller::new(params).unwrap();
+                let mut moving = Controller::new(params).unwrap();
+                for k in 0..500 {
+                    let m = sweep(k);
+                    still
+                        .advance(0.001, &Measurements { airspeed: 0.0, ..m })
+                        .unwrap();
+                    let airspeed = if k % 7 == 0 { f64::NAN } else { m.airspeed };
+                    moving
+                        .advance(0.001, &Measurements { airspeed, ..m })
+                        .unwrap();
+                    assert_eq!(still, moving, "{law:?}, {flap_law:?}, step {k}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_scheduled_law_refuses_a_nan_airspeed_and_stays_as_it_was() {
+        let params = ControllerParams {
+            flap_law: FlapLaw::Scheduled,
+            ..ControllerParams::default()
+        };
+        let gains = DEFAULT_FLAP_GAINS;
+        let mut c =
+            Controller::with_schedule(params, schedule_of(&[(5.0, gains), (25.0, gains)])).unwrap();
+        c.advance(0.001, &sweep(3)).unwrap();
+        let before = c.clone();
+        for airspeed in [f64::NAN, f64::INFINITY] {
+            let message = c
+                .advance(
+                    0.001,
+                    &Measurements {
+                        airspeed,
+                        ..sweep(4)
+                    },
+                )
+                .unwrap_err();
+            assert!(message.starts_with("V_inf = "), "{message}");
+            assert!(message.contains("scheduled"), "{message}");
+            assert_eq!(c, before);
+        }
+        // Without a schedule there is no scheduled law.
+        let message = Controller::new(params).unwrap_err();
+        assert!(message.contains("needs a gain schedule"), "{message}");
     }
 
     #[test]

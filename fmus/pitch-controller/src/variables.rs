@@ -3,8 +3,8 @@
 //!
 //! The value reference of a variable is its position in [`VARIABLES`].
 
-use crate::control::{ControllerParams, FlapLaw, Law, Measurements};
-use crate::{ControllerOutputs, PitchControllerFmu};
+use crate::control::{FlapLaw, Law, Measurements};
+use crate::{ControllerOutputs, Parameters, PitchControllerFmu};
 use fmi_tandem::{Binding, Dependencies, Enumeration, Variable};
 
 /// The control law: values of the `law` parameter.
@@ -42,6 +42,11 @@ pub static FLAP_LAW_TYPE: Enumeration = Enumeration {
             3,
             "beta_cmd = u / M_beta, u the feedback-linearisation moment law made by the flap",
         ),
+        (
+            "scheduled",
+            4,
+            "the state feedback with gains interpolated in V_inf from the table flap_schedule",
+        ),
     ],
 };
 
@@ -61,38 +66,40 @@ const fn parameter(
     name: &'static str,
     unit: Option<&'static str>,
     description: &'static str,
-    get: fn(&ControllerParams) -> f64,
-    set: fn(&mut ControllerParams, f64),
+    get: fn(&Parameters) -> f64,
+    set: fn(&mut Parameters, f64),
 ) -> Var {
     Variable::new(name, unit, description, Binding::Parameter { get, set })
 }
 
-fn law_value(p: &ControllerParams) -> f64 {
-    match p.law {
+fn law_value(p: &Parameters) -> f64 {
+    match p.controller.law {
         Law::LinearStateFeedback => 1.0,
         Law::FeedbackLinearisation => 2.0,
         Law::Off => 3.0,
     }
 }
 
-fn flap_law_value(p: &ControllerParams) -> f64 {
-    match p.flap_law {
+fn flap_law_value(p: &Parameters) -> f64 {
+    match p.controller.flap_law {
         FlapLaw::Off => 1.0,
         FlapLaw::StateFeedback => 2.0,
         FlapLaw::FeedbackLinearisation => 3.0,
+        FlapLaw::Scheduled => 4.0,
     }
 }
 
-fn set_flap_law(p: &mut ControllerParams, v: f64) {
-    p.flap_law = match v {
+fn set_flap_law(p: &mut Parameters, v: f64) {
+    p.controller.flap_law = match v {
         2.0 => FlapLaw::StateFeedback,
         3.0 => FlapLaw::FeedbackLinearisation,
+        4.0 => FlapLaw::Scheduled,
         _ => FlapLaw::Off,
     };
 }
 
-fn set_law(p: &mut ControllerParams, v: f64) {
-    p.law = match v {
+fn set_law(p: &mut Parameters, v: f64) {
+    p.controller.law = match v {
         2.0 => Law::FeedbackLinearisation,
         3.0 => Law::Off,
         _ => Law::LinearStateFeedback,
@@ -100,7 +107,7 @@ fn set_law(p: &mut ControllerParams, v: f64) {
 }
 
 /// Number of variables in the table.
-pub const COUNT: usize = 30;
+pub const COUNT: usize = 32;
 
 /// The table: inputs, outputs, then parameters. The value reference of each is its index.
 #[rustfmt::skip]
@@ -124,35 +131,36 @@ pub static VARIABLES: [Var; COUNT] = [
     Variable::new("M_demand", Some("N.m"),
         "The law's command from the current inputs before saturation and lag; 0 while off",
         Binding::Output(|o: &ControllerOutputs| o.demand))
-        .depends_on(Dependencies::Inputs),
+        // The wing's states, not V_inf: the moment laws do not read the airspeed.
+        .depends_on(Dependencies::Named(&["alpha", "alpha_dot", "y", "y_dot", "beta", "beta_dot"])),
     parameter("law", None, "Control law: linear = 1, feedback_linearisation = 2",
         law_value, set_law).enumeration(&LAW_TYPE),
     parameter("K_a", Some("N.m/rad"), "Pitch gain: moment per rad of alpha (> 0 stiffens)",
-        |p| p.gains.pitch, |p, v| p.gains.pitch = v),
+        |p| p.controller.gains.pitch, |p, v| p.controller.gains.pitch = v),
     parameter("K_ad", Some("N.m.s/rad"), "Pitch-rate gain: moment per rad/s of alpha_dot (> 0 damps)",
-        |p| p.gains.pitch_rate, |p, v| p.gains.pitch_rate = v),
+        |p| p.controller.gains.pitch_rate, |p, v| p.controller.gains.pitch_rate = v),
     parameter("K_y", Some("N"), "Plunge gain: moment per m of y (N.m/m)",
-        |p| p.gains.plunge, |p, v| p.gains.plunge = v),
+        |p| p.controller.gains.plunge, |p, v| p.controller.gains.plunge = v),
     // N.s (= N.m.s/m) is not in the layer's unit catalogue, so the unit is in the description.
     parameter("K_yd", None, "Plunge-rate gain: moment per m/s of y_dot, in N.s (= N.m.s/m)",
-        |p| p.gains.plunge_rate, |p, v| p.gains.plunge_rate = v),
+        |p| p.controller.gains.plunge_rate, |p, v| p.controller.gains.plunge_rate = v),
     parameter("K_alpha_wing", Some("N.m/rad"),
         "The wing's linear pitch stiffness K_alpha, for the cancellation of its cubic term, >= 0",
-        |p| p.wing_pitch_stiffness, |p, v| p.wing_pitch_stiffness = v).non_negative(),
+        |p| p.controller.wing_pitch_stiffness, |p, v| p.controller.wing_pitch_stiffness = v).non_negative(),
     parameter("zeta_wing", Some("1/rad2"),
         "The wing's cubic pitch hardening zeta, for the cancellation of K_alpha zeta alpha^3, >= 0",
-        |p| p.wing_pitch_hardening, |p, v| p.wing_pitch_hardening = v).non_negative(),
+        |p| p.controller.wing_pitch_hardening, |p, v| p.controller.wing_pitch_hardening = v).non_negative(),
     parameter("enabled", None, "Whether the controller acts at all; false: M_cmd stays 0",
-        |p| f64::from(u8::from(p.enabled)), |p, v| p.enabled = v != 0.0).boolean(),
+        |p| f64::from(u8::from(p.controller.enabled)), |p, v| p.controller.enabled = v != 0.0).boolean(),
     parameter("t_on", Some("s"), "Time from the start of the run at which the controller switches on",
-        |p| p.switch_on_time, |p, v| p.switch_on_time = v),
+        |p| p.controller.switch_on_time, |p, v| p.controller.switch_on_time = v),
     parameter("M_max", Some("N.m"), "Actuator saturation: the command is clipped to [-M_max, M_max], > 0",
-        |p| p.saturation, |p, v| p.saturation = v).non_negative(),
+        |p| p.controller.saturation, |p, v| p.controller.saturation = v).non_negative(),
     parameter("tau_actuator", Some("s"), "Time constant of the actuator's first-order lag, >= 0 (0: no lag)",
-        |p| p.actuator_time_constant, |p, v| p.actuator_time_constant = v).non_negative(),
+        |p| p.controller.actuator_time_constant, |p, v| p.controller.actuator_time_constant = v).non_negative(),
     parameter("h_controller", Some("s"),
         "The controller's internal step: a communication step H is cut into ceil(H / h_controller) equal steps, > 0",
-        |p| p.controller_step, |p, v| p.controller_step = v).non_negative(),
+        |p| p.controller.controller_step, |p, v| p.controller.controller_step = v).non_negative(),
     // The flap channel (SPEC section 7), after everything before it.
     input("beta", "rad", "Measured flap deflection, trailing edge down (the wing's beta)",
         |m| m.flap, |m, v| m.flap = v).displayed("deg"),
@@ -165,26 +173,33 @@ pub static VARIABLES: [Var; COUNT] = [
         .depends_on(Dependencies::Nothing)
         .initially_depends_on(Dependencies::Nothing)
         .displayed("deg"),
-    parameter("flap_law", None, "Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3",
+    parameter("flap_law", None, "Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3, scheduled = 4",
         flap_law_value, set_flap_law).enumeration(&FLAP_LAW_TYPE),
     // rad/m and s/m are not in the layer's unit catalogue either: in the descriptions.
     parameter("Kb_y", None, "Flap gain on plunge: rad of beta_cmd per m of y, in rad/m",
-        |p| p.flap_gains.plunge, |p, v| p.flap_gains.plunge = v),
+        |p| p.controller.flap_gains.plunge, |p, v| p.controller.flap_gains.plunge = v),
     parameter("Kb_alpha", None, "Flap gain on pitch: rad of beta_cmd per rad of alpha",
-        |p| p.flap_gains.pitch, |p, v| p.flap_gains.pitch = v),
+        |p| p.controller.flap_gains.pitch, |p, v| p.controller.flap_gains.pitch = v),
     parameter("Kb_ydot", None, "Flap gain on plunge rate: rad of beta_cmd per m/s of y_dot, in rad.s/m",
-        |p| p.flap_gains.plunge_rate, |p, v| p.flap_gains.plunge_rate = v),
+        |p| p.controller.flap_gains.plunge_rate, |p, v| p.controller.flap_gains.plunge_rate = v),
     parameter("Kb_alphadot", Some("s"), "Flap gain on pitch rate: rad of beta_cmd per rad/s of alpha_dot",
-        |p| p.flap_gains.pitch_rate, |p, v| p.flap_gains.pitch_rate = v),
+        |p| p.controller.flap_gains.pitch_rate, |p, v| p.controller.flap_gains.pitch_rate = v),
     parameter("Kb_beta", None, "Flap gain on the flap: rad of beta_cmd per rad of beta",
-        |p| p.flap_gains.flap, |p, v| p.flap_gains.flap = v),
+        |p| p.controller.flap_gains.flap, |p, v| p.controller.flap_gains.flap = v),
     parameter("Kb_betadot", Some("s"), "Flap gain on the flap rate: rad of beta_cmd per rad/s of beta_dot",
-        |p| p.flap_gains.flap_rate, |p, v| p.flap_gains.flap_rate = v),
+        |p| p.controller.flap_gains.flap_rate, |p, v| p.controller.flap_gains.flap_rate = v),
     parameter("M_beta", Some("N.m/rad"),
         "The flap's steady pitching moment per rad at the design speed, s rho V^2 b^2 (2 a T10 - T4) (< 0: trailing edge down pitches nose-down), for the flap's feedback linearisation; not 0",
-        |p| p.flap_moment, |p, v| p.flap_moment = v),
+        |p| p.controller.flap_moment, |p, v| p.controller.flap_moment = v),
     parameter("beta_cmd_max", Some("rad"), "The flap command is clipped to [-beta_cmd_max, beta_cmd_max], > 0",
-        |p| p.flap_limit, |p, v| p.flap_limit = v).non_negative().displayed("deg"),
+        |p| p.controller.flap_limit, |p, v| p.controller.flap_limit = v).non_negative().displayed("deg"),
+    // The scheduled flap law (SPEC section 10), appended so that no value reference above
+    // moves. V_inf has the wing's range.
+    input("V_inf", "m/s", "Airspeed, >= 0 (the tunnel's V_inf): the scheduled flap law interpolates its gains in it; the other laws ignore it",
+        |m| m.airspeed, |m, v| m.airspeed = v).bounded(Some(0.0), Some(1000.0)),
+    Variable::new("flap_schedule", None,
+        "Gain table of flap_law = scheduled, read at initialization: a file name, relative names in the FMU's resources folder, absolute paths as they are; empty: the default table flap_schedule.csv in the resources folder",
+        Binding::Text { get: |p: &Parameters| &p.flap_schedule, set: |p: &mut Parameters, v| v.clone_into(&mut p.flap_schedule) }),
 ];
 
 #[cfg(test)]
@@ -201,6 +216,63 @@ mod tests {
 
     #[test]
     fn the_defaults_validate() {
-        assert_eq!(ControllerParams::default().validate(), Ok(()));
+        assert_eq!(
+            crate::control::ControllerParams::default().validate(),
+            Ok(())
+        );
+    }
+
+    /// The value references of the variables before the scheduled flap law, as they were
+    /// released: new variables are appended, so none of these may move.
+    #[test]
+    fn released_value_references_stay_where_they_were() {
+        let released = [
+            "alpha",
+            "alpha_dot",
+            "y",
+            "y_dot",
+            "M_cmd",
+            "M_demand",
+            "law",
+            "K_a",
+            "K_ad",
+            "K_y",
+            "K_yd",
+            "K_alpha_wing",
+            "zeta_wing",
+            "enabled",
+            "t_on",
+            "M_max",
+            "tau_actuator",
+            "h_controller",
+            "beta",
+            "beta_dot",
+            "beta_cmd",
+            "flap_law",
+            "Kb_y",
+            "Kb_alpha",
+            "Kb_ydot",
+            "Kb_alphadot",
+            "Kb_beta",
+            "Kb_betadot",
+            "M_beta",
+            "beta_cmd_max",
+        ];
+        for (vr, name) in released.iter().enumerate() {
+            assert_eq!(VARIABLES[vr].name, *name, "value reference {vr}");
+        }
+        assert_eq!(
+            FLAP_LAW_TYPE
+                .items
+                .iter()
+                .map(|&(n, v, _)| (n, v))
+                .collect::<Vec<_>>(),
+            [
+                ("none", 1),
+                ("state_feedback", 2),
+                ("feedback_linearisation", 3),
+                ("scheduled", 4)
+            ]
+        );
     }
 }

@@ -73,6 +73,7 @@ fn run(
             plunge_rate: s.velocity[0],
             flap: s.flap(),
             flap_rate: s.flap_rate(),
+            airspeed,
         };
         let inputs = Inputs {
             airspeed,
