@@ -69,8 +69,31 @@ pub struct Request {
     pub token: Option<String>,
     /// loggingOn.
     pub logging_on: bool,
-    /// The FMU's resources folder as the call names it.
-    pub resources: Resources,
+    /// The FMU's resources folder as the call names it, decoded inside the panic guard.
+    pub resources: Location,
+}
+
+/// The resources location of an instantiate call, as its bytes.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Location {
+    /// The call has no such argument (or the request was made without one).
+    None,
+    /// FMI 2.0's `fmuResourceLocation` (a URI; `None` for NULL).
+    Fmi2(Option<Vec<u8>>),
+    /// FMI 3.0's `resourcePath` (a native path; `None` for NULL).
+    Fmi3(Option<Vec<u8>>),
+}
+
+impl Location {
+    /// The resources folder it names.
+    #[must_use]
+    pub fn resources(&self) -> Resources {
+        match self {
+            Location::None => Resources::NotGiven,
+            Location::Fmi2(bytes) => Resources::from_fmi2_location(bytes.as_deref()),
+            Location::Fmi3(bytes) => Resources::from_fmi3_path(bytes.as_deref()),
+        }
+    }
 }
 
 impl Request {
@@ -84,7 +107,7 @@ impl Request {
             name: text(name).map(|n| n.into_owned()),
             token: text(token).map(|t| t.into_owned()),
             logging_on,
-            resources: Resources::NotGiven,
+            resources: Location::None,
         }
     }
 
@@ -94,7 +117,7 @@ impl Request {
     /// `location` is NULL or a NUL-terminated string.
     #[must_use]
     pub unsafe fn with_fmi2_location(mut self, location: *const c_char) -> Self {
-        self.resources = Resources::from_fmi2_location(bytes(location));
+        self.resources = Location::Fmi2(bytes(location).map(<[u8]>::to_vec));
         self
     }
 
@@ -104,7 +127,7 @@ impl Request {
     /// `path` is NULL or a NUL-terminated string.
     #[must_use]
     pub unsafe fn with_fmi3_path(mut self, path: *const c_char) -> Self {
-        self.resources = Resources::from_fmi3_path(bytes(path));
+        self.resources = Location::Fmi3(bytes(path).map(<[u8]>::to_vec));
         self
     }
 }
@@ -132,7 +155,7 @@ pub fn instantiate<M: TandemModel>(
         let shown = given.as_deref().unwrap_or(M::INFO.model_identifier);
         let instance =
             Instance::<M>::new(shown, dialect.version, interface, logging_on, sink(shown))
-                .with_resources(resources);
+                .with_resources(resources.resources());
         let expected = variables::token_str::<M>();
         let refusal = if given.is_none() {
             Some(format!("{function}: missing instance name"))
