@@ -1,7 +1,8 @@
 """The closed loop tunnel -> wing -> controller -> wing, run by three masters.
 
 The system is ``examples/closed_loop.ssd`` (SSP 1.0): the WindTunnel FMU's ``V_inf`` drives the
-wing's and the Gust FMU's ``V_inf``, the gust's ``w_gust`` the wing's, the wing's states ``alpha,
+wing's, the Gust FMU's and the PitchController's ``V_inf`` (the airspeed of its scheduled flap
+law), the gust's ``w_gust`` the wing's, the wing's states ``alpha,
 alpha_dot, y, y_dot, beta, beta_dot`` go to the PitchController, whose actuator moment ``M_cmd``
 is the wing's ``M_ext`` and whose flap command ``beta_cmd`` is the wing's. The parameters are the SSD's system
 parameter binding (the Fig. 8 wing at 15 m/s, controller on at 15 s), the fixed communication
@@ -57,12 +58,14 @@ NS = {
 }
 
 #: The control laws a scenario can choose: the controller's ``law`` (moment) and ``flap_law``
-#: enumerations. The flap laws close the loop through the flap alone (no moment).
+#: enumerations. The flap laws close the loop through the flap alone (no moment); the
+#: scheduled one reads its gains from the FMU's default table at the tunnel's V_inf.
 LAW = {
     "linear": {"controller.law": 1},
     "feedback_linearisation": {"controller.law": 2},
     "flap_state_feedback": {"controller.law": 3, "controller.flap_law": 2},
     "flap_feedback_linearisation": {"controller.law": 3, "controller.flap_law": 3},
+    "flap_scheduled": {"controller.law": 3, "controller.flap_law": 4},
 }
 #: The gust scenarios (``gust_scenario``): the wing at rest at 8 m/s (no fan lag), the gust on
 #: the way: a 1-cosine gust (U_ds = 0.5 m/s, H = 3 m) from t = 2 s, or Dryden turbulence

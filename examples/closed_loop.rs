@@ -4,7 +4,9 @@
 //!
 //! The system is the one of `examples/closed_loop.ssd`: WindTunnel `V_inf` -> wing `V_inf`;
 //! wing `alpha, alpha_dot, y, y_dot, beta, beta_dot` -> PitchController; PitchController `M_cmd`
-//! -> wing `M_ext` and `beta_cmd` -> wing `beta_cmd` (the flap, used by the flap laws). The coupling is Jacobi, as in fmpy's `simulate_ssp` and `examples/closed_loop.py`:
+//! -> wing `M_ext` and `beta_cmd` -> wing `beta_cmd` (the flap, used by the flap laws);
+//! WindTunnel `V_inf` -> PitchController `V_inf` (the airspeed of the scheduled flap law) and
+//! Gust `V_inf`. The coupling is Jacobi, as in fmpy's `simulate_ssp` and `examples/closed_loop.py`:
 //! before the first step every connector is 0; every FMU steps from t to t + H with its inputs
 //! set to the values its sources had at t; the outputs are read after all have stepped.
 //!
@@ -40,7 +42,7 @@ pub const COMPONENTS: [(&str, &str); 4] = [
 ];
 
 /// The connections (source output, destination input), as in `examples/closed_loop.ssd`.
-pub const CONNECTIONS: [(&str, &str); 11] = [
+pub const CONNECTIONS: [(&str, &str); 12] = [
     ("tunnel.V_inf", "wing.V_inf"),
     ("controller.M_cmd", "wing.M_ext"),
     ("wing.alpha", "controller.alpha"),
@@ -50,6 +52,7 @@ pub const CONNECTIONS: [(&str, &str); 11] = [
     ("controller.beta_cmd", "wing.beta_cmd"),
     ("wing.beta", "controller.beta"),
     ("wing.beta_dot", "controller.beta_dot"),
+    ("tunnel.V_inf", "controller.V_inf"),
     ("tunnel.V_inf", "gust.V_inf"),
     ("gust.w_gust", "wing.w_gust"),
 ];

@@ -66,8 +66,9 @@ fn controller_fmu_suppresses_the_limit_cycle_with_both_laws() {
         open.to_degrees()
     );
     assert_eq!(no_moment, 0.0);
-    // The moment laws (law 1, 2), and the flap laws alone (law = none, flap_law 2, 3).
-    for (law, flap_law) in [(1.0, 1.0), (2.0, 1.0), (3.0, 2.0), (3.0, 3.0)] {
+    // The moment laws (law 1, 2), and the flap laws alone (law = none, flap_law 2, 3, and 4,
+    // scheduled on the tunnel's V_inf from the FMU's default table).
+    for (law, flap_law) in [(1.0, 1.0), (2.0, 1.0), (3.0, 2.0), (3.0, 3.0), (3.0, 4.0)] {
         let (closed, peak) =
             last_amplitude(&[("controller.law", law), ("controller.flap_law", flap_law)]);
         println!(
