@@ -233,21 +233,18 @@ fn the_default_table_is_read_from_the_resources_folder_through_both_versions() {
     }
 }
 
-/// The row of the shipped default table (the crate's resources/flap_schedule.csv) at `speed`,
-/// read here with a parser of the test's own.
-fn shipped_row(speed: f64) -> [f64; 6] {
+/// The rows of the shipped default table (the crate's resources/flap_schedule.csv), read here
+/// with a parser of the test's own: (V_inf, the six gains).
+fn shipped_rows() -> Vec<(f64, [f64; 6])> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/resources/flap_schedule.csv");
     let text = std::fs::read_to_string(path).expect("the default table is in the crate");
     text.lines()
         .filter(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty())
         .map(|l| {
-            l.split(',')
-                .map(|f| f.trim().parse::<f64>().unwrap())
-                .collect::<Vec<_>>()
+            let v: Vec<f64> = l.split(',').map(|f| f.trim().parse().unwrap()).collect();
+            (v[0], [v[1], v[2], v[3], v[4], v[5], v[6]])
         })
-        .find(|row| row[0] == speed)
-        .map(|row| [row[1], row[2], row[3], row[4], row[5], row[6]])
-        .unwrap_or_else(|| panic!("no row at {speed} m/s"))
+        .collect()
 }
 
 #[test]
@@ -255,14 +252,20 @@ fn the_shipped_default_table_drives_the_packaged_fmus() {
     // x = (y, alpha, y_dot, alpha_dot, beta, beta_dot), small enough that nothing clips.
     let x = [0.001, 0.01, -0.002, 0.03, 0.004, -0.05];
     let command = |k: [f64; 6]| -k.iter().zip(x).map(|(k, x)| k * x).sum::<f64>();
-    let (k10, k105) = (shipped_row(10.0), shipped_row(10.5));
-    // On a row, and halfway between two: K = K_10 + 0.5 (K_10.5 - K_10).
-    let halfway: [f64; 6] = std::array::from_fn(|i| k10[i] + 0.5 * (k105[i] - k10[i]));
+    // The first two rows from 10 m/s on: on the first, and halfway to the second,
+    // K = K_a + 0.5 (K_b - K_a).
+    let rows = shipped_rows();
+    let i = rows
+        .iter()
+        .position(|r| r.0 >= 10.0)
+        .expect("a row from 10 m/s on");
+    let ((va, ka), (vb, kb)) = (rows[i], rows[i + 1]);
+    let halfway: [f64; 6] = std::array::from_fn(|j| ka[j] + 0.5 * (kb[j] - ka[j]));
     for version in [2, 3] {
         let mut c = scheduled(version);
         assert!(c.initialize(), "FMI {version}: the shipped table");
         let mut t = 0.0;
-        for (speed, k) in [(10.0, k10), (10.25, halfway)] {
+        for (speed, k) in [(va, ka), (0.5 * (va + vb), halfway)] {
             let names = [
                 "y",
                 "alpha",
