@@ -506,7 +506,7 @@ fn bad_string_calls_are_refused_by_name() {
     for expected in [
         "fmi3GetString: variable scale (value reference 2) is of type Float64, not String",
         "fmi3GetFloat64: variable file (value reference 1) is of type String, not Float64",
-        "fmi3GetString: time (value reference 4) is a Float64 variable, not a String",
+        "fmi3GetString: time (value reference 65535) is a Float64 variable, not a String",
         "fmi3GetString: unknown value reference 99",
         "fmi3GetString: nValues = 2",
         "fmi3GetString: argument values is NULL",

@@ -465,7 +465,7 @@ mod tests {
             let ours = p
                 .unclipped_command(&e, &m)
                 .clamp(-p.flap_limit, p.flap_limit);
-            assert_eq!(ours.to_bits(), fl.flap_command(&m).to_bits());
+            assert_eq!(ours.to_bits(), fl.flap_command(&m, None).to_bits());
         }
     }
 

@@ -14,6 +14,8 @@ use support::{fig8_wing, STEP, SWITCH_ON};
 
 /// The end of the limit-cycle runs (s): 25 s of control after the switch-on.
 const STOP: f64 = support::STOP + 10.0;
+/// The airspeed of every run here (m/s): the Fig. 8 case.
+const AIRSPEED: f64 = 15.0;
 
 /// The wing the controller is not told about: the Fig. 8 wing with K_alpha +25 % and zeta x2.
 fn wrong_wing() -> Params {
@@ -116,6 +118,7 @@ fn run(wing: Params, flap: Flap, stop: f64, moment: impl Fn(f64) -> f64) -> Run 
             plunge_rate: s.velocity[0],
             flap: s.flap(),
             flap_rate: s.flap_rate(),
+            airspeed: AIRSPEED,
         };
         let command = match flap {
             Flap::Open => 0.0,
@@ -123,7 +126,7 @@ fn run(wing: Params, flap: Flap, stop: f64, moment: impl Fn(f64) -> f64) -> Run 
             Flap::Adaptive(_) => law.flap_command(),
         };
         let inputs = Inputs {
-            airspeed: 15.0,
+            airspeed: AIRSPEED,
             external_moment: moment(t0),
             flap_command: command,
             ..Inputs::default()
