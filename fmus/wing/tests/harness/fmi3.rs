@@ -9,7 +9,6 @@ use super::{ins, out, Api, Call, Experiment, Fixture, FmuState, Importer, Instan
 use super::{Exchanged, Instantiation, Interface, Names, Status, Step};
 use crate::master3::{self, log_message, vr};
 use aeroelastic_wing_fmu::fmi3_exports::*;
-use aeroelastic_wing_fmu::WingFmu;
 use fmi_tandem::fmi3::*;
 use fmi_tandem::variables;
 use std::ffi::{c_char, CStr};
