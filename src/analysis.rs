@@ -286,7 +286,7 @@ impl Linearization {
     pub fn least_stable_oscillatory(&self) -> Option<Complex<f64>> {
         self.eigenvalues()
             .into_iter()
-            .filter(|l| l.im > OSCILLATORY_SHARE * l.norm())
+            .filter(|&l| l.im > OSCILLATORY_SHARE * modulus(l))
             .max_by(|x, y| x.re.total_cmp(&y.re))
     }
 
@@ -425,7 +425,7 @@ fn bisect_flutter(params: &Params, mut lo: f64, mut hi: f64) -> Option<Flutter> 
     let speed = 0.5 * (lo + hi);
     let critical = Linearization::new(params, speed).least_stable_oscillatory()?;
     let jump = growth(hi) - growth(lo);
-    (jump.is_finite() && jump <= CROSSING_JUMP * critical.norm()).then(|| Flutter {
+    (jump.is_finite() && jump <= CROSSING_JUMP * modulus(critical)).then(|| Flutter {
         speed,
         frequency_hz: critical.im / (2.0 * PI),
     })
@@ -613,16 +613,21 @@ fn nearest(candidates: &[Complex<f64>], target: Complex<f64>, exclude: Option<us
     (0..candidates.len())
         .filter(|&i| Some(i) != exclude)
         .min_by(|&i, &j| {
-            (candidates[i] - target)
-                .norm()
-                .total_cmp(&(candidates[j] - target).norm())
+            modulus(candidates[i] - target).total_cmp(&modulus(candidates[j] - target))
         })
         .expect("at least two modes")
 }
 
+/// |z|, with the libm crate's `hypot` rather than the C library's, which `Complex::norm` calls:
+/// the FMU computes its calculated parameters through here, and the C libraries' `hypot`
+/// round differently (and glibc's needs glibc 2.35).
+fn modulus(z: Complex<f64>) -> f64 {
+    libm::hypot(z.re, z.im)
+}
+
 fn mode_point(eigenvalue: Complex<f64>) -> ModePoint {
     ModePoint {
-        damping_ratio: -eigenvalue.re / eigenvalue.norm(),
+        damping_ratio: -eigenvalue.re / modulus(eigenvalue),
         frequency_hz: eigenvalue.im / (2.0 * PI),
         eigenvalue,
     }

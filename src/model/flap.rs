@@ -39,7 +39,8 @@ impl TheodorsenFunctions {
     #[must_use]
     pub fn new(hinge: f64, elastic_axis: f64) -> Self {
         let (c, a) = (hinge, elastic_axis);
-        let mu = c.acos();
+        // The libm crate's acos: the same bits on every platform and glibc version.
+        let mu = libm::acos(c);
         let s1 = (1.0 - c * c).max(0.0).sqrt();
         let t1 = -s1 * (2.0 + c * c) / 3.0 + c * mu;
         let t3 = -(0.125 + c * c) * mu * mu + 0.25 * c * s1 * mu * (7.0 + 2.0 * c * c)

@@ -3,7 +3,7 @@
 //! Every evaluation of the equations needs cos(alpha + theta) and sin(alpha + theta); through
 //! glibc's `sincos` that is a third of an RK4 step. Angles here are a few radians at most, so a
 //! Cody-Waite reduction by pi/2 and Taylor polynomials on [-pi/4, pi/4] give the same accuracy
-//! (about 1 ulp) in a fraction of the time. Huge or non-finite angles go to the standard library.
+//! (about 1 ulp) in a fraction of the time. Huge or non-finite angles go to the libm crate.
 
 use std::f64::consts::FRAC_PI_2;
 
@@ -22,7 +22,8 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
         return (sin_taylor(x), cos_taylor(x));
     }
     if x.is_nan() || x.abs() >= REDUCTION_LIMIT {
-        return x.sin_cos();
+        // The libm crate's, not the C library's, whose results differ between platforms.
+        return libm::sincos(x);
     }
     // Nearest whole number of quarter turns; a cast, since f64::round is a libm call on the
     // baseline x86-64 target.
