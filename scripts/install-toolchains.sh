@@ -5,8 +5,9 @@
 #   - Debian's mingw-w64 (the Windows linker), gcc-aarch64-linux-gnu with libc6-dev-arm64-cross
 #     (the aarch64 Linux linker and C library), wine64 and qemu-user (to run those binaries),
 #     llvm (its Mach-O tools check the macOS binaries);
-#   - for macOS: the zig toolchain (PyPI's `ziglang`, which carries macOS's libSystem stubs) in
-#     the project's venv, and cargo-zigbuild (crates.io), which links with it;
+#   - for macOS and Linux: the zig toolchain (PyPI's `ziglang`, which carries macOS's libSystem
+#     stubs and glibc's of every version) in the project's venv, and cargo-zigbuild (crates.io),
+#     which links with it: the packager links the Linux FMUs against glibc 2.17 that way;
 #   - rust-fmi's fmi-sim (crates.io) for x86-64 Linux, Windows and aarch64 Linux, the
 #     independent master of scripts/foreign-platforms.sh (scripts/fmi-sim.env).
 # Idempotent: what is there already is not installed again.
@@ -43,7 +44,7 @@ fi
 venv=.venv
 [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
 if ! "$venv/bin/python" -c 'import ziglang' 2>/dev/null; then
-  step "pip install ziglang (the zig toolchain, for macOS)"
+  step "pip install ziglang (the zig toolchain, for macOS and glibc 2.17)"
   "$venv/bin/python" -m pip install -q --disable-pip-version-check 'ziglang==0.17.1'
 fi
 # shellcheck source=fmi-sim.env

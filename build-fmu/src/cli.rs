@@ -12,6 +12,11 @@ pub struct Options {
     pub demo: bool,
     /// The folder of a release (every platform, checksums, manifest), if one is asked for.
     pub release: Option<PathBuf>,
+    /// Whether the binaries must run on every machine of their platform, as any build that
+    /// names its platforms makes them: Linux's linked against the oldest glibc of
+    /// [`Platform::minimum_glibc`] and refused if they need a newer one. The default build,
+    /// the host's alone for development, links against this machine's glibc without zig.
+    pub portable: bool,
 }
 
 /// What the command line leads to: a build, or a text to print and leave.
@@ -50,7 +55,10 @@ PLATFORMS (FMI 3.0 tuple, Rust target):
     }
     text.push_str(
         "
-Other platforms than the host's need their toolchains: scripts/install-toolchains.sh.
+Without options the host's binaries are built for this machine alone (on Linux, for its own
+glibc). Naming platforms (--platform, --all-platforms, --release) builds each for every machine
+of it: Linux through cargo-zigbuild against glibc 2.17, which the packager checks. Any platform
+but the host's default build needs its toolchains: scripts/install-toolchains.sh.
 ",
     );
     text
@@ -104,6 +112,7 @@ pub fn parse<I: IntoIterator<Item = String>>(args: I) -> Result<Command, String>
     if release.is_some() && !chosen.is_empty() {
         return Err("--release builds every platform; it takes no --platform".into());
     }
+    let portable = all || release.is_some() || !chosen.is_empty();
     let platforms: Vec<&'static Platform> = if all || release.is_some() {
         PLATFORMS.iter().collect()
     } else if chosen.is_empty() {
@@ -117,6 +126,7 @@ pub fn parse<I: IntoIterator<Item = String>>(args: I) -> Result<Command, String>
         platforms,
         demo,
         release,
+        portable,
     }))
 }
 
@@ -143,7 +153,8 @@ mod tests {
             Command::Build(Options {
                 platforms: vec![Platform::host().unwrap()],
                 demo: false,
-                release: None
+                release: None,
+                portable: false,
             })
         );
         // The old way of passing options still works.
@@ -166,6 +177,21 @@ mod tests {
             tuples("--platform aarch64-darwin --platform=x86_64-windows --platform aarch64-darwin"),
             ["x86_64-windows", "aarch64-darwin"]
         );
+    }
+
+    #[test]
+    fn only_the_default_host_build_is_for_this_machine_alone() {
+        let portable = |words: &str| match parse_words(words).unwrap() {
+            Command::Build(options) => options.portable,
+            Command::Print(_) => panic!("{words}: a build was expected"),
+        };
+        assert!(!portable(""));
+        assert!(!portable("--no-demo"));
+        // The host's platform named is the host's binary for every machine of it.
+        let host = Platform::host().unwrap().tuple;
+        assert!(portable(&format!("--platform {host}")));
+        assert!(portable("--all-platforms"));
+        assert!(portable("--release dist"));
     }
 
     #[test]

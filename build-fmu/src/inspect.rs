@@ -50,15 +50,20 @@ pub struct Findings {
 }
 
 /// Checks `bytes`, the binary built for `platforms` (two for a universal binary), against
-/// `exports`, the C names every binary must export.
+/// `exports`, the C names every binary must export. A `portable` binary must run on every
+/// machine of its platform: a Linux one may need no glibc newer than the platform's
+/// [`Platform::minimum_glibc`]; one built for this machine alone is only told what it needs.
 pub fn check(
     bytes: &[u8],
     platforms: &[&Platform],
     exports: &[&str],
+    portable: bool,
 ) -> Result<Findings, Box<dyn Error>> {
     let first = platforms.first().ok_or("no platform to check against")?;
     match (Object::parse(bytes)?, first.os) {
-        (Object::Elf(elf), Os::Linux) if platforms.len() == 1 => check_elf(&elf, first, exports),
+        (Object::Elf(elf), Os::Linux) if platforms.len() == 1 => {
+            check_elf(&elf, first, exports, portable)
+        }
         (Object::PE(pe), Os::Windows) if platforms.len() == 1 => check_pe(&pe, first, exports),
         (Object::Mach(Mach::Binary(macho)), Os::Darwin) if platforms.len() == 1 => {
             check_macho(&macho, first, exports)
@@ -121,7 +126,12 @@ pub fn check(
     }
 }
 
-fn check_elf(elf: &Elf, platform: &Platform, exports: &[&str]) -> Result<Findings, Box<dyn Error>> {
+fn check_elf(
+    elf: &Elf,
+    platform: &Platform,
+    exports: &[&str],
+    portable: bool,
+) -> Result<Findings, Box<dyn Error>> {
     let machine = match platform.arch {
         Arch::X86_64 => goblin::elf::header::EM_X86_64,
         Arch::Aarch64 => goblin::elf::header::EM_AARCH64,
@@ -140,22 +150,101 @@ fn check_elf(elf: &Elf, platform: &Platform, exports: &[&str]) -> Result<Finding
     require_imports(&imports, &LINUX_LIBRARIES, platform, |l, a| {
         l.starts_with(a)
     })?;
-    let mut glibc = (0u32, 0u32);
+    let glibc = newest_glibc(elf);
+    let note = match (portable, platform.minimum_glibc) {
+        (true, Some(floor)) => {
+            require_glibc(&glibc, floor, platform)?;
+            format!("needs glibc >= {}", dotted(glibc.version))
+        }
+        _ => format!(
+            "needs glibc >= {} (this machine's build; --platform {} builds for every glibc >= {})",
+            dotted(glibc.version),
+            platform.tuple,
+            platform.minimum_glibc.map_or("?".to_owned(), dotted),
+        ),
+    };
+    Ok(Findings {
+        format: format!("ELF {}", platform.tuple),
+        imports,
+        notes: vec![note],
+    })
+}
+
+/// The newest glibc version a Linux binary asks for (its `GLIBC_` version needs), and the
+/// symbols that ask for it.
+#[derive(Debug, PartialEq, Eq)]
+struct Glibc {
+    /// (major, minor): 2.2.5 counts as 2.2.
+    version: (u32, u32),
+    /// The imported symbols bound to that version, as `name@GLIBC_x.y`.
+    symbols: Vec<String>,
+}
+
+fn newest_glibc(elf: &Elf) -> Glibc {
+    // Each version need has an index (vna_other), which each imported symbol's versym entry
+    // names: that is how objdump -T prints `hypot` with GLIBC_2.35.
+    let mut versions = Vec::new();
     if let Some(verneed) = &elf.verneed {
         for need in verneed.iter() {
             for aux in need.iter() {
                 let name = elf.dynstrtab.get_at(aux.vna_name).unwrap_or("");
                 if let Some(version) = name.strip_prefix("GLIBC_").and_then(parse_version) {
-                    glibc = glibc.max(version);
+                    versions.push((aux.vna_other, version, name));
                 }
             }
         }
     }
-    Ok(Findings {
-        format: format!("ELF {}", platform.tuple),
-        imports,
-        notes: vec![format!("needs glibc >= {}.{}", glibc.0, glibc.1)],
-    })
+    let newest = versions.iter().map(|v| v.1).max().unwrap_or((0, 0));
+    let mut symbols = Vec::new();
+    if let Some(versym) = &elf.versym {
+        for (index, sym) in elf.dynsyms.iter().enumerate() {
+            let Some(entry) = versym.get_at(index) else {
+                continue;
+            };
+            let need = versions
+                .iter()
+                .find(|(other, version, _)| *other == entry.version() && *version == newest);
+            if let (Some((_, _, tag)), Some(name)) = (need, elf.dynstrtab.get_at(sym.st_name)) {
+                symbols.push(format!("{name}@{tag}"));
+            }
+        }
+    }
+    symbols.sort();
+    Glibc {
+        version: newest,
+        symbols,
+    }
+}
+
+/// Refuses a binary that needs a newer glibc than `floor`, naming what needs it.
+fn require_glibc(
+    glibc: &Glibc,
+    floor: (u32, u32),
+    platform: &Platform,
+) -> Result<(), Box<dyn Error>> {
+    if glibc.version <= floor {
+        return Ok(());
+    }
+    let symbols = if glibc.symbols.is_empty() {
+        String::new()
+    } else {
+        format!(" ({})", glibc.symbols.join(", "))
+    };
+    Err(format!(
+        "the {} binary needs glibc {}{symbols}, newer than {}, the oldest it must run on: \
+         link it against glibc {} (cargo-zigbuild's --target {}) and take such functions \
+         from the libm crate or Rust",
+        platform.tuple,
+        dotted(glibc.version),
+        dotted(floor),
+        dotted(floor),
+        platform.zig_target(),
+    )
+    .into())
+}
+
+fn dotted((major, minor): (u32, u32)) -> String {
+    format!("{major}.{minor}")
 }
 
 fn parse_version(text: &str) -> Option<(u32, u32)> {
@@ -313,10 +402,10 @@ mod tests {
         let windows = Platform::by_tuple("x86_64-windows").unwrap();
         let this = std::fs::read(std::env::current_exe().unwrap()).unwrap();
         // The test binary is an ELF executable of the host, not a DLL nor a shared object.
-        assert!(check(&this, &[windows], &[]).is_err());
-        let err = check(&this, &[linux], &[]).unwrap_err().to_string();
+        assert!(check(&this, &[windows], &[], true).is_err());
+        let err = check(&this, &[linux], &[], true).unwrap_err().to_string();
         assert!(err.contains("shared object"), "{err}");
-        assert!(check(b"not a binary at all", &[linux], &[]).is_err());
+        assert!(check(b"not a binary at all", &[linux], &[], true).is_err());
     }
 
     #[test]
@@ -337,5 +426,54 @@ mod tests {
             missing.contains("fmi3DoStep") && !missing.contains("fmi2DoStep"),
             "{missing}"
         );
+    }
+
+    #[test]
+    fn a_glibc_above_the_floor_is_refused_with_the_symbols_that_need_it() {
+        let linux = Platform::by_tuple("x86_64-linux").unwrap();
+        let wing = Glibc {
+            version: (2, 35),
+            symbols: vec!["hypot@GLIBC_2.35".to_owned()],
+        };
+        let err = require_glibc(&wing, (2, 17), linux)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("needs glibc 2.35 (hypot@GLIBC_2.35), newer than 2.17")
+                && err.contains("x86_64-unknown-linux-gnu.2.17"),
+            "{err}"
+        );
+        assert!(require_glibc(&wing, (2, 35), linux).is_ok());
+        let floor = Glibc {
+            version: (2, 17),
+            symbols: vec!["memcpy@GLIBC_2.17".to_owned()],
+        };
+        assert!(require_glibc(&floor, (2, 17), linux).is_ok());
+        assert!(require_glibc(&floor, (2, 16), linux).is_err());
+    }
+
+    /// The versions of a real binary, this test's own, read as the check reads a shared
+    /// object's: every glibc binary needs at least its architecture's first version (2.2.5 on
+    /// x86-64, 2.17 on aarch64), so a floor below that refuses it.
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn the_glibc_versions_of_a_real_binary_are_read_with_their_symbols() {
+        let linux = Platform::host().unwrap();
+        let this = std::fs::read(std::env::current_exe().unwrap()).unwrap();
+        let Object::Elf(elf) = Object::parse(&this).unwrap() else {
+            panic!("the test binary is ELF")
+        };
+        let glibc = newest_glibc(&elf);
+        assert!(glibc.version >= (2, 2), "{glibc:?}");
+        let tag = format!("@GLIBC_{}", dotted(glibc.version));
+        assert!(
+            !glibc.symbols.is_empty() && glibc.symbols.iter().all(|s| s.contains(&tag)),
+            "{glibc:?}"
+        );
+        let err = require_glibc(&glibc, (2, 1), linux)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains(&glibc.symbols[0]), "{err}");
+        assert!(require_glibc(&glibc, glibc.version, linux).is_ok());
     }
 }

@@ -46,26 +46,33 @@ fn run(options: &cli::Options) -> Result<(), Box<dyn Error>> {
     let root = workspace_root();
     let target = target_dir(&root);
     let host = Platform::host();
-    // The host build also gives the describe tools that write the modelDescription files.
-    build(&root, FMUS, None)?;
-    let foreign: Vec<&Platform> = options
+    let targeted: Vec<&Platform> = options
         .platforms
         .iter()
         .copied()
-        .filter(|p| Some(*p) != host)
+        .filter(|p| built_for_target(p, options.portable))
         .collect();
+    // The describe tools that write the modelDescription files come with the host's binaries:
+    // from the host's own build, unless the host is built for its target.
+    let host_targeted = host.filter(|h| targeted.contains(h));
+    if host_targeted.is_none() {
+        build(&root, FMUS, &[], true)?;
+    }
     let (zig, plain): (Vec<&Platform>, Vec<&Platform>) =
-        foreign.iter().partition(|p| p.needs_zig());
+        targeted.iter().partition(|p| p.needs_zig());
     if !plain.is_empty() {
-        build(&root, FMUS, Some(&plain))?;
+        build(&root, FMUS, &plain, false)?;
     }
-    // One build per macOS target: each has its own minimum version.
+    // One build per zig target: each has its own minimum macOS or glibc.
     for platform in zig {
-        build(&root, FMUS, Some(&[platform]))?;
+        build(&root, FMUS, &[platform], Some(platform) == host_targeted)?;
     }
+    let tools = host_targeted.map_or(target.join("release"), |h| {
+        build_dir(&target, h, options.portable)
+    });
     let mut written = Vec::new();
     for fmu in FMUS {
-        let paths = package(fmu, &root, &target, &options.platforms)?;
+        let paths = package(fmu, &root, &target, &tools, options)?;
         if options.demo && fmu.demonstrate && host.is_some_and(|h| options.platforms.contains(&h)) {
             demo::run(&paths[0], &target.join("fmu/2.0/demo"))?;
         }
@@ -77,33 +84,42 @@ fn run(options: &cli::Options) -> Result<(), Box<dyn Error>> {
     Ok(())
 }
 
+/// Whether `platform` is built with `--target` (into target/<triple>/release) rather than by
+/// the host's own build: every platform but the host, and in a portable build the host too if
+/// it is Linux, where the host's own linker would take this machine's glibc.
+fn built_for_target(platform: &Platform, portable: bool) -> bool {
+    Some(platform) != Platform::host() || (portable && platform.minimum_glibc.is_some())
+}
+
 /// Where cargo puts a platform's build of the FMU crates.
-fn build_dir(target: &Path, platform: &Platform) -> PathBuf {
-    if Some(platform) == Platform::host() {
-        target.join("release")
-    } else {
+fn build_dir(target: &Path, platform: &Platform, portable: bool) -> PathBuf {
+    if built_for_target(platform, portable) {
         target.join(platform.rust_target).join("release")
+    } else {
+        target.join("release")
     }
 }
 
-/// Packages one FMU whose crate is built for `platforms`: its archives, in the order FMI 2.0,
-/// FMI 3.0.
+/// Packages one FMU whose crate is built for the options' platforms, with the describe tools
+/// in `tools`: its archives, in the order FMI 2.0, FMI 3.0.
 fn package(
     fmu: &Fmu,
     root: &Path,
     target: &Path,
-    platforms: &[&'static Platform],
+    tools: &Path,
+    options: &cli::Options,
 ) -> Result<Vec<PathBuf>, Box<dyn Error>> {
+    let platforms = &options.platforms;
     let exports: Vec<&str> = fmi_tandem::Function::ALL.iter().map(|f| f.name()).collect();
     let mut thin = BTreeMap::new();
     for &platform in platforms {
-        let path = build_dir(target, platform).join(platform.cargo_file(fmu.lib));
+        let path = build_dir(target, platform, options.portable).join(platform.cargo_file(fmu.lib));
         let bytes = std::fs::read(&path)
             .map_err(|e| format!("the build did not produce {}: {e}", path.display()))?;
         thin.insert(platform.tuple, bytes);
     }
     let described = root.join("modelDescription").join(fmu.identifier);
-    describe(fmu, target, &described)?;
+    describe(fmu, tools, &described)?;
     let mut written = Vec::new();
     for version in &archive::VERSIONS {
         let mut binaries = Vec::new();
@@ -113,7 +129,7 @@ fn package(
                 [one] => one.to_vec(),
                 several => universal::merge(several)?,
             };
-            let findings = inspect::check(&bytes, &platforms, &exports)
+            let findings = inspect::check(&bytes, &platforms, &exports, options.portable)
                 .map_err(|e| format!("{} FMI {} {name}: {e}", fmu.identifier, version.name))?;
             println!(
                 "  {name:<15} {}; imports {}; {}",
@@ -151,51 +167,62 @@ fn target_dir(root: &Path) -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
 }
 
-/// `cargo build --release -p <each FMU crate>` for the host (their shared libraries and
-/// describe tools), or the shared libraries alone for `foreign` platforms: through
-/// `cargo zigbuild` for macOS, plain cargo with Debian's cross linkers (`.cargo/config.toml`)
-/// for the others.
-fn build(root: &Path, fmus: &[Fmu], foreign: Option<&[&Platform]>) -> Result<(), Box<dyn Error>> {
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let mut command = Command::new(cargo);
-    command.current_dir(root);
-    match foreign {
-        None => {
-            command.args(["build", "--release"]);
-        }
-        Some(platforms) => {
-            let zig = platforms.iter().any(|p| p.needs_zig());
-            command.args([if zig { "zigbuild" } else { "build" }, "--release", "--lib"]);
-            if zig {
-                prefer_venv(&mut command, root);
-            }
-            if let [Platform {
-                minimum_macos: Some((major, minor)),
-                ..
-            }] = platforms
-            {
-                command.env("MACOSX_DEPLOYMENT_TARGET", format!("{major}.{minor}"));
-            }
-            for p in platforms {
-                command.args(["--target", p.rust_target]);
-            }
-        }
-    }
-    for fmu in fmus {
-        command.args(["-p", fmu.package]);
-    }
-    let status = command
+/// Runs [`cargo_build`] and says what may be missing if it fails.
+fn build(
+    root: &Path,
+    fmus: &[Fmu],
+    platforms: &[&Platform],
+    tools: bool,
+) -> Result<(), Box<dyn Error>> {
+    let status = cargo_build(root, fmus, platforms, tools)
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {
-        let hint = if foreign.is_some() {
-            " (are the cross toolchains installed? scripts/install-toolchains.sh)"
-        } else {
+        let hint = if platforms.is_empty() {
             ""
+        } else {
+            " (are the cross toolchains installed? scripts/install-toolchains.sh)"
         };
         return Err(format!("cargo build of the FMU crates failed: {status}{hint}").into());
     }
     Ok(())
+}
+
+/// `cargo build --release -p <each FMU crate>`: with no `platforms`, the host's own build in
+/// target/release, describe tools included; else for those targets (their shared libraries,
+/// and the describe tools if `tools`): through `cargo zigbuild` for macOS and Linux, plain
+/// cargo with Debian's cross linkers (`.cargo/config.toml`) for Windows.
+fn cargo_build(root: &Path, fmus: &[Fmu], platforms: &[&Platform], tools: bool) -> Command {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let mut command = Command::new(cargo);
+    command.current_dir(root);
+    let zig = platforms.iter().any(|p| p.needs_zig());
+    command.args([if zig { "zigbuild" } else { "build" }, "--release"]);
+    if !platforms.is_empty() && !tools {
+        command.arg("--lib");
+    }
+    if zig {
+        prefer_venv(&mut command, root);
+    }
+    if let [Platform {
+        minimum_macos: Some((major, minor)),
+        ..
+    }] = platforms
+    {
+        command.env("MACOSX_DEPLOYMENT_TARGET", format!("{major}.{minor}"));
+    }
+    for p in platforms {
+        let target = if zig {
+            p.zig_target()
+        } else {
+            p.rust_target.to_owned()
+        };
+        command.args(["--target", &target]);
+    }
+    for fmu in fmus {
+        command.args(["-p", fmu.package]);
+    }
+    command
 }
 
 /// Puts the project's venv first on the PATH, where scripts/install-toolchains.sh installs the
@@ -211,12 +238,82 @@ fn prefer_venv(command: &mut Command, root: &Path) {
     }
 }
 
-/// Runs the FMU crate's describe tool, which writes its modelDescription files into `dir`.
-fn describe(fmu: &Fmu, target: &Path, dir: &Path) -> Result<(), Box<dyn Error>> {
-    let tool = target.join("release").join(fmu.describe);
+/// Runs the FMU crate's describe tool (in `tools`), which writes its modelDescription files
+/// into `dir`.
+fn describe(fmu: &Fmu, tools: &Path, dir: &Path) -> Result<(), Box<dyn Error>> {
+    let tool = tools.join(fmu.describe);
     let status = Command::new(&tool).arg(dir).status()?;
     if !status.success() {
         return Err(format!("{} failed: {status}", tool.display()).into());
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::platforms::PLATFORMS;
+
+    fn words(command: &Command) -> Vec<String> {
+        std::iter::once(command.get_program())
+            .chain(command.get_args())
+            .map(|w| w.to_string_lossy().into_owned())
+            .collect()
+    }
+
+    fn platform(tuple: &str) -> &'static Platform {
+        Platform::by_tuple(tuple).unwrap()
+    }
+
+    #[test]
+    fn linux_is_linked_by_zig_against_glibc_2_17_with_the_tools_only_for_the_host() {
+        let root = Path::new("/w");
+        let linux = [platform("aarch64-linux")];
+        let command = words(&cargo_build(root, &FMUS[..1], &linux, false));
+        assert_eq!(
+            command[1..7],
+            [
+                "zigbuild",
+                "--release",
+                "--lib",
+                "--target",
+                "aarch64-unknown-linux-gnu.2.17",
+                "-p"
+            ]
+        );
+        let host = words(&cargo_build(
+            root,
+            &FMUS[..1],
+            &[platform("x86_64-linux")],
+            true,
+        ));
+        assert!(!host.contains(&"--lib".to_owned()), "{host:?}");
+        let windows = words(&cargo_build(
+            root,
+            &FMUS[..1],
+            &[platform("x86_64-windows")],
+            false,
+        ));
+        assert_eq!(
+            windows[1..6],
+            [
+                "build",
+                "--release",
+                "--lib",
+                "--target",
+                "x86_64-pc-windows-gnu"
+            ]
+        );
+    }
+
+    #[test]
+    fn the_host_is_built_for_its_target_only_when_portable_and_linux() {
+        let host = Platform::host().unwrap();
+        assert!(!built_for_target(host, false));
+        assert_eq!(built_for_target(host, true), host.minimum_glibc.is_some());
+        assert!(PLATFORMS
+            .iter()
+            .filter(|p| Some(*p) != Platform::host())
+            .all(|p| built_for_target(p, false)));
+    }
 }

@@ -40,7 +40,14 @@ pub struct Platform {
     /// For macOS, the oldest version the binary runs on (`MACOSX_DEPLOYMENT_TARGET`): the
     /// oldest the Rust target supports. Without it zig's linker assumes its own newest.
     pub minimum_macos: Option<(u32, u32)>,
+    /// For Linux, the oldest glibc the binary runs on: the one cargo-zigbuild links it against
+    /// and the newest whose symbols the packager lets it use. 2.17, as manylinux2014 wheels:
+    /// RHEL 7, Ubuntu 14.04 and later. The machine's own linker would take its own glibc's.
+    pub minimum_glibc: Option<(u32, u32)>,
 }
+
+/// The glibc of [`Platform::minimum_glibc`] for both Linux platforms.
+const GLIBC_FLOOR: Option<(u32, u32)> = Some((2, 17));
 
 /// Every platform `--all-platforms` builds, in the order of the README's table.
 pub const PLATFORMS: [Platform; 5] = [
@@ -50,6 +57,7 @@ pub const PLATFORMS: [Platform; 5] = [
         os: Os::Windows,
         arch: Arch::X86_64,
         minimum_macos: None,
+        minimum_glibc: None,
     },
     Platform {
         tuple: "x86_64-linux",
@@ -57,6 +65,7 @@ pub const PLATFORMS: [Platform; 5] = [
         os: Os::Linux,
         arch: Arch::X86_64,
         minimum_macos: None,
+        minimum_glibc: GLIBC_FLOOR,
     },
     Platform {
         tuple: "aarch64-linux",
@@ -64,6 +73,7 @@ pub const PLATFORMS: [Platform; 5] = [
         os: Os::Linux,
         arch: Arch::Aarch64,
         minimum_macos: None,
+        minimum_glibc: GLIBC_FLOOR,
     },
     Platform {
         tuple: "x86_64-darwin",
@@ -71,6 +81,7 @@ pub const PLATFORMS: [Platform; 5] = [
         os: Os::Darwin,
         arch: Arch::X86_64,
         minimum_macos: Some((10, 12)),
+        minimum_glibc: None,
     },
     Platform {
         tuple: "aarch64-darwin",
@@ -78,6 +89,7 @@ pub const PLATFORMS: [Platform; 5] = [
         os: Os::Darwin,
         arch: Arch::Aarch64,
         minimum_macos: Some((11, 0)),
+        minimum_glibc: None,
     },
 ];
 
@@ -130,10 +142,21 @@ impl Platform {
         }
     }
 
-    /// Whether cargo-zigbuild links it (macOS, whose SDK zig carries) rather than plain cargo.
+    /// Whether cargo-zigbuild links it rather than plain cargo: macOS, whose SDK zig carries,
+    /// and Linux, for the glibc floor, which zig's stubs of every glibc version give.
     #[must_use]
     pub fn needs_zig(&self) -> bool {
-        self.os == Os::Darwin
+        matches!(self.os, Os::Darwin | Os::Linux)
+    }
+
+    /// The target cargo-zigbuild is given: the Rust target, with the glibc to link against for
+    /// Linux (`x86_64-unknown-linux-gnu.2.17`). cargo builds for the Rust target alone.
+    #[must_use]
+    pub fn zig_target(&self) -> String {
+        match self.minimum_glibc {
+            Some((major, minor)) => format!("{}.{major}.{minor}", self.rust_target),
+            None => self.rust_target.to_owned(),
+        }
     }
 }
 
@@ -303,5 +326,24 @@ mod tests {
             .map(|(a, b)| (a.to_owned(), b.to_owned()))
         );
         assert!(Platform::by_tuple("x86_64-win64").is_none());
+    }
+
+    #[test]
+    fn zig_links_linux_against_glibc_2_17_and_macos_as_it_is() {
+        let targets: Vec<(bool, String)> = PLATFORMS
+            .iter()
+            .map(|p| (p.needs_zig(), p.zig_target()))
+            .collect();
+        assert_eq!(
+            targets,
+            [
+                (false, "x86_64-pc-windows-gnu"),
+                (true, "x86_64-unknown-linux-gnu.2.17"),
+                (true, "aarch64-unknown-linux-gnu.2.17"),
+                (true, "x86_64-apple-darwin"),
+                (true, "aarch64-apple-darwin"),
+            ]
+            .map(|(zig, target)| (zig, target.to_owned()))
+        );
     }
 }
