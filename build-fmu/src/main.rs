@@ -221,6 +221,15 @@ fn cargo_build(root: &Path, fmus: &[Fmu], platforms: &[&Platform], tools: bool) 
     }
     for fmu in fmus {
         command.args(["-p", fmu.package]);
+        // Without their symbol tables (rustc's -C strip=symbols: the linker's --strip-all for
+        // ELF and PE, `rust-objcopy --discard-all` after linking a Mach-O dylib): a master needs
+        // only the dynamic exports, which stay. Set here rather than in Cargo.toml's release
+        // profile, which the tests' ci profile and the examples share: their panics keep the
+        // names in their backtraces, and no other crate is built twice.
+        command.args([
+            "--config",
+            &format!("profile.release.package.{}.strip=\"symbols\"", fmu.package),
+        ]);
     }
     command
 }
@@ -304,6 +313,21 @@ mod tests {
                 "x86_64-pc-windows-gnu"
             ]
         );
+    }
+
+    #[test]
+    fn every_fmu_crate_is_built_without_its_symbol_table() {
+        for platforms in [vec![], vec![platform("x86_64-darwin")]] {
+            let command = words(&cargo_build(Path::new("/w"), FMUS, &platforms, true));
+            for fmu in FMUS {
+                let strip = format!("profile.release.package.{}.strip=\"symbols\"", fmu.package);
+                let at = command.iter().position(|w| *w == strip);
+                assert!(
+                    at.is_some_and(|i| command[i - 1] == "--config"),
+                    "{command:?}"
+                );
+            }
+        }
     }
 
     #[test]
