@@ -58,20 +58,6 @@ impl Outputs {
     /// True when every output is a finite number.
     #[must_use]
     pub fn is_finite(&self) -> bool {
-        [
-            self.plunge,
-            self.pitch,
-            self.plunge_rate,
-            self.pitch_rate,
-            self.plunge_acceleration,
-            self.pitch_acceleration,
-            self.lift,
-            self.moment,
-            self.flap,
-            self.flap_rate,
-            self.hinge_moment,
-        ]
-        .iter()
-        .all(|x| x.is_finite())
+        self.to_array().iter().all(|x| x.is_finite())
     }
 }

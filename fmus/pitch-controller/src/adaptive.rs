@@ -221,26 +221,18 @@ impl AdaptiveParams {
             ("beta_cmd_max", self.flap_limit),
             ("t_on", self.switch_on_time),
         ];
-        if let Some((name, value)) = finite.iter().find(|(_, v)| !v.is_finite()) {
-            return Err(format!("parameter {name} = {value} is not a finite number"));
-        }
-        for (name, value) in [
-            ("lambda_adaptive", self.error_weight),
-            ("gamma_K", self.stiffness_rate),
-            ("gamma_Kzeta", self.cubic_stiffness_rate),
-        ] {
-            if value < 0.0 {
-                return Err(format!("parameter {name} = {value} must be >= 0"));
-            }
-        }
-        for (name, value) in [
-            ("I_nominal", self.nominal_inertia),
-            ("beta_cmd_max", self.flap_limit),
-        ] {
-            if value <= 0.0 {
-                return Err(format!("parameter {name} = {value} must be > 0"));
-            }
-        }
+        crate::control::check_parameters(
+            &finite,
+            &[
+                ("lambda_adaptive", self.error_weight),
+                ("gamma_K", self.stiffness_rate),
+                ("gamma_Kzeta", self.cubic_stiffness_rate),
+            ],
+            &[
+                ("I_nominal", self.nominal_inertia),
+                ("beta_cmd_max", self.flap_limit),
+            ],
+        )?;
         if self.flap_moment == 0.0 {
             return Err("parameter M_beta = 0: the flap must make a moment to be used".to_owned());
         }

@@ -283,27 +283,19 @@ impl ControllerParams {
             ("M_beta", self.flap_moment),
             ("beta_cmd_max", self.flap_limit),
         ];
-        if let Some((name, value)) = finite.iter().find(|(_, v)| !v.is_finite()) {
-            return Err(format!("parameter {name} = {value} is not a finite number"));
-        }
-        for (name, value) in [
-            ("K_alpha_wing", self.wing_pitch_stiffness),
-            ("zeta_wing", self.wing_pitch_hardening),
-            ("tau_actuator", self.actuator_time_constant),
-        ] {
-            if value < 0.0 {
-                return Err(format!("parameter {name} = {value} must be >= 0"));
-            }
-        }
-        for (name, value) in [
-            ("M_max", self.saturation),
-            ("h_controller", self.controller_step),
-            ("beta_cmd_max", self.flap_limit),
-        ] {
-            if value <= 0.0 {
-                return Err(format!("parameter {name} = {value} must be > 0"));
-            }
-        }
+        check_parameters(
+            &finite,
+            &[
+                ("K_alpha_wing", self.wing_pitch_stiffness),
+                ("zeta_wing", self.wing_pitch_hardening),
+                ("tau_actuator", self.actuator_time_constant),
+            ],
+            &[
+                ("M_max", self.saturation),
+                ("h_controller", self.controller_step),
+                ("beta_cmd_max", self.flap_limit),
+            ],
+        )?;
         if self.flap_moment == 0.0 {
             return Err("parameter M_beta = 0: the flap must make a moment to be used".to_owned());
         }
@@ -364,6 +356,28 @@ impl ControllerParams {
         let tolerance = 1e-9 * self.switch_on_time.abs().max(1.0);
         self.enabled && t >= self.switch_on_time - tolerance
     }
+}
+
+/// The first of `finite`, `at_least_zero` and `above_zero` (parameters by their FMU names)
+/// that is not a finite number, is negative, or is not positive, as the message that refuses it.
+///
+/// # Errors
+/// That message.
+pub fn check_parameters(
+    finite: &[(&str, f64)],
+    at_least_zero: &[(&str, f64)],
+    above_zero: &[(&str, f64)],
+) -> Result<(), String> {
+    if let Some((name, value)) = finite.iter().find(|(_, v)| !v.is_finite()) {
+        return Err(format!("parameter {name} = {value} is not a finite number"));
+    }
+    if let Some((name, value)) = at_least_zero.iter().find(|(_, v)| *v < 0.0) {
+        return Err(format!("parameter {name} = {value} must be >= 0"));
+    }
+    if let Some((name, value)) = above_zero.iter().find(|(_, v)| *v <= 0.0) {
+        return Err(format!("parameter {name} = {value} must be > 0"));
+    }
+    Ok(())
 }
 
 /// The actuator's moment after `interval` s of first-order lag tau m' = u - m towards a
