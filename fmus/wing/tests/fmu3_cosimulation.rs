@@ -265,7 +265,10 @@ fn the_importer_sees_the_variables_of_the_table() {
     let time = md.model_variables.find_by_name("time").expect("time");
     assert_eq!(
         (time.value_reference() as usize, time.causality()),
-        (VARIABLES.len(), Causality::Independent)
+        (
+            variables::TIME_VALUE_REFERENCE as usize,
+            Causality::Independent
+        )
     );
 }
 

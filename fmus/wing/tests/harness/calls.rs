@@ -768,8 +768,10 @@ impl<I: Interface> Calls<I> {
 
     /// A list of value references, mostly of `ty`, some of other types, some unknown.
     pub fn value_references(&self, source: &mut Source, ty: Type) -> Vec<u32> {
-        // Every value reference of the version: the table's, and the independent variable.
-        let count = (WingFmu::variables().len() + usize::from(I::Api::time().is_some())) as u32;
+        // Every value reference of the version: the table's, and the independent variable at
+        // its own fixed number (FMI 3.0); `count` is the first past the table.
+        let count = WingFmu::variables().len() as u32;
+        let time = I::Api::time();
         let own = self.own(ty);
         let n = match source.below(10) {
             0 => 0,
@@ -783,7 +785,8 @@ impl<I: Interface> Calls<I> {
                 0 => count,
                 1 => u32::MAX,
                 2 => source.word() as u32,
-                3..=6 => source.below(count as usize) as u32,
+                3 => time.unwrap_or(count),
+                4..=6 => source.below(count as usize) as u32,
                 _ if n == own.len() => own[i],
                 _ => source.pick(own),
             })
