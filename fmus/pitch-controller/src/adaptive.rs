@@ -273,11 +273,7 @@ impl AdaptiveParams {
     /// The moment u (N m) the law asks for at `m` with the estimates `e`, before the flap.
     #[must_use]
     pub fn moment(&self, e: &Estimates, m: &Measurements) -> f64 {
-        let g = &self.gains;
-        let linear = -(g.pitch * m.pitch
-            + g.pitch_rate * m.pitch_rate
-            + g.plunge * m.plunge
-            + g.plunge_rate * m.plunge_rate);
+        let linear = self.gains.moment(m);
         // In this order the law with the nominal estimates gives the bits of control.rs's
         // feedback linearisation ((K_hat - K_ref) alpha is then +0).
         e.cubic_stiffness * m.pitch.powi(3)

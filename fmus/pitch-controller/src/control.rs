@@ -167,6 +167,18 @@ pub struct Gains {
     pub plunge_rate: f64,
 }
 
+impl Gains {
+    /// The linear law's moment -(K_a alpha + K_ad alpha' + K_y y + K_yd y') at `m` (N m): the
+    /// whole linear state feedback, and the stabilising part of both feedback linearisations.
+    #[must_use]
+    pub fn moment(&self, m: &Measurements) -> f64 {
+        -(self.pitch * m.pitch
+            + self.pitch_rate * m.pitch_rate
+            + self.plunge * m.plunge
+            + self.plunge_rate * m.plunge_rate)
+    }
+}
+
 /// Default gains, tuned on the Fig. 8 wing (xi = 0.09, zeta = 50) at V = 15 m/s (README,
 /// "Coupling the wing with your own controller"): with them the linearised closed loop,
 /// actuator lag included, is stable from 0 to 24 m/s, and both laws suppress the limit cycle
@@ -312,13 +324,9 @@ impl ControllerParams {
         }
     }
 
-    /// -(K_a alpha + K_ad alpha' + K_y y + K_yd y') (N m).
+    /// The linear law with the controller's gains (N m).
     fn linear_moment(&self, m: &Measurements) -> f64 {
-        let g = &self.gains;
-        -(g.pitch * m.pitch
-            + g.pitch_rate * m.pitch_rate
-            + g.plunge * m.plunge
-            + g.plunge_rate * m.plunge_rate)
+        self.gains.moment(m)
     }
 
     /// The feedback-linearisation moment, K_alpha zeta alpha^3 plus the linear law (N m).
