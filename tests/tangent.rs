@@ -11,29 +11,10 @@ use aeroelastic_wing::model::{Inputs, Jacobians, Model, State, INPUT_COUNT, STAT
 use aeroelastic_wing::wing::OUTPUT_COUNT;
 use aeroelastic_wing::{AeroModel, Params};
 use nalgebra::{DMatrix, SMatrix};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 
-/// The system allocator, counting the allocations of the current thread.
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        System.alloc(layout)
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        System.dealloc(ptr, layout);
-    }
-}
-
-#[global_allocator]
-static COUNTING: Counting = Counting;
+#[path = "../support/counting_allocator.rs"]
+mod counting_allocator;
+use counting_allocator::allocations;
 
 /// SplitMix64: a small seeded generator, so that every run checks the same points.
 struct Rng(u64);
@@ -549,14 +530,14 @@ fn the_tangents_allocate_nothing() {
         sample(&mut rng, &params, Flap::RateSaturated, Sticking::PitchStuck);
     let d_state = State::from_array([1.0; STATE_COUNT]);
     let d_inputs = Inputs::from_array([1.0; INPUT_COUNT]);
-    let before = ALLOCATIONS.with(Cell::get);
+    let before = allocations();
     let rate = model.derivative_tangent(&state, &inputs, &contacts, &d_state, &d_inputs);
     let outputs = model.output_tangent(&state, &inputs, &contacts, &d_state, &d_inputs);
     let jacobians = model.jacobians(&state, &inputs, &contacts);
-    let after = ALLOCATIONS.with(Cell::get);
+    let after = allocations();
     std::hint::black_box((rate, outputs, jacobians));
     assert_eq!(after, before);
     // The counter itself works.
     let boxed = std::hint::black_box(Box::new(1u64));
-    assert_eq!(ALLOCATIONS.with(Cell::get), after + 1, "{boxed}");
+    assert_eq!(allocations(), after + 1, "{boxed}");
 }

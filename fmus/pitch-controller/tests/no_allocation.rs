@@ -5,30 +5,10 @@
 use fmi_tandem::instance::Version;
 use fmi_tandem::{Instance, Interface, Kind, Resources};
 use pitch_controller_fmu::PitchControllerFmu;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 
-/// The system allocator, counting the allocations of the current thread.
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-// SAFETY: every call is passed on to the system allocator unchanged.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        System.alloc(layout)
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        System.dealloc(ptr, layout);
-    }
-}
-
-#[global_allocator]
-static COUNTING: Counting = Counting;
+#[path = "../../../support/counting_allocator.rs"]
+mod counting_allocator;
+use counting_allocator::allocations;
 
 fn vr(name: &str) -> u32 {
     fmi_tandem::variables::value_reference::<PitchControllerFmu>(name).unwrap()
@@ -64,7 +44,7 @@ fn allocations_while_stepping(flap_law: f64) -> usize {
     let outputs = ["M_cmd", "M_demand", "beta_cmd"].map(vr);
     let h = 1.0 / 1024.0;
     let mut sum = 0.0;
-    let before = ALLOCATIONS.with(Cell::get);
+    let before = allocations();
     for k in 0..1000 {
         let phase = f64::from(k) * 0.02;
         let values = [
@@ -80,7 +60,7 @@ fn allocations_while_stepping(flap_law: f64) -> usize {
         i.do_step("step", f64::from(k) * h, h).unwrap();
         i.get("get", Kind::Real, &outputs, |_, v| sum += v).unwrap();
     }
-    let after = ALLOCATIONS.with(Cell::get);
+    let after = allocations();
     assert!(sum.is_finite());
     after - before
 }
@@ -95,7 +75,7 @@ fn stepping_allocates_nothing_with_any_flap_law() {
         );
     }
     // The counter itself works.
-    let before = ALLOCATIONS.with(Cell::get);
+    let before = allocations();
     let boxed = std::hint::black_box(Box::new(1u64));
-    assert_eq!(ALLOCATIONS.with(Cell::get), before + 1, "{boxed}");
+    assert_eq!(allocations(), before + 1, "{boxed}");
 }

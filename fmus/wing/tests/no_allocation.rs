@@ -7,31 +7,12 @@ use aeroelastic_wing_fmu::WingFmu;
 use fmi_tandem::fmi2::*;
 use fmi_tandem::fmi3::*;
 use fmi_tandem::variables;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::ffi::CString;
 use std::ptr::null;
 
-/// The system allocator, counting the allocations of the current thread.
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        System.alloc(layout)
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        System.dealloc(ptr, layout);
-    }
-}
-
-#[global_allocator]
-static COUNTING: Counting = Counting;
+#[path = "../../../support/counting_allocator.rs"]
+mod counting_allocator;
+use counting_allocator::allocations;
 
 fn vr(name: &str) -> u32 {
     variables::value_reference::<WingFmu>(name).unwrap()
@@ -54,9 +35,9 @@ fn stepping_allocates_nothing() {
         );
     }
     // The counter itself works.
-    let before = ALLOCATIONS.with(Cell::get);
+    let before = allocations();
     let boxed = std::hint::black_box(Box::new(1u64));
-    assert_eq!(ALLOCATIONS.with(Cell::get), before + 1, "{boxed}");
+    assert_eq!(allocations(), before + 1, "{boxed}");
 }
 
 /// Allocations made by 2000 rounds of SetReal, DoStep and GetReal after initialization.
@@ -88,7 +69,7 @@ fn allocations_while_stepping(solver: i32, aero_model: i32) -> usize {
         fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
         fmi2EnterInitializationMode(c);
         fmi2ExitInitializationMode(c);
-        let before = ALLOCATIONS.with(Cell::get);
+        let before = allocations();
         for k in 0..2000 {
             let t = f64::from(k) * 1e-3;
             let u = [10.0, (3.0 * t).sin(), 0.0];
@@ -100,7 +81,7 @@ fn allocations_while_stepping(solver: i32, aero_model: i32) -> usize {
             let status = fmi2GetReal(c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr());
             assert_eq!(status, fmi2Status::fmi2OK);
         }
-        let after = ALLOCATIONS.with(Cell::get);
+        let after = allocations();
         fmi2FreeInstance(c);
         after - before
     }
@@ -147,7 +128,7 @@ fn allocations_while_stepping_fmi3(solver: i64, aero_model: i64) -> usize {
         assert_eq!(status, fmi3Status::fmi3OK);
         fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0);
         fmi3ExitInitializationMode(c);
-        let before = ALLOCATIONS.with(Cell::get);
+        let before = allocations();
         for k in 0..2000 {
             let t = f64::from(k) * 1e-3;
             let u = [10.0, (3.0 * t).sin(), 0.0];
@@ -168,7 +149,7 @@ fn allocations_while_stepping_fmi3(solver: i64, aero_model: i64) -> usize {
             let status = fmi3GetFloat64(c, outputs.as_ptr(), n, values.as_mut_ptr(), n);
             assert_eq!(status, fmi3Status::fmi3OK);
         }
-        let after = ALLOCATIONS.with(Cell::get);
+        let after = allocations();
         assert_eq!(values[1], reached, "time is read");
         fmi3FreeInstance(c);
         after - before
