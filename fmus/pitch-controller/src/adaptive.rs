@@ -65,13 +65,27 @@
 //!
 //! The argument gives stability and bounded estimates, not convergence to theta: s is an error
 //! against alpha = 0, not against a reference trajectory, so a transient of the reference loop
-//! itself (theta_tilde = 0) moves the estimates too (the mean of phi s over a forced motion is
-//! lambda <alpha^2> > 0, over a decay it is not 0 either). Convergence would need a reference
-//! model driven by the known excitation, the tracking error e = alpha - alpha_m in s and the
-//! nominal aerodynamic moment in it (otherwise the aerodynamic stiffness and K_alpha, both
-//! linear in alpha, cannot be told apart). `tests/adaptive.rs` shows it: under persistent
-//! excitation the estimates drift to the box's lower corner, where the law cancels less and the
-//! wing is stiffer than the reference.
+//! itself (theta_tilde = 0) moves the estimates too, and on the full wing the terms the reduced
+//! model leaves out bias them. Measured (`tests/adaptive.rs`, the wing with K_alpha +25 % and
+//! zeta x2 under persistent excitation): this term alone, or with Gamma = diag(2, 2000),
+//! drives K_hat to 1.3-2.2 N m/rad against the true 3.21.
+//!
+//! # The composite update: identification
+//!
+//! So the update has a second, prediction-error term, as in composite adaptive control (Slotine
+//! & Li, Int. J. Robotics Research 1989): a least-squares identification of theta from the
+//! wing's pitch equation, with everything in it but theta known from the nominal wing and the
+//! measured states ([`crate::identification`]). Its Lyapunov function theta_tilde^T P^-1
+//! theta_tilde does not grow, and it converges under persistent excitation: any oscillation of
+//! the pitch, the limit cycle itself included. It only reads, so it learns before `t_on` too:
+//! switched on in a limit cycle, the law starts from the true spring. Measured on the same
+//! wing: 0.04 % and 0.03 % from the truth after 15 s of limit cycle, within 1 s under kicks or
+//! sinusoids.
+//!
+//! The default law is the identification alone (Gamma = 0): with both terms the tracking term's
+//! bias wins over the 20 s forgetting (K_hat 2.16 against 3.21 after 120 s of kicks). The
+//! tracking term stays available (gamma_K, gamma_Kzeta) for a wing whose pitch equation is not
+//! the nominal one.
 //!
 //! On the full wing the plunge coupling, the flap's lift and unsteady terms, the servo's lag,
 //! Coulomb friction and the sample-and-hold are left out of this argument: they act on the
@@ -81,7 +95,8 @@
 //! # What it measures and what it needs
 //!
 //! Measures alpha and alpha' (the regressor and s), and y and y' for the linear law's plunge
-//! terms (set K_y = K_yd = 0 to use pitch alone). The flap and its rate are not used.
+//! terms (set K_y = K_yd = 0 to use pitch alone). The identification also reads the flap and
+//! its rate, the plunge rate and V_inf (it needs them all: connect V_inf to the tunnel's).
 //!
 //! Of the servo: its bandwidth well above the pitch mode (the law assumes the flap's moment is
 //! M_beta beta_cmd at once; the default servo is ~ 10x the 3 Hz limit cycle), and the flap limit:
@@ -97,11 +112,12 @@
 //! # Gains
 //!
 //! lambda (1/s): the weight of alpha against alpha' in the error; 0 <= lambda < c (c ~ 8 1/s for
-//! the default gains at 15 m/s), default 4. Gamma = diag(gamma_K, gamma_Kz): the adaptation
-//! rates in theta_hat' = -Gamma phi s / I_nom (gamma_K in N m kg m^2 s / rad^3 ... in practice:
-//! K_hat moves by gamma_K alpha s / I_nom N m/rad per second); larger Gamma adapts faster but
-//! lets the disturbances move the estimates more. Defaults 0.05 and 20: at 5 deg of pitch and
-//! s = 1 rad/s, K_hat moves 0.25 N m/rad per second and Kz_hat 0.8 N m/rad^3 per second.
+//! the default gains at 15 m/s), default 4. Gamma = diag(gamma_K, gamma_Kz): the tracking
+//! term's adaptation rates in theta_hat' = -Gamma phi s / I_nom (K_hat moves by gamma_K alpha s
+//! / I_nom N m/rad per second); larger Gamma adapts faster but lets the disturbances move the
+//! estimates more. Default 0 (see above); with gamma_K = 0.05 and gamma_Kz = 20, at 5 deg of
+//! pitch and s = 1 rad/s, K_hat moves 0.25 N m/rad per second and Kz_hat 0.8 N m/rad^3 per
+//! second. T_id (s): the identification's forgetting time, default 20 s; 0 switches it off.
 //!
 //! # Integration
 //!
@@ -113,6 +129,7 @@
 //! allocation in a step.
 
 use crate::control::{Gains, Measurements, DEFAULT_FLAP_LIMIT, DEFAULT_FLAP_MOMENT, DEFAULT_GAINS};
+use crate::identification::{least_squares_update, nominal_wing, Covariance, NominalModel};
 use serde::{Deserialize, Serialize};
 
 /// The stiffness estimates theta_hat.
@@ -164,12 +181,17 @@ pub struct AdaptiveParams {
     pub enabled: bool,
     /// When the law switches on (s from the start of the run).
     pub switch_on_time: f64,
+    /// T_id (s): the forgetting time of the least-squares identification of
+    /// [`crate::identification`]; 0 switches the identification off (the update is then the
+    /// tracking term alone).
+    pub identification_time: f64,
 }
 
 impl Default for AdaptiveParams {
     /// The Fig. 8 wing's nominal values (K_alpha = 2.57 N m/rad, zeta = 50, I_e = 0.0174 kg m^2),
     /// the default linear gains, M_beta and flap limit of [`crate::control`], lambda = 4 1/s,
-    /// Gamma = diag(0.05, 20), the box K in [1, 6] N m/rad and K zeta in [0, 600] N m/rad^3.
+    /// Gamma = 0 (identification alone, T_id = 20 s), the box K in [1, 6] N m/rad and K zeta in
+    /// [0, 600] N m/rad^3.
     fn default() -> Self {
         AdaptiveParams {
             gains: DEFAULT_GAINS,
@@ -177,8 +199,8 @@ impl Default for AdaptiveParams {
             nominal_hardening: 50.0,
             nominal_inertia: 0.0174,
             error_weight: 4.0,
-            stiffness_rate: 0.05,
-            cubic_stiffness_rate: 20.0,
+            stiffness_rate: 0.0,
+            cubic_stiffness_rate: 0.0,
             lower: Estimates {
                 stiffness: 1.0,
                 cubic_stiffness: 0.0,
@@ -192,9 +214,14 @@ impl Default for AdaptiveParams {
             flap_limit: DEFAULT_FLAP_LIMIT,
             enabled: true,
             switch_on_time: 0.0,
+            identification_time: DEFAULT_IDENTIFICATION_TIME,
         }
     }
 }
+
+/// The default forgetting time of the identification T_id (s): about 60 periods of the 3 Hz
+/// pitch mode, long against the residual's noise, short against a test campaign.
+pub const DEFAULT_IDENTIFICATION_TIME: f64 = 20.0;
 
 impl AdaptiveParams {
     /// Checks that the parameters describe a law that can run.
@@ -220,6 +247,7 @@ impl AdaptiveParams {
             ("M_beta", self.flap_moment),
             ("beta_cmd_max", self.flap_limit),
             ("t_on", self.switch_on_time),
+            ("T_identification", self.identification_time),
         ];
         crate::control::check_parameters(
             &finite,
@@ -227,6 +255,7 @@ impl AdaptiveParams {
                 ("lambda_adaptive", self.error_weight),
                 ("gamma_K", self.stiffness_rate),
                 ("gamma_Kzeta", self.cubic_stiffness_rate),
+                ("T_identification", self.identification_time),
             ],
             &[
                 ("I_nominal", self.nominal_inertia),
@@ -298,12 +327,47 @@ impl AdaptiveParams {
         }
     }
 
+    /// `e` projected on the box [theta_min, theta_max], component by component.
+    #[must_use]
+    pub fn project(&self, e: Estimates) -> Estimates {
+        Estimates {
+            stiffness: e
+                .stiffness
+                .clamp(self.lower.stiffness, self.upper.stiffness),
+            cubic_stiffness: e
+                .cubic_stiffness
+                .clamp(self.lower.cubic_stiffness, self.upper.cubic_stiffness),
+        }
+    }
+
+    /// The identification's first covariance P0: the squared half widths of the box, the
+    /// prior uncertainty of a parameter known only to lie in it.
+    #[must_use]
+    pub fn initial_covariance(&self) -> Covariance {
+        let half = |low: f64, high: f64| 0.5 * (high - low);
+        Covariance::diagonal(
+            half(self.lower.stiffness, self.upper.stiffness).powi(2),
+            half(self.lower.cubic_stiffness, self.upper.cubic_stiffness).powi(2),
+        )
+    }
+
     /// Whether the law acts at `t`, with the tolerance of [`crate::control::ControllerParams::is_on`].
     #[must_use]
     pub fn is_on(&self, t: f64) -> bool {
         let tolerance = 1e-9 * self.switch_on_time.abs().max(1.0);
         self.enabled && t >= self.switch_on_time - tolerance
     }
+}
+
+/// The measurement a step started from, for the identification's regression over it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct StepStart {
+    /// The measurements at the start of the step.
+    measured: Measurements,
+    /// The external moment on the wing then (N m), held over the step.
+    moment: f64,
+    /// The step's length (s).
+    interval: f64,
 }
 
 /// The adaptive flap law: its parameters, clock, estimates and held command.
@@ -316,6 +380,14 @@ pub struct AdaptiveFlap {
     estimates: Estimates,
     /// The flap command now (rad), held over the last step.
     flap_command: f64,
+    /// The nominal wing the identification's regression is made on.
+    model: NominalModel,
+    /// The least-squares covariance P.
+    covariance: Covariance,
+    /// The start of the last step; `None` before the first.
+    last_step: Option<StepStart>,
+    /// The number of steps the identification has learnt from.
+    identified_steps: u64,
 }
 
 impl AdaptiveFlap {
@@ -330,6 +402,10 @@ impl AdaptiveFlap {
             time: 0.0,
             estimates: params.initial_estimates(),
             flap_command: 0.0,
+            model: NominalModel::new(&nominal_wing(params.nominal_inertia)),
+            covariance: params.initial_covariance(),
+            last_step: None,
+            identified_steps: 0,
         })
     }
 
@@ -357,8 +433,14 @@ impl AdaptiveFlap {
         self.flap_command
     }
 
+    /// The number of steps the identification has learnt from so far.
+    #[must_use]
+    pub fn identified_steps(&self) -> u64 {
+        self.identified_steps
+    }
+
     /// Whether the restored state is one the law can be in: valid parameters, finite time,
-    /// estimates in the box and a command within the limit.
+    /// estimates in the box, a command within the limit and a valid covariance.
     ///
     /// # Errors
     /// A message saying what is out of range.
@@ -368,30 +450,58 @@ impl AdaptiveFlap {
         let e = &self.estimates;
         let inside = (p.lower.stiffness..=p.upper.stiffness).contains(&e.stiffness)
             && (p.lower.cubic_stiffness..=p.upper.cubic_stiffness).contains(&e.cubic_stiffness);
-        if self.time.is_finite() && inside && self.flap_command.abs() <= p.flap_limit {
+        let last_ok = self.last_step.is_none_or(|s| {
+            s.measured.is_finite()
+                && s.measured.airspeed.is_finite()
+                && s.moment.is_finite()
+                && s.interval.is_finite()
+                && s.interval > 0.0
+        });
+        if self.time.is_finite()
+            && inside
+            && self.flap_command.abs() <= p.flap_limit
+            && self.covariance.is_valid()
+            && last_ok
+        {
             Ok(())
         } else {
-            Err("the adaptive law's time, estimates or flap command are out of range".to_owned())
+            Err(
+                "the adaptive law's time, estimates, flap command or identification state are \
+                 out of range"
+                    .to_owned(),
+            )
         }
     }
 
-    /// Advances by `interval` with the measurements `m` held: the command from `m` and the
-    /// estimates at the start of the step (0 while off), then the estimates integrated exactly
-    /// over the part of the step during which the law is on, and projected on the box.
+    /// Advances by `interval` with the measurements `m` held and `moment` (N m) the external
+    /// moment on the wing now (the controller's actuator moment, 0 without one):
+    ///
+    /// 1. the identification learns from the last step, from its start to `m`
+    ///    ([`crate::identification`]; it only reads, so it runs before `t_on` too);
+    /// 2. the command from `m` and the estimates (0 while off);
+    /// 3. the tracking term of the update integrated exactly over the part of the step during
+    ///    which the law is on.
+    ///
+    /// The estimates are projected on the box after each update. Allocates nothing.
     ///
     /// # Errors
-    /// A non-finite measurement or a step that is not finite and > 0; the law is then left as
-    /// it was.
-    pub fn advance(&mut self, interval: f64, m: &Measurements) -> Result<(), String> {
-        if !m.is_finite() {
-            return Err(format!("a measurement is not a finite number: {m:?}"));
+    /// A non-finite measurement (the airspeed too) or moment, or a step that is not finite and
+    /// > 0; the law is then left as it was.
+    pub fn advance(&mut self, interval: f64, m: &Measurements, moment: f64) -> Result<(), String> {
+        if !(m.is_finite() && m.airspeed.is_finite() && moment.is_finite()) {
+            return Err(format!(
+                "a measurement or the external moment {moment} N m is not a finite number: {m:?}"
+            ));
         }
         if !(interval.is_finite() && interval > 0.0) {
             return Err(format!(
                 "communication step {interval} s must be a finite number > 0"
             ));
         }
-        let p = &self.params;
+        let p = self.params;
+        if p.enabled && p.identification_time > 0.0 {
+            self.identify(m);
+        }
         let end = self.time + interval;
         let on_now = p.is_on(self.time);
         let raw = p.unclipped_command(&self.estimates, m);
@@ -408,15 +518,45 @@ impl AdaptiveFlap {
         let clipped = raw.abs() > p.flap_limit;
         if active > 0.0 && !(clipped && p.freeze_when_clipped) {
             let rate = p.update_rate(m);
-            self.estimates = Estimates {
-                stiffness: (self.estimates.stiffness + rate.stiffness * active)
-                    .clamp(p.lower.stiffness, p.upper.stiffness),
-                cubic_stiffness: (self.estimates.cubic_stiffness + rate.cubic_stiffness * active)
-                    .clamp(p.lower.cubic_stiffness, p.upper.cubic_stiffness),
-            };
+            self.estimates = p.project(Estimates {
+                stiffness: self.estimates.stiffness + rate.stiffness * active,
+                cubic_stiffness: self.estimates.cubic_stiffness + rate.cubic_stiffness * active,
+            });
         }
+        self.last_step = Some(StepStart {
+            measured: *m,
+            moment,
+            interval,
+        });
         self.time = end;
         Ok(())
+    }
+
+    /// The least-squares update from the last step's regression, if it has one.
+    fn identify(&mut self, m: &Measurements) {
+        let Some(start) = self.last_step else {
+            return;
+        };
+        let Some(row) = self
+            .model
+            .regression(&start.measured, m, start.moment, start.interval)
+        else {
+            return;
+        };
+        let p = &self.params;
+        let lambda = libm::exp(-start.interval / p.identification_time);
+        let theta = least_squares_update(
+            [self.estimates.stiffness, self.estimates.cubic_stiffness],
+            &mut self.covariance,
+            &row,
+            lambda,
+            p.initial_covariance().trace(),
+        );
+        self.estimates = p.project(Estimates {
+            stiffness: theta[0],
+            cubic_stiffness: theta[1],
+        });
+        self.identified_steps += 1;
     }
 }
 
@@ -424,6 +564,15 @@ impl AdaptiveFlap {
 mod tests {
     use super::*;
     use crate::control::{ControllerParams, FlapLaw, Law};
+
+    /// The law with the tracking term of Ko et al.'s update, Gamma = diag(0.05, 20).
+    fn tracking() -> AdaptiveParams {
+        AdaptiveParams {
+            stiffness_rate: 0.05,
+            cubic_stiffness_rate: 20.0,
+            ..AdaptiveParams::default()
+        }
+    }
 
     fn measured(pitch: f64, pitch_rate: f64, plunge: f64, plunge_rate: f64) -> Measurements {
         Measurements {
@@ -462,7 +611,8 @@ mod tests {
     fn the_update_is_the_gradient_law_integrated_exactly() {
         let p = AdaptiveParams {
             freeze_when_clipped: false,
-            ..AdaptiveParams::default()
+            identification_time: 0.0,
+            ..tracking()
         };
         let m = measured(0.05, 0.3, 0.0, 0.0);
         let s = 0.3 + 4.0 * 0.05;
@@ -470,7 +620,7 @@ mod tests {
         assert!((rate.stiffness - (-0.05 * 0.05 * s / 0.0174)).abs() < 1e-15);
         assert!((rate.cubic_stiffness - (-20.0 * 0.05f64.powi(3) * s / 0.0174)).abs() < 1e-15);
         let mut law = AdaptiveFlap::new(p).unwrap();
-        law.advance(0.25, &m).unwrap();
+        law.advance(0.25, &m, 0.0).unwrap();
         let e = law.estimates();
         assert!((e.stiffness - (2.57 + 0.25 * rate.stiffness)).abs() < 1e-14);
         assert!((e.cubic_stiffness - (128.5 + 0.25 * rate.cubic_stiffness)).abs() < 1e-12);
@@ -480,14 +630,17 @@ mod tests {
     fn the_estimates_stop_at_the_box() {
         let p = AdaptiveParams {
             freeze_when_clipped: false,
+            identification_time: 0.0,
             stiffness_rate: 1e3,
             cubic_stiffness_rate: 1e6,
             ..AdaptiveParams::default()
         };
         let mut law = AdaptiveFlap::new(p).unwrap();
-        law.advance(1.0, &measured(0.3, 5.0, 0.0, 0.0)).unwrap();
+        law.advance(1.0, &measured(0.3, 5.0, 0.0, 0.0), 0.0)
+            .unwrap();
         assert_eq!(law.estimates(), p.lower);
-        law.advance(1.0, &measured(0.3, -50.0, 0.0, 0.0)).unwrap();
+        law.advance(1.0, &measured(0.3, -50.0, 0.0, 0.0), 0.0)
+            .unwrap();
         assert_eq!(law.estimates(), p.upper);
         law.check().unwrap();
     }
@@ -497,18 +650,19 @@ mod tests {
         let p = AdaptiveParams {
             switch_on_time: 0.75,
             freeze_when_clipped: false,
-            ..AdaptiveParams::default()
+            identification_time: 0.0,
+            ..tracking()
         };
         let m = measured(0.05, 0.3, 0.0, 0.0);
         let mut law = AdaptiveFlap::new(p).unwrap();
-        law.advance(0.5, &m).unwrap();
+        law.advance(0.5, &m, 0.0).unwrap();
         assert_eq!(law.flap_command(), 0.0);
         assert_eq!(law.estimates(), p.initial_estimates());
-        law.advance(0.5, &m).unwrap(); // on for the last 0.25 s
+        law.advance(0.5, &m, 0.0).unwrap(); // on for the last 0.25 s
         let rate = p.update_rate(&m);
         assert!((law.estimates().stiffness - (2.57 + 0.25 * rate.stiffness)).abs() < 1e-14);
         assert_eq!(law.flap_command(), 0.0);
-        law.advance(0.5, &m).unwrap();
+        law.advance(0.5, &m, 0.0).unwrap();
         assert!(law.flap_command() != 0.0);
     }
 
@@ -527,9 +681,9 @@ mod tests {
         let mut law = AdaptiveFlap::new(AdaptiveParams::default()).unwrap();
         let before = law.clone();
         assert!(law
-            .advance(0.01, &measured(f64::NAN, 0.0, 0.0, 0.0))
+            .advance(0.01, &measured(f64::NAN, 0.0, 0.0, 0.0), 0.0)
             .is_err());
-        assert!(law.advance(0.0, &Measurements::default()).is_err());
+        assert!(law.advance(0.0, &Measurements::default(), 0.0).is_err());
         assert_eq!(law, before);
     }
 }

@@ -9,6 +9,7 @@
 
 pub mod adaptive;
 pub mod control;
+pub mod identification;
 pub mod schedule;
 pub mod variables;
 

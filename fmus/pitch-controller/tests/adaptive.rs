@@ -135,7 +135,7 @@ fn run(wing: Params, flap: Flap, stop: f64, moment: impl Fn(f64) -> f64) -> Run 
         fixed
             .advance(STEP, &measured)
             .expect("the controller steps");
-        law.advance(STEP, &measured)
+        law.advance(STEP, &measured, moment(t0))
             .expect("the adaptive law steps");
         let t = f64::from(k) * STEP;
         let e = law.estimates();
@@ -259,6 +259,7 @@ fn the_nominal_feedback_linearisation_on_the_wrong_wing() {
         Flap::Adaptive(AdaptiveParams {
             stiffness_rate: 0.0,
             cubic_stiffness_rate: 0.0,
+            identification_time: 0.0,
             ..adaptive(SWITCH_ON)
         }),
         STOP,
@@ -280,7 +281,7 @@ fn the_nominal_feedback_linearisation_on_the_wrong_wing() {
     // friction): the model error is not one this law needs adaptation for.
     assert!(fixed.last <= 0.05 * open.before);
     assert!(fixed.last_swing < 1e-3f64.to_radians());
-    // Gamma = 0 is the nominal law: the same command at every step, so the same motion.
+    // No adaptation is the nominal law: the same command at every step, so the same motion.
     assert_eq!(frozen.last.to_bits(), fixed.last.to_bits());
     assert_eq!(frozen.peak_flap.to_bits(), fixed.peak_flap.to_bits());
     assert_eq!(
@@ -321,28 +322,67 @@ fn the_estimates_stay_in_their_box_under_persistent_excitation() {
     }
 }
 
-/// The requirement of issue 22 that the law does not meet: under persistent excitation the
-/// estimates should approach the wing's (K_alpha, K_alpha zeta) within 20 %. They drift to
-/// the lower corner of the box instead (see the module docs: s is an error against alpha = 0,
-/// not against a reference trajectory, so a transient of the reference loop moves the
-/// estimates too, and the flap's lift and lag are not in the reduced model).
+/// The identification (least squares on the wing's pitch equation, `src/identification.rs`)
+/// finds the wing's true (K_alpha, K_alpha zeta), which the test takes from the wing it builds,
+/// not from the controller: from the open-loop limit cycle before the law switches on, and under
+/// persistent excitation (kicks of a known moment, a sum of sinusoids) with the law on.
 #[test]
-#[ignore = "fails: the estimates do not converge to the truth on the full wing (issue 22)"]
-fn the_estimates_converge_to_the_truth_under_persistent_excitation() {
+fn the_estimates_converge_to_the_truth() {
+    let t = truth(&wrong_wing());
+    let error = |e: Estimates| {
+        (
+            (e.stiffness / t.stiffness - 1.0).abs(),
+            (e.cubic_stiffness / t.cubic_stiffness - 1.0).abs(),
+        )
+    };
+    // Switched on at 15 s: the estimates at 15 s are those learnt from the limit cycle.
+    let lco = run(
+        wrong_wing(),
+        Flap::Adaptive(adaptive(SWITCH_ON)),
+        SWITCH_ON + 1.0,
+        no_moment,
+    );
+    let at_switch_on = lco
+        .history
+        .iter()
+        .rev()
+        .find(|(time, _)| *time <= SWITCH_ON)
+        .expect("a record before the switch-on")
+        .1;
     let wing = resting(wrong_wing());
-    let r = run(wing, Flap::Adaptive(fast(0.0)), 120.0, kicks(4.0));
-    let t = truth(&wing);
-    assert!((r.last_estimates.stiffness / t.stiffness - 1.0).abs() < 0.2);
-    assert!((r.last_estimates.cubic_stiffness / t.cubic_stiffness - 1.0).abs() < 0.2);
+    let kicked = run(wing, Flap::Adaptive(adaptive(0.0)), 60.0, kicks(4.0));
+    let shaken = run(wing, Flap::Adaptive(adaptive(0.0)), 60.0, sinusoids(0.2));
+    for (name, e) in [
+        ("limit cycle, at the switch-on", at_switch_on),
+        ("kicks, at the end", kicked.last_estimates),
+        ("sinusoids, at the end", shaken.last_estimates),
+    ] {
+        let (k, kz) = error(e);
+        println!(
+            "{name}: K_hat {:.4} N m/rad ({:.3} %), Kz_hat {:.2} N m/rad^3 ({:.3} %); truth \
+             ({}, {})",
+            e.stiffness,
+            100.0 * k,
+            e.cubic_stiffness,
+            100.0 * kz,
+            t.stiffness,
+            t.cubic_stiffness
+        );
+        assert!(k < 0.01 && kz < 0.01, "{name}: {e:?}");
+    }
+    // The nominal guess is 20 % and 50 % off: the estimates have moved to the truth.
+    let start = AdaptiveParams::default().initial_estimates();
+    assert!(error(start).0 > 0.19 && error(start).1 > 0.5);
 }
 
-/// With Gamma = 0 the estimates never move and the wing stays bounded, from the limit cycle and
-/// under the excitation.
+/// With no adaptation (Gamma = 0, no identification) the estimates never move and the wing
+/// stays bounded, from the limit cycle and under the excitation.
 #[test]
 fn without_adaptation_the_wing_stays_bounded() {
     let p = AdaptiveParams {
         stiffness_rate: 0.0,
         cubic_stiffness_rate: 0.0,
+        identification_time: 0.0,
         ..adaptive(SWITCH_ON)
     };
     let nominal = p.initial_estimates();
