@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PitchController"
-  guid="{c9a49dca-1dc1-01e3-741e-86acd4b9d16e}"
+  guid="{0060a321-406b-074f-5dba-d041e6972457}"
   description="Pitch-moment controller for the aeroelastic wing: linear state feedback or feedback linearisation of the cubic pitch spring, with a saturated first-order actuator"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -43,11 +43,20 @@
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
     <Unit name="N.m/rad">
       <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
     </Unit>
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/rad3">
+      <BaseUnit kg="1" m="2" s="-2" rad="-3"/>
     </Unit>
     <Unit name="1/rad2">
       <BaseUnit rad="-2"/>
@@ -67,6 +76,7 @@
         <Item name="state_feedback" value="2" description="beta_cmd = -(Kb_y y + Kb_alpha alpha + Kb_ydot y_dot + Kb_alphadot alpha_dot + Kb_beta beta + Kb_betadot beta_dot), LQR gains"/>
         <Item name="feedback_linearisation" value="3" description="beta_cmd = u / M_beta, u the feedback-linearisation moment law made by the flap"/>
         <Item name="scheduled" value="4" description="the state feedback with gains interpolated in V_inf from the table flap_schedule"/>
+        <Item name="adaptive" value="5" description="feedback linearisation through the flap with the pitch spring estimated online (K_alpha_hat, zeta_hat)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -164,7 +174,7 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="flap_law" valueReference="21" description="Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3, scheduled = 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="flap_law" valueReference="21" description="Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3, scheduled = 4, adaptive = 5" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="FlapLaw" start="1"/>
     </ScalarVariable>
     <!-- index 23 -->
@@ -207,17 +217,73 @@
     <ScalarVariable name="flap_schedule" valueReference="31" description="Gain table of flap_law = scheduled, read at initialization: a file name, relative names in the FMU's resources folder, absolute paths as they are; empty: the default table flap_schedule.csv in the resources folder" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="K_alpha_hat" valueReference="32" description="The pitch stiffness the flap law assumes: the adaptive law's estimate of K_alpha; K_alpha_wing with the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="zeta_hat" valueReference="33" description="The pitch hardening the flap law assumes: the adaptive law's estimate of zeta; zeta_wing with the other laws" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/rad2"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="I_nominal" valueReference="34" description="The wing's pitch inertia I_e as the adaptive law assumes it (its identification's model of the wing), &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="0.0174" min="0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="lambda_adaptive" valueReference="35" description="The adaptive law's tracking error s = alpha_dot + lambda_adaptive alpha, &gt;= 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="4" min="0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="gamma_K" valueReference="36" description="Tracking-term adaptation rate of K_alpha_hat, K_hat' = -gamma_K alpha s / I_nominal, &gt;= 0 (0: identification alone)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="gamma_Kzeta" valueReference="37" description="Tracking-term adaptation rate of the cubic stiffness, (K zeta)_hat' = -gamma_Kzeta alpha^3 s / I_nominal, &gt;= 0" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="K_alpha_min" valueReference="38" description="Lower bound of the estimate of K_alpha, &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="1" min="0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="K_alpha_max" valueReference="39" description="Upper bound of the estimate of K_alpha" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="6" min="0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="K_zeta_min" valueReference="40" description="Lower bound of the estimate of the cubic stiffness K_alpha zeta, &gt;= 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad3" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="K_zeta_max" valueReference="41" description="Upper bound of the estimate of the cubic stiffness K_alpha zeta" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad3" start="600" min="0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="T_identification" valueReference="42" description="Forgetting time of the adaptive law's least-squares identification of the pitch spring, &gt;= 0 (0: no identification)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="20" min="0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="freeze_when_clipped" valueReference="43" description="Whether the adaptive law's tracking term stops while the flap command is clipped" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="beta_probe" valueReference="44" description="Amplitude of the adaptive law's probing signal, a sum of sinusoids at 1.3, 2.9 and 4.7 Hz added to beta_cmd while on, which excites the wing for the identification, &gt;= 0 (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0" min="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
       <Unknown index="5" dependencies=""/>
       <Unknown index="6" dependencies="1 2 3 4 19 20"/>
       <Unknown index="21" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="5" dependencies=""/>
       <Unknown index="6"/>
       <Unknown index="21" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

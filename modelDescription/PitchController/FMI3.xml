@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="PitchController"
-  instantiationToken="{c9a49dca-1dc1-01e3-741e-86acd4b9d16e}"
+  instantiationToken="{0060a321-406b-074f-5dba-d041e6972457}"
   description="Pitch-moment controller for the aeroelastic wing: linear state feedback or feedback linearisation of the cubic pitch spring, with a saturated first-order actuator"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -48,11 +48,20 @@
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
     <Unit name="N.m/rad">
       <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
     </Unit>
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/rad3">
+      <BaseUnit kg="1" m="2" s="-2" rad="-3"/>
     </Unit>
     <Unit name="1/rad2">
       <BaseUnit rad="-2"/>
@@ -69,6 +78,9 @@
     <Float64Type name="N.m.s/rad" unit="N.m.s/rad"/>
     <Float64Type name="N" unit="N"/>
     <Float64Type name="1/rad2" unit="1/rad2"/>
+    <Float64Type name="kg.m2" unit="kg.m2"/>
+    <Float64Type name="1/s" unit="1/s"/>
+    <Float64Type name="N.m/rad3" unit="N.m/rad3"/>
     <EnumerationType name="ControlLaw" description="Control law of the pitch moment">
       <Item name="linear" value="1" description="linear state feedback u = -(K_a alpha + K_ad alpha_dot + K_y y + K_yd y_dot)"/>
       <Item name="feedback_linearisation" value="2" description="u = K_alpha_wing zeta_wing alpha^3 (cancels the cubic pitch spring) plus the linear law"/>
@@ -79,6 +91,7 @@
       <Item name="state_feedback" value="2" description="beta_cmd = -(Kb_y y + Kb_alpha alpha + Kb_ydot y_dot + Kb_alphadot alpha_dot + Kb_beta beta + Kb_betadot beta_dot), LQR gains"/>
       <Item name="feedback_linearisation" value="3" description="beta_cmd = u / M_beta, u the feedback-linearisation moment law made by the flap"/>
       <Item name="scheduled" value="4" description="the state feedback with gains interpolated in V_inf from the table flap_schedule"/>
+      <Item name="adaptive" value="5" description="feedback linearisation through the flap with the pitch spring estimated online (K_alpha_hat, zeta_hat)"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -112,7 +125,7 @@
     <Float64 name="beta" valueReference="18" description="Measured flap deflection, trailing edge down (the wing's beta)" causality="input" variability="continuous" declaredType="rad shown in deg" start="0"/>
     <Float64 name="beta_dot" valueReference="19" description="Measured flap rate (the wing's beta_dot)" causality="input" variability="continuous" declaredType="rad/s shown in deg/s" start="0"/>
     <Float64 name="beta_cmd" valueReference="20" description="Flap command, trailing edge down: connect to the wing's beta_cmd (the flap law's command from the inputs at the start of the last step, clipped to beta_cmd_max)" causality="output" variability="continuous" initial="calculated" declaredType="rad shown in deg"/>
-    <Enumeration name="flap_law" valueReference="21" description="Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3, scheduled = 4" causality="parameter" variability="fixed" initial="exact" declaredType="FlapLaw" start="1"/>
+    <Enumeration name="flap_law" valueReference="21" description="Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3, scheduled = 4, adaptive = 5" causality="parameter" variability="fixed" initial="exact" declaredType="FlapLaw" start="1"/>
     <Float64 name="Kb_y" valueReference="22" description="Flap gain on plunge: rad of beta_cmd per m of y, in rad/m" causality="parameter" variability="fixed" initial="exact" start="-17.89"/>
     <Float64 name="Kb_alpha" valueReference="23" description="Flap gain on pitch: rad of beta_cmd per rad of alpha" causality="parameter" variability="fixed" initial="exact" start="-2.293"/>
     <Float64 name="Kb_ydot" valueReference="24" description="Flap gain on plunge rate: rad of beta_cmd per m/s of y_dot, in rad.s/m" causality="parameter" variability="fixed" initial="exact" start="-0.4133"/>
@@ -125,13 +138,30 @@
     <String name="flap_schedule" valueReference="31" description="Gain table of flap_law = scheduled, read at initialization: a file name, relative names in the FMU's resources folder, absolute paths as they are; empty: the default table flap_schedule.csv in the resources folder" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
+    <Float64 name="K_alpha_hat" valueReference="32" description="The pitch stiffness the flap law assumes: the adaptive law's estimate of K_alpha; K_alpha_wing with the other laws" causality="output" variability="continuous" initial="calculated" declaredType="N.m/rad"/>
+    <Float64 name="zeta_hat" valueReference="33" description="The pitch hardening the flap law assumes: the adaptive law's estimate of zeta; zeta_wing with the other laws" causality="output" variability="continuous" initial="calculated" declaredType="1/rad2"/>
+    <Float64 name="I_nominal" valueReference="34" description="The wing's pitch inertia I_e as the adaptive law assumes it (its identification's model of the wing), &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" start="0.0174" min="0"/>
+    <Float64 name="lambda_adaptive" valueReference="35" description="The adaptive law's tracking error s = alpha_dot + lambda_adaptive alpha, &gt;= 0" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="4" min="0"/>
+    <Float64 name="gamma_K" valueReference="36" description="Tracking-term adaptation rate of K_alpha_hat, K_hat' = -gamma_K alpha s / I_nominal, &gt;= 0 (0: identification alone)" causality="parameter" variability="fixed" initial="exact" start="0" min="0"/>
+    <Float64 name="gamma_Kzeta" valueReference="37" description="Tracking-term adaptation rate of the cubic stiffness, (K zeta)_hat' = -gamma_Kzeta alpha^3 s / I_nominal, &gt;= 0" causality="parameter" variability="fixed" initial="exact" start="0" min="0"/>
+    <Float64 name="K_alpha_min" valueReference="38" description="Lower bound of the estimate of K_alpha, &gt; 0" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" start="1" min="0"/>
+    <Float64 name="K_alpha_max" valueReference="39" description="Upper bound of the estimate of K_alpha" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" start="6" min="0"/>
+    <Float64 name="K_zeta_min" valueReference="40" description="Lower bound of the estimate of the cubic stiffness K_alpha zeta, &gt;= 0" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad3" start="0" min="0"/>
+    <Float64 name="K_zeta_max" valueReference="41" description="Upper bound of the estimate of the cubic stiffness K_alpha zeta" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad3" start="600" min="0"/>
+    <Float64 name="T_identification" valueReference="42" description="Forgetting time of the adaptive law's least-squares identification of the pitch spring, &gt;= 0 (0: no identification)" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="20" min="0"/>
+    <Boolean name="freeze_when_clipped" valueReference="43" description="Whether the adaptive law's tracking term stops while the flap command is clipped" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Float64 name="beta_probe" valueReference="44" description="Amplitude of the adaptive law's probing signal, a sum of sinusoids at 1.3, 2.9 and 4.7 Hz added to beta_cmd while on, which excites the wing for the identification, &gt;= 0 (0: none)" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0" min="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="4" dependencies=""/>
     <Output valueReference="5" dependencies="0 1 2 3 18 19"/>
     <Output valueReference="20" dependencies=""/>
+    <Output valueReference="32" dependencies=""/>
+    <Output valueReference="33" dependencies=""/>
     <InitialUnknown valueReference="4" dependencies=""/>
     <InitialUnknown valueReference="5"/>
     <InitialUnknown valueReference="20" dependencies=""/>
+    <InitialUnknown valueReference="32" dependencies=""/>
+    <InitialUnknown valueReference="33" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>

@@ -29,7 +29,7 @@ const fn in_degrees(mut u: Unit, display: &'static str) -> Unit {
 }
 
 /// Every unit a table may use.
-pub const CATALOGUE: [Unit; 21] = [
+pub const CATALOGUE: [Unit; 22] = [
     unit("m", 0, 1, 0, 0),
     unit("m/s", 0, 1, -1, 0),
     unit("m/s2", 0, 1, -2, 0),
@@ -46,6 +46,7 @@ pub const CATALOGUE: [Unit; 21] = [
     unit("N/m", 1, 0, -2, 0),
     unit("N.m/rad", 1, 2, -2, -1),
     unit("N.m.s/rad", 1, 2, -1, -1),
+    unit("N.m/rad3", 1, 2, -2, -3),
     unit("1/m2", 0, -2, 0, 0),
     unit("1/rad2", 0, 0, 0, -2),
     unit("kg/s", 1, 0, -1, 0),

@@ -128,12 +128,12 @@
 //! measurements and the estimates at the start of the step and held. Deterministic, no heap
 //! allocation in a step.
 
-use crate::control::{Gains, Measurements, DEFAULT_FLAP_LIMIT, DEFAULT_FLAP_MOMENT, DEFAULT_GAINS};
+use crate::control::{ControllerParams, Measurements};
 use crate::identification::{least_squares_update, nominal_wing, Covariance, NominalModel};
 use serde::{Deserialize, Serialize};
 
 /// The stiffness estimates theta_hat.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Estimates {
     /// K_hat: the linear pitch stiffness K_alpha (N m/rad).
     pub stiffness: f64,
@@ -149,54 +149,45 @@ impl Estimates {
     }
 }
 
-/// Everything that defines the adaptive flap law.
+/// The adaptive law's own parameters; the rest (the linear gains, the nominal K_alpha and
+/// zeta, M_beta, the flap limit, enabled and t_on) are the controller's
+/// ([`ControllerParams`]), shared with the other laws.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct AdaptiveParams {
-    /// The linear law's gains (K_a, K_ad, K_y, K_yd), moment per state as in
-    /// [`crate::control::Gains`].
-    pub gains: Gains,
-    /// The nominal pitch stiffness K_ref (N m/rad): the reference spring and the first K_hat.
-    pub nominal_stiffness: f64,
-    /// The nominal hardening zeta_nom (1/rad^2): the first Kz_hat = K_ref zeta_nom.
-    pub nominal_hardening: f64,
-    /// The nominal pitch inertia I_nom (kg m^2), which scales the update.
+pub struct Adaptation {
+    /// The nominal pitch inertia I_nom (kg m^2): it scales the tracking term and is the
+    /// identification's nominal wing's.
     pub nominal_inertia: f64,
     /// lambda (1/s): s = alpha' + lambda alpha.
     pub error_weight: f64,
-    /// gamma_K: the adaptation rate of K_hat (>= 0; 0 freezes it).
+    /// gamma_K: the tracking term's adaptation rate of K_hat (>= 0; 0 freezes it).
     pub stiffness_rate: f64,
-    /// gamma_Kz: the adaptation rate of Kz_hat (>= 0; 0 freezes it).
+    /// gamma_Kz: the tracking term's adaptation rate of Kz_hat (>= 0; 0 freezes it).
     pub cubic_stiffness_rate: f64,
     /// theta_min: the lower corner of the box the estimates stay in.
     pub lower: Estimates,
     /// theta_max: the upper corner of the box.
     pub upper: Estimates,
-    /// Whether the update stops while the flap command is clipped.
+    /// Whether the tracking term stops while the flap command is clipped.
     pub freeze_when_clipped: bool,
-    /// M_beta (N m/rad): the flap's steady pitching moment per radian; not 0.
-    pub flap_moment: f64,
-    /// beta_cmd_max (rad): the command is clipped to +-beta_cmd_max; > 0.
-    pub flap_limit: f64,
-    /// Whether the law acts at all (false: beta_cmd = 0, no adaptation).
-    pub enabled: bool,
-    /// When the law switches on (s from the start of the run).
-    pub switch_on_time: f64,
     /// T_id (s): the forgetting time of the least-squares identification of
     /// [`crate::identification`]; 0 switches the identification off (the update is then the
     /// tracking term alone).
     pub identification_time: f64,
+    /// The amplitude (rad) of the probing signal added to the flap command while the law is
+    /// on ([`probe`]); 0 (the default) adds none.
+    #[serde(default)]
+    pub probe_amplitude: f64,
 }
 
-impl Default for AdaptiveParams {
-    /// The Fig. 8 wing's nominal values (K_alpha = 2.57 N m/rad, zeta = 50, I_e = 0.0174 kg m^2),
-    /// the default linear gains, M_beta and flap limit of [`crate::control`], lambda = 4 1/s,
-    /// Gamma = 0 (identification alone, T_id = 20 s), the box K in [1, 6] N m/rad and K zeta in
-    /// [0, 600] N m/rad^3.
+/// The default forgetting time of the identification T_id (s): about 60 periods of the 3 Hz
+/// pitch mode, long against the residual's noise, short against a test campaign.
+pub const DEFAULT_IDENTIFICATION_TIME: f64 = 20.0;
+
+impl Default for Adaptation {
+    /// The Fig. 8 wing's I_e = 0.0174 kg m^2, lambda = 4 1/s, Gamma = 0 (identification alone,
+    /// T_id = 20 s), the box K in [1, 6] N m/rad and K zeta in [0, 600] N m/rad^3.
     fn default() -> Self {
-        AdaptiveParams {
-            gains: DEFAULT_GAINS,
-            nominal_stiffness: 2.57,
-            nominal_hardening: 50.0,
+        Adaptation {
             nominal_inertia: 0.0174,
             error_weight: 4.0,
             stiffness_rate: 0.0,
@@ -210,32 +201,19 @@ impl Default for AdaptiveParams {
                 cubic_stiffness: 600.0,
             },
             freeze_when_clipped: true,
-            flap_moment: DEFAULT_FLAP_MOMENT,
-            flap_limit: DEFAULT_FLAP_LIMIT,
-            enabled: true,
-            switch_on_time: 0.0,
             identification_time: DEFAULT_IDENTIFICATION_TIME,
+            probe_amplitude: 0.0,
         }
     }
 }
 
-/// The default forgetting time of the identification T_id (s): about 60 periods of the 3 Hz
-/// pitch mode, long against the residual's noise, short against a test campaign.
-pub const DEFAULT_IDENTIFICATION_TIME: f64 = 20.0;
-
-impl AdaptiveParams {
-    /// Checks that the parameters describe a law that can run.
+impl Adaptation {
+    /// Checks that the adaptation can run from the first estimates `first`.
     ///
     /// # Errors
-    /// A message naming the first parameter that cannot be used.
-    pub fn validate(&self) -> Result<(), String> {
+    /// A message naming the first parameter (by its FMU name) that cannot be used.
+    pub fn validate(&self, first: &Estimates) -> Result<(), String> {
         let finite = [
-            ("K_a", self.gains.pitch),
-            ("K_ad", self.gains.pitch_rate),
-            ("K_y", self.gains.plunge),
-            ("K_yd", self.gains.plunge_rate),
-            ("K_alpha_nominal", self.nominal_stiffness),
-            ("zeta_nominal", self.nominal_hardening),
             ("I_nominal", self.nominal_inertia),
             ("lambda_adaptive", self.error_weight),
             ("gamma_K", self.stiffness_rate),
@@ -244,10 +222,8 @@ impl AdaptiveParams {
             ("K_zeta_min", self.lower.cubic_stiffness),
             ("K_alpha_max", self.upper.stiffness),
             ("K_zeta_max", self.upper.cubic_stiffness),
-            ("M_beta", self.flap_moment),
-            ("beta_cmd_max", self.flap_limit),
-            ("t_on", self.switch_on_time),
             ("T_identification", self.identification_time),
+            ("beta_probe", self.probe_amplitude),
         ];
         crate::control::check_parameters(
             &finite,
@@ -256,16 +232,13 @@ impl AdaptiveParams {
                 ("gamma_K", self.stiffness_rate),
                 ("gamma_Kzeta", self.cubic_stiffness_rate),
                 ("T_identification", self.identification_time),
+                ("beta_probe", self.probe_amplitude),
             ],
             &[
                 ("I_nominal", self.nominal_inertia),
-                ("beta_cmd_max", self.flap_limit),
+                ("K_alpha_min", self.lower.stiffness),
             ],
         )?;
-        if self.flap_moment == 0.0 {
-            return Err("parameter M_beta = 0: the flap must make a moment to be used".to_owned());
-        }
-        let first = self.initial_estimates();
         for (name, low, value, high) in [
             (
                 "K_alpha",
@@ -282,38 +255,12 @@ impl AdaptiveParams {
         ] {
             if !(low <= value && value <= high) {
                 return Err(format!(
-                    "the nominal {name} = {value} must lie in the box [{name}_min, {name}_max] \
-                     = [{low}, {high}]"
+                    "the nominal {name} = {value} (from K_alpha_wing and zeta_wing) must lie in \
+                     the box [{name}_min, {name}_max] = [{low}, {high}]"
                 ));
             }
         }
         Ok(())
-    }
-
-    /// The estimates at the start: the nominal (K_ref, K_ref zeta_nom).
-    #[must_use]
-    pub fn initial_estimates(&self) -> Estimates {
-        Estimates {
-            stiffness: self.nominal_stiffness,
-            cubic_stiffness: self.nominal_stiffness * self.nominal_hardening,
-        }
-    }
-
-    /// The moment u (N m) the law asks for at `m` with the estimates `e`, before the flap.
-    #[must_use]
-    pub fn moment(&self, e: &Estimates, m: &Measurements) -> f64 {
-        let linear = self.gains.moment(m);
-        // In this order the law with the nominal estimates gives the bits of control.rs's
-        // feedback linearisation ((K_hat - K_ref) alpha is then +0).
-        e.cubic_stiffness * m.pitch.powi(3)
-            + (e.stiffness - self.nominal_stiffness) * m.pitch
-            + linear
-    }
-
-    /// The flap command (rad) before the clip, u / M_beta.
-    #[must_use]
-    pub fn unclipped_command(&self, e: &Estimates, m: &Measurements) -> f64 {
-        self.moment(e, m) / self.flap_moment
     }
 
     /// theta_hat' = -Gamma phi(alpha) s / I_nom at `m`, before the projection.
@@ -340,6 +287,12 @@ impl AdaptiveParams {
         }
     }
 
+    /// Whether `e` lies in the box.
+    #[must_use]
+    pub fn contains(&self, e: &Estimates) -> bool {
+        self.project(*e) == *e
+    }
+
     /// The identification's first covariance P0: the squared half widths of the box, the
     /// prior uncertainty of a parameter known only to lie in it.
     #[must_use]
@@ -350,13 +303,52 @@ impl AdaptiveParams {
             half(self.lower.cubic_stiffness, self.upper.cubic_stiffness).powi(2),
         )
     }
+}
 
-    /// Whether the law acts at `t`, with the tolerance of [`crate::control::ControllerParams::is_on`].
-    #[must_use]
-    pub fn is_on(&self, t: f64) -> bool {
-        let tolerance = 1e-9 * self.switch_on_time.abs().max(1.0);
-        self.enabled && t >= self.switch_on_time - tolerance
+/// The probing signal's frequencies (Hz): below, near and above the 3 Hz pitch mode, none a
+/// multiple of another, so that their sum excites the pitch at every amplitude in turn.
+pub const PROBE_FREQUENCIES: [f64; 3] = [1.3, 2.9, 4.7];
+
+/// The probing signal (rad) at `t` s for the amplitude `amplitude`: the mean of three unit
+/// sinusoids at [`PROBE_FREQUENCIES`] with fixed phases, times `amplitude` (|probe| <=
+/// amplitude). Persistent excitation for the identification when the wing is otherwise at rest;
+/// known to the law, so it biases nothing. `libm::sin`, for the same bits on every platform.
+#[must_use]
+pub fn probe(amplitude: f64, t: f64) -> f64 {
+    if amplitude == 0.0 {
+        return 0.0;
     }
+    let sum: f64 = PROBE_FREQUENCIES
+        .iter()
+        .zip([0.0, 2.0, 4.0])
+        .map(|(f, phase)| libm::sin(std::f64::consts::TAU * f * t + phase))
+        .sum();
+    amplitude * sum / 3.0
+}
+
+/// The estimates at the start: the controller's nominal (K_ref, K_ref zeta_nom), its
+/// `K_alpha_wing` and `zeta_wing`.
+#[must_use]
+pub fn initial_estimates(c: &ControllerParams) -> Estimates {
+    Estimates {
+        stiffness: c.wing_pitch_stiffness,
+        cubic_stiffness: c.wing_pitch_stiffness * c.wing_pitch_hardening,
+    }
+}
+
+/// The moment u (N m) the law asks for at `m` with the estimates `e`, before the flap.
+#[must_use]
+pub fn moment(c: &ControllerParams, e: &Estimates, m: &Measurements) -> f64 {
+    let linear = c.gains.moment(m);
+    // In this order the law with the nominal estimates gives the bits of control.rs's
+    // feedback linearisation ((K_hat - K_ref) alpha is then +0).
+    e.cubic_stiffness * m.pitch.powi(3) + (e.stiffness - c.wing_pitch_stiffness) * m.pitch + linear
+}
+
+/// The flap command (rad) before the clip, u / M_beta.
+#[must_use]
+pub fn unclipped_command(c: &ControllerParams, e: &Estimates, m: &Measurements) -> f64 {
+    moment(c, e, m) / c.flap_moment
 }
 
 /// The measurement a step started from, for the identification's regression over it.
@@ -373,7 +365,7 @@ struct StepStart {
 /// The adaptive flap law: its parameters, clock, estimates and held command.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AdaptiveFlap {
-    params: AdaptiveParams,
+    params: ControllerParams,
     /// Time since the start of the run (s).
     time: f64,
     /// theta_hat now.
@@ -391,27 +383,29 @@ pub struct AdaptiveFlap {
 }
 
 impl AdaptiveFlap {
-    /// The law at the start of a run: nominal estimates, no command.
+    /// The law of the controller `params` at the start of a run: nominal estimates, no
+    /// command.
     ///
     /// # Errors
-    /// As [`AdaptiveParams::validate`].
-    pub fn new(params: AdaptiveParams) -> Result<Self, String> {
+    /// As [`ControllerParams::validate`] and [`Adaptation::validate`].
+    pub fn new(params: ControllerParams) -> Result<Self, String> {
         params.validate()?;
+        let a = &params.adaptation;
         Ok(AdaptiveFlap {
             params,
             time: 0.0,
-            estimates: params.initial_estimates(),
+            estimates: initial_estimates(&params),
             flap_command: 0.0,
-            model: NominalModel::new(&nominal_wing(params.nominal_inertia)),
-            covariance: params.initial_covariance(),
+            model: NominalModel::new(&nominal_wing(a.nominal_inertia)),
+            covariance: a.initial_covariance(),
             last_step: None,
             identified_steps: 0,
         })
     }
 
-    /// The parameters.
+    /// The controller's parameters, the law's among them.
     #[must_use]
-    pub fn params(&self) -> &AdaptiveParams {
+    pub fn params(&self) -> &ControllerParams {
         &self.params
     }
 
@@ -447,9 +441,7 @@ impl AdaptiveFlap {
     pub fn check(&self) -> Result<(), String> {
         let p = &self.params;
         p.validate()?;
-        let e = &self.estimates;
-        let inside = (p.lower.stiffness..=p.upper.stiffness).contains(&e.stiffness)
-            && (p.lower.cubic_stiffness..=p.upper.cubic_stiffness).contains(&e.cubic_stiffness);
+        let inside = p.adaptation.contains(&self.estimates);
         let last_ok = self.last_step.is_none_or(|s| {
             s.measured.is_finite()
                 && s.measured.airspeed.is_finite()
@@ -499,13 +491,15 @@ impl AdaptiveFlap {
             ));
         }
         let p = self.params;
-        if p.enabled && p.identification_time > 0.0 {
+        let a = &p.adaptation;
+        if p.enabled && a.identification_time > 0.0 {
             self.identify(m);
         }
         let end = self.time + interval;
         let on_now = p.is_on(self.time);
-        let raw = p.unclipped_command(&self.estimates, m);
-        let command = raw.clamp(-p.flap_limit, p.flap_limit);
+        let raw = unclipped_command(&p, &self.estimates, m);
+        let command =
+            (raw + probe(a.probe_amplitude, self.time)).clamp(-p.flap_limit, p.flap_limit);
         self.flap_command = if on_now { command } else { 0.0 };
         // The time within the step during which the law is on.
         let active = if on_now {
@@ -516,9 +510,9 @@ impl AdaptiveFlap {
             0.0
         };
         let clipped = raw.abs() > p.flap_limit;
-        if active > 0.0 && !(clipped && p.freeze_when_clipped) {
-            let rate = p.update_rate(m);
-            self.estimates = p.project(Estimates {
+        if active > 0.0 && !(clipped && a.freeze_when_clipped) {
+            let rate = a.update_rate(m);
+            self.estimates = a.project(Estimates {
                 stiffness: self.estimates.stiffness + rate.stiffness * active,
                 cubic_stiffness: self.estimates.cubic_stiffness + rate.cubic_stiffness * active,
             });
@@ -543,16 +537,16 @@ impl AdaptiveFlap {
         else {
             return;
         };
-        let p = &self.params;
-        let lambda = libm::exp(-start.interval / p.identification_time);
+        let a = &self.params.adaptation;
+        let lambda = libm::exp(-start.interval / a.identification_time);
         let theta = least_squares_update(
             [self.estimates.stiffness, self.estimates.cubic_stiffness],
             &mut self.covariance,
             &row,
             lambda,
-            p.initial_covariance().trace(),
+            a.initial_covariance().trace(),
         );
-        self.estimates = p.project(Estimates {
+        self.estimates = a.project(Estimates {
             stiffness: theta[0],
             cubic_stiffness: theta[1],
         });
@@ -563,14 +557,26 @@ impl AdaptiveFlap {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::control::{ControllerParams, FlapLaw, Law};
+    use crate::control::{FlapLaw, Law};
 
-    /// The law with the tracking term of Ko et al.'s update, Gamma = diag(0.05, 20).
-    fn tracking() -> AdaptiveParams {
-        AdaptiveParams {
+    /// The adaptive flap law alone (no moment law) with `adaptation`.
+    fn adaptive_with(adaptation: Adaptation) -> ControllerParams {
+        ControllerParams {
+            law: Law::Off,
+            flap_law: FlapLaw::Adaptive,
+            adaptation,
+            ..ControllerParams::default()
+        }
+    }
+
+    /// The tracking term of Ko et al.'s update alone, Gamma = diag(0.05, 20), never frozen.
+    fn tracking() -> Adaptation {
+        Adaptation {
             stiffness_rate: 0.05,
             cubic_stiffness_rate: 20.0,
-            ..AdaptiveParams::default()
+            freeze_when_clipped: false,
+            identification_time: 0.0,
+            ..Adaptation::default()
         }
     }
 
@@ -592,15 +598,13 @@ mod tests {
             flap_law: FlapLaw::FeedbackLinearisation,
             ..ControllerParams::default()
         };
-        let p = AdaptiveParams::default();
+        let p = adaptive_with(Adaptation::default());
         for m in [
             measured(0.2, -1.0, 0.01, 0.1),
             measured(-0.05, 3.0, -0.02, 0.0),
             measured(0.001, 0.0, 0.0, -0.3),
         ] {
-            let e = p.initial_estimates();
-            let ours = p
-                .unclipped_command(&e, &m)
+            let ours = unclipped_command(&p, &initial_estimates(&p), &m)
                 .clamp(-p.flap_limit, p.flap_limit);
             assert_eq!(ours.to_bits(), fl.flap_command(&m, None).to_bits());
         }
@@ -608,18 +612,14 @@ mod tests {
 
     /// The update against theta_hat' = -Gamma phi s / I by hand, and exact over a held step.
     #[test]
-    fn the_update_is_the_gradient_law_integrated_exactly() {
-        let p = AdaptiveParams {
-            freeze_when_clipped: false,
-            identification_time: 0.0,
-            ..tracking()
-        };
+    fn the_tracking_term_is_the_gradient_law_integrated_exactly() {
+        let a = tracking();
         let m = measured(0.05, 0.3, 0.0, 0.0);
         let s = 0.3 + 4.0 * 0.05;
-        let rate = p.update_rate(&m);
+        let rate = a.update_rate(&m);
         assert!((rate.stiffness - (-0.05 * 0.05 * s / 0.0174)).abs() < 1e-15);
         assert!((rate.cubic_stiffness - (-20.0 * 0.05f64.powi(3) * s / 0.0174)).abs() < 1e-15);
-        let mut law = AdaptiveFlap::new(p).unwrap();
+        let mut law = AdaptiveFlap::new(adaptive_with(a)).unwrap();
         law.advance(0.25, &m, 0.0).unwrap();
         let e = law.estimates();
         assert!((e.stiffness - (2.57 + 0.25 * rate.stiffness)).abs() < 1e-14);
@@ -628,60 +628,116 @@ mod tests {
 
     #[test]
     fn the_estimates_stop_at_the_box() {
-        let p = AdaptiveParams {
-            freeze_when_clipped: false,
-            identification_time: 0.0,
+        let a = Adaptation {
             stiffness_rate: 1e3,
             cubic_stiffness_rate: 1e6,
-            ..AdaptiveParams::default()
+            ..tracking()
         };
-        let mut law = AdaptiveFlap::new(p).unwrap();
+        let mut law = AdaptiveFlap::new(adaptive_with(a)).unwrap();
         law.advance(1.0, &measured(0.3, 5.0, 0.0, 0.0), 0.0)
             .unwrap();
-        assert_eq!(law.estimates(), p.lower);
+        assert_eq!(law.estimates(), a.lower);
         law.advance(1.0, &measured(0.3, -50.0, 0.0, 0.0), 0.0)
             .unwrap();
-        assert_eq!(law.estimates(), p.upper);
+        assert_eq!(law.estimates(), a.upper);
         law.check().unwrap();
     }
 
     #[test]
     fn off_commands_nothing_and_adapts_from_the_switch_on() {
-        let p = AdaptiveParams {
+        let p = ControllerParams {
             switch_on_time: 0.75,
-            freeze_when_clipped: false,
-            identification_time: 0.0,
-            ..tracking()
+            ..adaptive_with(tracking())
         };
         let m = measured(0.05, 0.3, 0.0, 0.0);
         let mut law = AdaptiveFlap::new(p).unwrap();
         law.advance(0.5, &m, 0.0).unwrap();
         assert_eq!(law.flap_command(), 0.0);
-        assert_eq!(law.estimates(), p.initial_estimates());
+        assert_eq!(law.estimates(), initial_estimates(&p));
         law.advance(0.5, &m, 0.0).unwrap(); // on for the last 0.25 s
-        let rate = p.update_rate(&m);
+        let rate = p.adaptation.update_rate(&m);
         assert!((law.estimates().stiffness - (2.57 + 0.25 * rate.stiffness)).abs() < 1e-14);
         assert_eq!(law.flap_command(), 0.0);
         law.advance(0.5, &m, 0.0).unwrap();
         assert!(law.flap_command() != 0.0);
     }
 
+    /// A motion made from a chosen spring by the nominal wing's own equations (the library's
+    /// derivative, not the regression's terms): one least-squares pass finds the spring.
+    #[test]
+    fn the_identification_recovers_the_spring_of_a_nominal_wing() {
+        use aeroelastic_wing::{Inputs, Params, Wing};
+        let truth = Estimates {
+            stiffness: 3.0,
+            cubic_stiffness: 250.0,
+        };
+        let wing = Params {
+            pitch_stiffness: truth.stiffness,
+            pitch_hardening: truth.cubic_stiffness / truth.stiffness,
+            initial_pitch: 0.15,
+            ..crate::identification::nominal_wing(0.0174)
+        };
+        let mut plant = Wing::new(wing).unwrap();
+        let mut law = AdaptiveFlap::new(ControllerParams {
+            enabled: true,
+            switch_on_time: 1e9, // identification only: the law never acts
+            ..adaptive_with(Adaptation::default())
+        })
+        .unwrap();
+        let h = 1.0 / 1024.0;
+        for _ in 0..2048 {
+            let s = *plant.state();
+            let m = Measurements {
+                pitch: s.pitch(),
+                pitch_rate: s.velocity[1],
+                plunge: s.plunge(),
+                plunge_rate: s.velocity[0],
+                flap: s.flap(),
+                flap_rate: s.flap_rate(),
+                airspeed: 12.0,
+            };
+            law.advance(h, &m, 0.0).unwrap();
+            plant.advance(h, Inputs::with_airspeed(12.0)).unwrap();
+        }
+        let e = law.estimates();
+        assert!(law.identified_steps() > 1000, "{}", law.identified_steps());
+        assert!((e.stiffness / truth.stiffness - 1.0).abs() < 2e-3, "{e:?}");
+        assert!(
+            (e.cubic_stiffness / truth.cubic_stiffness - 1.0).abs() < 5e-3,
+            "{e:?}"
+        );
+        assert_eq!(law.flap_command(), 0.0);
+    }
+
     #[test]
     fn bad_parameters_and_inputs_are_refused() {
-        let bad = AdaptiveParams {
+        let bad = adaptive_with(Adaptation {
             stiffness_rate: -1.0,
-            ..AdaptiveParams::default()
-        };
+            ..Adaptation::default()
+        });
         assert!(AdaptiveFlap::new(bad).unwrap_err().contains("gamma_K"));
-        let bad = AdaptiveParams {
-            nominal_stiffness: 10.0,
-            ..AdaptiveParams::default()
+        let bad = ControllerParams {
+            wing_pitch_stiffness: 10.0,
+            ..adaptive_with(Adaptation::default())
         };
         assert!(AdaptiveFlap::new(bad).unwrap_err().contains("box"));
-        let mut law = AdaptiveFlap::new(AdaptiveParams::default()).unwrap();
+        let bad = adaptive_with(Adaptation {
+            lower: Estimates::default(),
+            ..Adaptation::default()
+        });
+        assert!(AdaptiveFlap::new(bad).unwrap_err().contains("K_alpha_min"));
+        let mut law = AdaptiveFlap::new(adaptive_with(Adaptation::default())).unwrap();
         let before = law.clone();
         assert!(law
             .advance(0.01, &measured(f64::NAN, 0.0, 0.0, 0.0), 0.0)
+            .is_err());
+        let no_airspeed = Measurements {
+            airspeed: f64::NAN,
+            ..Measurements::default()
+        };
+        assert!(law.advance(0.01, &no_airspeed, 0.0).is_err());
+        assert!(law
+            .advance(0.01, &Measurements::default(), f64::INFINITY)
             .is_err());
         assert!(law.advance(0.0, &Measurements::default(), 0.0).is_err());
         assert_eq!(law, before);

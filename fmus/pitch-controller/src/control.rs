@@ -9,6 +9,7 @@
 //! positive pitch-rate gain adds pitch damping. The flap command `beta_cmd` is positive trailing
 //! edge down, which pitches the wing nose-down: its moment per radian is negative.
 
+use crate::adaptive::{Adaptation, AdaptiveFlap, Estimates};
 use crate::schedule::FlapSchedule;
 use serde::{Deserialize, Serialize};
 
@@ -43,6 +44,9 @@ pub enum FlapLaw {
     /// gains of a [`FlapSchedule`] at the measured airspeed, interpolated linearly between its
     /// rows and held at the end rows outside them.
     Scheduled,
+    /// beta_cmd = u / M_beta with u the feedback-linearisation moment law whose pitch spring is
+    /// estimated online ([`crate::adaptive`]).
+    Adaptive,
 }
 
 /// The gains of the flap's state feedback (rad of beta_cmd per unit of each state).
@@ -226,6 +230,9 @@ pub struct ControllerParams {
     /// The flap command is clipped to [-beta_cmd_max, beta_cmd_max] (rad).
     #[serde(default = "default_flap_limit")]
     pub flap_limit: f64,
+    /// The adaptive flap law's own parameters (read with [`FlapLaw::Adaptive`] only).
+    #[serde(default)]
+    pub adaptation: Adaptation,
 }
 
 fn default_flap_gains() -> FlapGains {
@@ -265,6 +272,7 @@ impl Default for ControllerParams {
             flap_gains: DEFAULT_FLAP_GAINS,
             flap_moment: DEFAULT_FLAP_MOMENT,
             flap_limit: DEFAULT_FLAP_LIMIT,
+            adaptation: Adaptation::default(),
         }
     }
 }
@@ -311,6 +319,10 @@ impl ControllerParams {
         if self.flap_moment == 0.0 {
             return Err("parameter M_beta = 0: the flap must make a moment to be used".to_owned());
         }
+        if self.flap_law == FlapLaw::Adaptive {
+            self.adaptation
+                .validate(&crate::adaptive::initial_estimates(self))?;
+        }
         Ok(())
     }
 
@@ -345,6 +357,8 @@ impl ControllerParams {
             FlapLaw::StateFeedback => self.flap_gains.feedback(m),
             FlapLaw::FeedbackLinearisation => self.cancelling_moment(m) / self.flap_moment,
             FlapLaw::Scheduled => schedule.map_or(0.0, |s| s.command(m)),
+            // The adaptive law's command depends on its estimates: Controller asks it.
+            FlapLaw::Adaptive => 0.0,
         };
         command.clamp(-self.flap_limit, self.flap_limit)
     }
@@ -427,6 +441,9 @@ pub struct Controller {
     /// in the FMU state, so that a restored state needs no file).
     #[serde(default)]
     schedule: Option<FlapSchedule>,
+    /// The adaptive flap law of [`FlapLaw::Adaptive`], with its estimates.
+    #[serde(default)]
+    adaptive: Option<AdaptiveFlap>,
 }
 
 /// More internal steps than this in one communication step are refused: such a step is a
@@ -460,13 +477,35 @@ impl Controller {
 
     fn start(params: ControllerParams, schedule: Option<FlapSchedule>) -> Result<Self, String> {
         params.validate()?;
+        let adaptive = if params.flap_law == FlapLaw::Adaptive {
+            Some(AdaptiveFlap::new(params)?)
+        } else {
+            None
+        };
         Ok(Controller {
             params,
             time: 0.0,
             actuator_moment: 0.0,
             flap_command: 0.0,
             schedule,
+            adaptive,
         })
+    }
+
+    /// The adaptive flap law, with [`FlapLaw::Adaptive`].
+    #[must_use]
+    pub fn adaptive(&self) -> Option<&AdaptiveFlap> {
+        self.adaptive.as_ref()
+    }
+
+    /// The pitch-spring estimates (K_hat, Kz_hat): the adaptive law's, or, with any other
+    /// flap law, the fixed nominal ones every law assumes.
+    #[must_use]
+    pub fn estimates(&self) -> Estimates {
+        self.adaptive.as_ref().map_or_else(
+            || crate::adaptive::initial_estimates(&self.params),
+            AdaptiveFlap::estimates,
+        )
     }
 
     /// The gain schedule, if the controller has one.
@@ -525,10 +564,12 @@ impl Controller {
         if !m.is_finite() {
             return Err(format!("a measurement is not a finite number: {m:?}"));
         }
-        if self.params.flap_law == FlapLaw::Scheduled && !m.airspeed.is_finite() {
+        if matches!(self.params.flap_law, FlapLaw::Scheduled | FlapLaw::Adaptive)
+            && !m.airspeed.is_finite()
+        {
             return Err(format!(
-                "V_inf = {} m/s is not a finite number, and flap_law = scheduled interpolates \
-                 its gains in it",
+                "V_inf = {} m/s is not a finite number, and the flap law reads it (scheduled: \
+                 its gains; adaptive: its model of the wing)",
                 m.airspeed
             ));
         }
@@ -545,6 +586,13 @@ impl Controller {
                 p.controller_step
             ));
         }
+        // The adaptive law first: it is the only part that can refuse the step, and a refused
+        // step must leave the controller as it was. The moment it is told is the one the
+        // actuator holds on the wing over this step.
+        if let Some(law) = self.adaptive.as_mut() {
+            law.advance(interval, m, self.actuator_moment)?;
+        }
+        let p = &self.params;
         let (n, h) = substeps(interval, p.controller_step);
         let on_target = p.saturate(p.command(m));
         let mut moment = self.actuator_moment;
@@ -554,10 +602,10 @@ impl Controller {
             moment = lag(moment, target, h, p.actuator_time_constant);
         }
         self.actuator_moment = moment;
-        self.flap_command = if p.is_on(self.time) {
-            p.flap_command(m, self.schedule.as_ref())
-        } else {
-            0.0
+        self.flap_command = match &self.adaptive {
+            Some(law) => law.flap_command(),
+            None if p.is_on(self.time) => p.flap_command(m, self.schedule.as_ref()),
+            None => 0.0,
         };
         self.time += interval;
         Ok(())

@@ -75,6 +75,8 @@ pub struct ControllerOutputs {
     pub demand: f64,
     /// The flap command (rad), for the wing's `beta_cmd`.
     pub flap_command: f64,
+    /// The pitch-spring estimates the flap law works with ([`Controller::estimates`]).
+    pub estimates: adaptive::Estimates,
 }
 
 /// What the documentation page says before the table.
@@ -108,7 +110,18 @@ the FMU's resources folder, absolute paths as they are; empty: resources/flap_sc
 read and checked at initialization: one row per airspeed, seven comma-separated numbers V_inf \
 [m/s], Kb_y, Kb_alpha, Kb_ydot, Kb_alphadot, Kb_beta, Kb_betadot, at least two rows with \
 strictly increasing speeds; lines starting with # are comments. The other laws ignore V_inf \
-and never read the table.</p>";
+and never read the table.</p>\n\
+<p>Adaptive flap law (flap_law = adaptive): the flap's feedback linearisation with the pitch \
+spring estimated online, beta_cmd = ((K_alpha_hat - K_alpha_wing) alpha + K_alpha_hat zeta_hat \
+alpha^3 - (K_a alpha + K_ad alpha_dot + K_y y + K_yd y_dot)) / M_beta. The estimates (outputs \
+K_alpha_hat, zeta_hat; they start at K_alpha_wing, zeta_wing) come from a least-squares \
+identification on the pitch equation of the nominal wing (the library's default wing with the \
+inertia I_nominal, quasi-steady aerodynamics at V_inf: connect V_inf), with the forgetting time \
+T_identification, kept in the box [K_alpha_min, K_alpha_max] x [K_zeta_min, K_zeta_max]; it only \
+reads, so it learns before t_on too. Optional: Ko et al.'s tracking term (gamma_K, gamma_Kzeta, \
+lambda_adaptive; 0 by default) and a probing signal of amplitude beta_probe for persistent \
+excitation. An external load the controller does not know (a gust, a moment not from its own \
+M_cmd) biases the estimates; the box bounds them.</p>";
 
 impl TandemModel for PitchControllerFmu {
     type Parameters = Parameters;
@@ -170,6 +183,7 @@ impl TandemModel for PitchControllerFmu {
             actuator_moment: self.controller.actuator_moment(),
             demand: self.controller.demand(inputs),
             flap_command: self.controller.flap_command(),
+            estimates: self.controller.estimates(),
         }
     }
 
@@ -180,6 +194,18 @@ impl TandemModel for PitchControllerFmu {
             (_, Some(schedule)) => schedule.check()?,
             (FlapLaw::Scheduled, None) => {
                 return Err("flap_law = scheduled, but the state has no gain schedule".to_owned())
+            }
+            (_, None) => {}
+        }
+        match (c.params().flap_law, c.adaptive()) {
+            (FlapLaw::Adaptive, Some(law)) => law.check()?,
+            (FlapLaw::Adaptive, None) => {
+                return Err("flap_law = adaptive, but the state has no adaptive law".to_owned())
+            }
+            (_, Some(_)) => {
+                return Err(
+                    "the state has an adaptive law, but flap_law is not adaptive".to_owned(),
+                )
             }
             (_, None) => {}
         }

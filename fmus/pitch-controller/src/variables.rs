@@ -47,6 +47,11 @@ pub static FLAP_LAW_TYPE: Enumeration = Enumeration {
             4,
             "the state feedback with gains interpolated in V_inf from the table flap_schedule",
         ),
+        (
+            "adaptive",
+            5,
+            "feedback linearisation through the flap with the pitch spring estimated online (K_alpha_hat, zeta_hat)",
+        ),
     ],
 };
 
@@ -86,6 +91,7 @@ fn flap_law_value(p: &Parameters) -> f64 {
         FlapLaw::StateFeedback => 2.0,
         FlapLaw::FeedbackLinearisation => 3.0,
         FlapLaw::Scheduled => 4.0,
+        FlapLaw::Adaptive => 5.0,
     }
 }
 
@@ -94,6 +100,7 @@ fn set_flap_law(p: &mut Parameters, v: f64) {
         2.0 => FlapLaw::StateFeedback,
         3.0 => FlapLaw::FeedbackLinearisation,
         4.0 => FlapLaw::Scheduled,
+        5.0 => FlapLaw::Adaptive,
         _ => FlapLaw::Off,
     };
 }
@@ -107,7 +114,7 @@ fn set_law(p: &mut Parameters, v: f64) {
 }
 
 /// Number of variables in the table.
-pub const COUNT: usize = 32;
+pub const COUNT: usize = 45;
 
 /// The table: inputs, outputs, then parameters. The value reference of each is its index.
 #[rustfmt::skip]
@@ -173,7 +180,7 @@ pub static VARIABLES: [Var; COUNT] = [
         .depends_on(Dependencies::Nothing)
         .initially_depends_on(Dependencies::Nothing)
         .displayed("deg"),
-    parameter("flap_law", None, "Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3, scheduled = 4",
+    parameter("flap_law", None, "Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3, scheduled = 4, adaptive = 5",
         flap_law_value, set_flap_law).enumeration(&FLAP_LAW_TYPE),
     // rad/m and s/m are not in the layer's unit catalogue either: in the descriptions.
     parameter("Kb_y", None, "Flap gain on plunge: rad of beta_cmd per m of y, in rad/m",
@@ -200,6 +207,48 @@ pub static VARIABLES: [Var; COUNT] = [
     Variable::new("flap_schedule", None,
         "Gain table of flap_law = scheduled, read at initialization: a file name, relative names in the FMU's resources folder, absolute paths as they are; empty: the default table flap_schedule.csv in the resources folder",
         Binding::Text { get: |p: &Parameters| &p.flap_schedule, set: |p: &mut Parameters, v| v.clone_into(&mut p.flap_schedule) }),
+    // The adaptive flap law (SPEC section 10, src/adaptive.rs), appended in turn. Its
+    // estimates are states: they depend on no input at a communication point.
+    Variable::new("K_alpha_hat", Some("N.m/rad"),
+        "The pitch stiffness the flap law assumes: the adaptive law's estimate of K_alpha; K_alpha_wing with the other laws",
+        Binding::Output(|o: &ControllerOutputs| o.estimates.stiffness))
+        .depends_on(Dependencies::Nothing)
+        .initially_depends_on(Dependencies::Nothing),
+    Variable::new("zeta_hat", Some("1/rad2"),
+        "The pitch hardening the flap law assumes: the adaptive law's estimate of zeta; zeta_wing with the other laws",
+        Binding::Output(|o: &ControllerOutputs| o.estimates.hardening()))
+        .depends_on(Dependencies::Nothing)
+        .initially_depends_on(Dependencies::Nothing),
+    parameter("I_nominal", Some("kg.m2"),
+        "The wing's pitch inertia I_e as the adaptive law assumes it (its identification's model of the wing), > 0",
+        |p| p.controller.adaptation.nominal_inertia, |p, v| p.controller.adaptation.nominal_inertia = v).non_negative(),
+    parameter("lambda_adaptive", Some("1/s"),
+        "The adaptive law's tracking error s = alpha_dot + lambda_adaptive alpha, >= 0",
+        |p| p.controller.adaptation.error_weight, |p, v| p.controller.adaptation.error_weight = v).non_negative(),
+    parameter("gamma_K", None,
+        "Tracking-term adaptation rate of K_alpha_hat, K_hat' = -gamma_K alpha s / I_nominal, >= 0 (0: identification alone)",
+        |p| p.controller.adaptation.stiffness_rate, |p, v| p.controller.adaptation.stiffness_rate = v).non_negative(),
+    parameter("gamma_Kzeta", None,
+        "Tracking-term adaptation rate of the cubic stiffness, (K zeta)_hat' = -gamma_Kzeta alpha^3 s / I_nominal, >= 0",
+        |p| p.controller.adaptation.cubic_stiffness_rate, |p, v| p.controller.adaptation.cubic_stiffness_rate = v).non_negative(),
+    parameter("K_alpha_min", Some("N.m/rad"), "Lower bound of the estimate of K_alpha, > 0",
+        |p| p.controller.adaptation.lower.stiffness, |p, v| p.controller.adaptation.lower.stiffness = v).non_negative(),
+    parameter("K_alpha_max", Some("N.m/rad"), "Upper bound of the estimate of K_alpha",
+        |p| p.controller.adaptation.upper.stiffness, |p, v| p.controller.adaptation.upper.stiffness = v).non_negative(),
+    parameter("K_zeta_min", Some("N.m/rad3"), "Lower bound of the estimate of the cubic stiffness K_alpha zeta, >= 0",
+        |p| p.controller.adaptation.lower.cubic_stiffness, |p, v| p.controller.adaptation.lower.cubic_stiffness = v).non_negative(),
+    parameter("K_zeta_max", Some("N.m/rad3"), "Upper bound of the estimate of the cubic stiffness K_alpha zeta",
+        |p| p.controller.adaptation.upper.cubic_stiffness, |p, v| p.controller.adaptation.upper.cubic_stiffness = v).non_negative(),
+    parameter("T_identification", Some("s"),
+        "Forgetting time of the adaptive law's least-squares identification of the pitch spring, >= 0 (0: no identification)",
+        |p| p.controller.adaptation.identification_time, |p, v| p.controller.adaptation.identification_time = v).non_negative(),
+    parameter("freeze_when_clipped", None,
+        "Whether the adaptive law's tracking term stops while the flap command is clipped",
+        |p| f64::from(u8::from(p.controller.adaptation.freeze_when_clipped)),
+        |p, v| p.controller.adaptation.freeze_when_clipped = v != 0.0).boolean(),
+    parameter("beta_probe", Some("rad"),
+        "Amplitude of the adaptive law's probing signal, a sum of sinusoids at 1.3, 2.9 and 4.7 Hz added to beta_cmd while on, which excites the wing for the identification, >= 0 (0: none)",
+        |p| p.controller.adaptation.probe_amplitude, |p, v| p.controller.adaptation.probe_amplitude = v).non_negative().displayed("deg"),
 ];
 
 #[cfg(test)]
@@ -236,7 +285,8 @@ mod tests {
                 ("none", 1),
                 ("state_feedback", 2),
                 ("feedback_linearisation", 3),
-                ("scheduled", 4)
+                ("scheduled", 4),
+                ("adaptive", 5)
             ]
         );
     }

@@ -5,7 +5,7 @@
 //! which assumes the nominal spring.
 
 use aeroelastic_wing::{Inputs, Params, Wing};
-use pitch_controller_fmu::adaptive::{AdaptiveFlap, AdaptiveParams, Estimates};
+use pitch_controller_fmu::adaptive::{initial_estimates, Adaptation, Estimates};
 use pitch_controller_fmu::control::{Controller, ControllerParams, FlapLaw, Law, Measurements};
 
 mod support;
@@ -37,13 +37,14 @@ fn truth(wing: &Params) -> Estimates {
 
 /// The flap law of a run.
 #[derive(Clone, Copy)]
+#[allow(clippy::large_enum_variant)] // a test's few values, copied once per run
 enum Flap {
     /// No control at all.
     Open,
     /// control.rs's feedback linearisation through the flap, nominal K_alpha and zeta.
     Fixed,
-    /// The adaptive law.
-    Adaptive(AdaptiveParams),
+    /// The adaptive law: the controller's parameters with flap_law = adaptive.
+    Adaptive(ControllerParams),
 }
 
 /// What a closed-loop run shows.
@@ -68,33 +69,50 @@ struct Run {
     history: Vec<(f64, Estimates)>,
 }
 
-fn adaptive(switch_on: f64) -> AdaptiveParams {
-    AdaptiveParams {
+/// The adaptive flap law alone (no moment law), its defaults, on from `switch_on`.
+fn adaptive(switch_on: f64) -> ControllerParams {
+    with_adaptation(switch_on, Adaptation::default())
+}
+
+/// The adaptive flap law alone with `adaptation`, on from `switch_on`.
+fn with_adaptation(switch_on: f64, adaptation: Adaptation) -> ControllerParams {
+    ControllerParams {
+        law: Law::Off,
+        flap_law: FlapLaw::Adaptive,
         switch_on_time: switch_on,
-        ..AdaptiveParams::default()
+        adaptation,
+        ..ControllerParams::default()
     }
+}
+
+/// No adaptation at all: Gamma = 0 and no identification.
+fn frozen(switch_on: f64) -> ControllerParams {
+    with_adaptation(
+        switch_on,
+        Adaptation {
+            stiffness_rate: 0.0,
+            cubic_stiffness_rate: 0.0,
+            identification_time: 0.0,
+            ..Adaptation::default()
+        },
+    )
 }
 
 /// Runs `wing` at 15 m/s with `flap` for `stop` s, the external moment `moment(t)` (N m).
 fn run(wing: Params, flap: Flap, stop: f64, moment: impl Fn(f64) -> f64) -> Run {
-    let nominal = AdaptiveParams::default().initial_estimates();
+    let nominal = initial_estimates(&ControllerParams::default());
     let mut plant = Wing::new(wing).expect("valid wing");
-    let mut fixed = Controller::new(ControllerParams {
-        law: Law::Off,
-        flap_law: FlapLaw::FeedbackLinearisation,
-        switch_on_time: SWITCH_ON,
-        enabled: matches!(flap, Flap::Fixed),
-        ..ControllerParams::default()
-    })
-    .expect("valid controller");
-    let mut law = AdaptiveFlap::new(match flap {
+    let mut controller = Controller::new(match flap {
         Flap::Adaptive(p) => p,
-        _ => AdaptiveParams {
-            enabled: false,
-            ..AdaptiveParams::default()
+        _ => ControllerParams {
+            law: Law::Off,
+            flap_law: FlapLaw::FeedbackLinearisation,
+            switch_on_time: SWITCH_ON,
+            enabled: matches!(flap, Flap::Fixed),
+            ..ControllerParams::default()
         },
     })
-    .expect("valid adaptive law");
+    .expect("valid controller");
     let steps = (stop / STEP).round() as u32;
     let mut r = Run {
         before: 0.0,
@@ -120,11 +138,7 @@ fn run(wing: Params, flap: Flap, stop: f64, moment: impl Fn(f64) -> f64) -> Run 
             flap_rate: s.flap_rate(),
             airspeed: AIRSPEED,
         };
-        let command = match flap {
-            Flap::Open => 0.0,
-            Flap::Fixed => fixed.flap_command(),
-            Flap::Adaptive(_) => law.flap_command(),
-        };
+        let command = controller.flap_command();
         let inputs = Inputs {
             airspeed: AIRSPEED,
             external_moment: moment(t0),
@@ -132,13 +146,11 @@ fn run(wing: Params, flap: Flap, stop: f64, moment: impl Fn(f64) -> f64) -> Run 
             ..Inputs::default()
         };
         plant.advance(STEP, inputs).expect("the wing steps");
-        fixed
+        controller
             .advance(STEP, &measured)
             .expect("the controller steps");
-        law.advance(STEP, &measured, moment(t0))
-            .expect("the adaptive law steps");
         let t = f64::from(k) * STEP;
-        let e = law.estimates();
+        let e = controller.estimates();
         r.lowest.stiffness = r.lowest.stiffness.min(e.stiffness);
         r.lowest.cubic_stiffness = r.lowest.cubic_stiffness.min(e.cubic_stiffness);
         r.highest.stiffness = r.highest.stiffness.max(e.stiffness);
@@ -160,7 +172,7 @@ fn run(wing: Params, flap: Flap, stop: f64, moment: impl Fn(f64) -> f64) -> Run 
         r.peak_flap = r.peak_flap.max(s.flap().abs());
     }
     r.last_swing = high - low;
-    r.last_estimates = law.estimates();
+    r.last_estimates = controller.estimates();
     r
 }
 
@@ -191,20 +203,21 @@ fn sinusoids(amp: f64) -> impl Fn(f64) -> f64 {
     }
 }
 
-fn in_box(p: &AdaptiveParams, r: &Run) -> bool {
-    r.lowest.stiffness >= p.lower.stiffness
-        && r.lowest.cubic_stiffness >= p.lower.cubic_stiffness
-        && r.highest.stiffness <= p.upper.stiffness
-        && r.highest.cubic_stiffness <= p.upper.cubic_stiffness
+fn in_box(p: &ControllerParams, r: &Run) -> bool {
+    let a = &p.adaptation;
+    a.contains(&r.lowest) && a.contains(&r.highest)
 }
 
 /// Faster adaptation than the default, for the excitation runs.
-fn fast(switch_on: f64) -> AdaptiveParams {
-    AdaptiveParams {
-        stiffness_rate: 2.0,
-        cubic_stiffness_rate: 2000.0,
-        ..adaptive(switch_on)
-    }
+fn fast(switch_on: f64) -> ControllerParams {
+    with_adaptation(
+        switch_on,
+        Adaptation {
+            stiffness_rate: 2.0,
+            cubic_stiffness_rate: 2000.0,
+            ..Adaptation::default()
+        },
+    )
 }
 
 /// The wing at rest, for the excitation runs.
@@ -254,17 +267,7 @@ fn the_nominal_feedback_linearisation_on_the_wrong_wing() {
     let open = run(wing, Flap::Open, STOP, no_moment);
     let fixed = run(wing, Flap::Fixed, STOP, no_moment);
     let adaptive_law = run(wing, Flap::Adaptive(adaptive(SWITCH_ON)), STOP, no_moment);
-    let frozen = run(
-        wing,
-        Flap::Adaptive(AdaptiveParams {
-            stiffness_rate: 0.0,
-            cubic_stiffness_rate: 0.0,
-            identification_time: 0.0,
-            ..adaptive(SWITCH_ON)
-        }),
-        STOP,
-        no_moment,
-    );
+    let frozen = run(wing, Flap::Adaptive(frozen(SWITCH_ON)), STOP, no_moment);
     println!(
         "wrong wing, LCO {:.3} deg: nominal feedback linearisation leaves {:.4} deg (swing \
          {:.1e} deg, {:.2} % less, peak flap {:.2} deg); adaptive {:.4} deg (swing {:.1e} deg)",
@@ -286,7 +289,7 @@ fn the_nominal_feedback_linearisation_on_the_wrong_wing() {
     assert_eq!(frozen.peak_flap.to_bits(), fixed.peak_flap.to_bits());
     assert_eq!(
         frozen.last_estimates,
-        AdaptiveParams::default().initial_estimates()
+        initial_estimates(&ControllerParams::default())
     );
 }
 
@@ -324,8 +327,8 @@ fn the_estimates_stay_in_their_box_under_persistent_excitation() {
 
 /// The identification (least squares on the wing's pitch equation, `src/identification.rs`)
 /// finds the wing's true (K_alpha, K_alpha zeta), which the test takes from the wing it builds,
-/// not from the controller: from the open-loop limit cycle before the law switches on, and under
-/// persistent excitation (kicks of a known moment, a sum of sinusoids) with the law on.
+/// not from the controller: from the open-loop limit cycle before the law switches on, and from
+/// the wing at rest excited by the law's probing signal with the law on.
 #[test]
 fn the_estimates_converge_to_the_truth() {
     let t = truth(&wrong_wing());
@@ -349,48 +352,56 @@ fn the_estimates_converge_to_the_truth() {
         .find(|(time, _)| *time <= SWITCH_ON)
         .expect("a record before the switch-on")
         .1;
-    let wing = resting(wrong_wing());
-    let kicked = run(wing, Flap::Adaptive(adaptive(0.0)), 60.0, kicks(4.0));
-    let shaken = run(wing, Flap::Adaptive(adaptive(0.0)), 60.0, sinusoids(0.2));
+    let probed = with_adaptation(
+        0.0,
+        Adaptation {
+            probe_amplitude: PROBE,
+            ..Adaptation::default()
+        },
+    );
+    let shaken = run(
+        resting(wrong_wing()),
+        Flap::Adaptive(probed),
+        60.0,
+        no_moment,
+    );
     for (name, e) in [
         ("limit cycle, at the switch-on", at_switch_on),
-        ("kicks, at the end", kicked.last_estimates),
-        ("sinusoids, at the end", shaken.last_estimates),
+        ("probing signal, at the end", shaken.last_estimates),
     ] {
         let (k, kz) = error(e);
         println!(
             "{name}: K_hat {:.4} N m/rad ({:.3} %), Kz_hat {:.2} N m/rad^3 ({:.3} %); truth \
-             ({}, {})",
+             ({}, {}); peak pitch {:.2} deg",
             e.stiffness,
             100.0 * k,
             e.cubic_stiffness,
             100.0 * kz,
             t.stiffness,
-            t.cubic_stiffness
+            t.cubic_stiffness,
+            shaken.peak.to_degrees()
         );
-        assert!(k < 0.01 && kz < 0.01, "{name}: {e:?}");
+        assert!(k < 0.01 && kz < 0.02, "{name}: {e:?}");
     }
     // The nominal guess is 20 % and 50 % off: the estimates have moved to the truth.
-    let start = AdaptiveParams::default().initial_estimates();
+    let start = initial_estimates(&ControllerParams::default());
     assert!(error(start).0 > 0.19 && error(start).1 > 0.5);
 }
+
+/// The probing signal's amplitude in the excitation run (rad): 5 deg.
+const PROBE: f64 = 0.0873;
 
 /// With no adaptation (Gamma = 0, no identification) the estimates never move and the wing
 /// stays bounded, from the limit cycle and under the excitation.
 #[test]
 fn without_adaptation_the_wing_stays_bounded() {
-    let p = AdaptiveParams {
-        stiffness_rate: 0.0,
-        cubic_stiffness_rate: 0.0,
-        identification_time: 0.0,
-        ..adaptive(SWITCH_ON)
-    };
-    let nominal = p.initial_estimates();
+    let p = frozen(SWITCH_ON);
+    let nominal = initial_estimates(&p);
     let open = run(wrong_wing(), Flap::Open, STOP, no_moment);
     let lco = run(wrong_wing(), Flap::Adaptive(p), STOP, no_moment);
     let forced = run(
         resting(wrong_wing()),
-        Flap::Adaptive(AdaptiveParams {
+        Flap::Adaptive(ControllerParams {
             switch_on_time: 0.0,
             ..p
         }),

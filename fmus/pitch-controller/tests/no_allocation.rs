@@ -41,7 +41,7 @@ fn allocations_while_stepping(flap_law: f64) -> usize {
         "V_inf",
     ]
     .map(vr);
-    let outputs = ["M_cmd", "M_demand", "beta_cmd"].map(vr);
+    let outputs = ["M_cmd", "M_demand", "beta_cmd", "K_alpha_hat", "zeta_hat"].map(vr);
     let h = 1.0 / 1024.0;
     let mut sum = 0.0;
     let before = allocations();
@@ -67,7 +67,7 @@ fn allocations_while_stepping(flap_law: f64) -> usize {
 
 #[test]
 fn stepping_allocates_nothing_with_any_flap_law() {
-    for flap_law in [1.0, 2.0, 3.0, 4.0] {
+    for flap_law in [1.0, 2.0, 3.0, 4.0, 5.0] {
         assert_eq!(
             allocations_while_stepping(flap_law),
             0,
