@@ -27,6 +27,7 @@ pub mod analysis;
 pub mod continuation;
 pub mod linear;
 pub mod model;
+pub mod noise;
 pub mod params;
 pub mod solver;
 pub mod sweep;

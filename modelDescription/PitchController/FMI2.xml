@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PitchController"
-  guid="{0060a321-406b-074f-5dba-d041e6972457}"
+  guid="{9779fe3d-74a1-d655-65c1-48aedf1f7a31}"
   description="Pitch-moment controller for the aeroelastic wing: linear state feedback or feedback linearisation of the cubic pitch spring, with a saturated first-order actuator"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -268,6 +268,22 @@
     <!-- index 45 -->
     <ScalarVariable name="beta_probe" valueReference="44" description="Amplitude of the adaptive law's probing signal, a sum of sinusoids at 1.3, 2.9 and 4.7 Hz added to beta_cmd while on, which excites the wing for the identification, &gt;= 0 (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="encoder_resolution" valueReference="45" description="Resolution of the pitch and flap encoders: alpha and beta are read rounded to a multiple of it, &gt;= 0 (0: exact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="rate_noise" valueReference="46" description="Standard deviation of the white noise on the measured alpha_dot and beta_dot, &gt;= 0 (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="plunge_rate_noise" valueReference="47" description="Standard deviation of the white noise on the measured y_dot, &gt;= 0 (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0" min="0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="noise_seed" valueReference="48" description="Seed of the sensor noise, an integer from 0 to 2^53 - 1" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0" max="9007199254740991"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

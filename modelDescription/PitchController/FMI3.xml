@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="PitchController"
-  instantiationToken="{0060a321-406b-074f-5dba-d041e6972457}"
+  instantiationToken="{9779fe3d-74a1-d655-65c1-48aedf1f7a31}"
   description="Pitch-moment controller for the aeroelastic wing: linear state feedback or feedback linearisation of the cubic pitch spring, with a saturated first-order actuator"
   author="AeroelasticWing contributors"
   version="0.1.0"
@@ -81,6 +81,7 @@
     <Float64Type name="kg.m2" unit="kg.m2"/>
     <Float64Type name="1/s" unit="1/s"/>
     <Float64Type name="N.m/rad3" unit="N.m/rad3"/>
+    <Float64Type name="rad/s" unit="rad/s"/>
     <EnumerationType name="ControlLaw" description="Control law of the pitch moment">
       <Item name="linear" value="1" description="linear state feedback u = -(K_a alpha + K_ad alpha_dot + K_y y + K_yd y_dot)"/>
       <Item name="feedback_linearisation" value="2" description="u = K_alpha_wing zeta_wing alpha^3 (cancels the cubic pitch spring) plus the linear law"/>
@@ -151,6 +152,10 @@
     <Float64 name="T_identification" valueReference="42" description="Forgetting time of the adaptive law's least-squares identification of the pitch spring, &gt;= 0 (0: no identification)" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="20" min="0"/>
     <Boolean name="freeze_when_clipped" valueReference="43" description="Whether the adaptive law's tracking term stops while the flap command is clipped" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Float64 name="beta_probe" valueReference="44" description="Amplitude of the adaptive law's probing signal, a sum of sinusoids at 1.3, 2.9 and 4.7 Hz added to beta_cmd while on, which excites the wing for the identification, &gt;= 0 (0: none)" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0" min="0"/>
+    <Float64 name="encoder_resolution" valueReference="45" description="Resolution of the pitch and flap encoders: alpha and beta are read rounded to a multiple of it, &gt;= 0 (0: exact)" causality="parameter" variability="fixed" initial="exact" declaredType="rad shown in deg" start="0" min="0"/>
+    <Float64 name="rate_noise" valueReference="46" description="Standard deviation of the white noise on the measured alpha_dot and beta_dot, &gt;= 0 (0: none)" causality="parameter" variability="fixed" initial="exact" declaredType="rad/s" start="0" min="0"/>
+    <Float64 name="plunge_rate_noise" valueReference="47" description="Standard deviation of the white noise on the measured y_dot, &gt;= 0 (0: none)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" start="0" min="0"/>
+    <Float64 name="noise_seed" valueReference="48" description="Seed of the sensor noise, an integer from 0 to 2^53 - 1" causality="parameter" variability="fixed" initial="exact" start="0" min="0" max="9007199254740991"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="4" dependencies=""/>

@@ -17,7 +17,8 @@
 #![warn(missing_docs)]
 
 pub mod gust;
-pub mod noise;
+/// The seeded white noise, the wing library's (shared with the controller's sensor noise).
+pub use aeroelastic_wing::noise;
 pub mod turbulence;
 pub mod variables;
 

@@ -11,6 +11,7 @@
 
 use crate::adaptive::{Adaptation, AdaptiveFlap, Estimates};
 use crate::schedule::FlapSchedule;
+use crate::sensors::Sensors;
 use serde::{Deserialize, Serialize};
 
 /// Which control law computes the command.
@@ -233,6 +234,9 @@ pub struct ControllerParams {
     /// The adaptive flap law's own parameters (read with [`FlapLaw::Adaptive`] only).
     #[serde(default)]
     pub adaptation: Adaptation,
+    /// The input stage: encoders and rate noise, off by default.
+    #[serde(default)]
+    pub sensors: Sensors,
 }
 
 fn default_flap_gains() -> FlapGains {
@@ -273,6 +277,7 @@ impl Default for ControllerParams {
             flap_moment: DEFAULT_FLAP_MOMENT,
             flap_limit: DEFAULT_FLAP_LIMIT,
             adaptation: Adaptation::default(),
+            sensors: Sensors::default(),
         }
     }
 }
@@ -319,6 +324,7 @@ impl ControllerParams {
         if self.flap_moment == 0.0 {
             return Err("parameter M_beta = 0: the flap must make a moment to be used".to_owned());
         }
+        self.sensors.validate()?;
         if self.flap_law == FlapLaw::Adaptive {
             self.adaptation
                 .validate(&crate::adaptive::initial_estimates(self))?;
@@ -444,6 +450,9 @@ pub struct Controller {
     /// The adaptive flap law of [`FlapLaw::Adaptive`], with its estimates.
     #[serde(default)]
     adaptive: Option<AdaptiveFlap>,
+    /// The number of samples taken so far: the index of the sensors' noise.
+    #[serde(default)]
+    samples: u64,
 }
 
 /// More internal steps than this in one communication step are refused: such a step is a
@@ -489,6 +498,7 @@ impl Controller {
             flap_command: 0.0,
             schedule,
             adaptive,
+            samples: 0,
         })
     }
 
@@ -543,14 +553,15 @@ impl Controller {
     #[must_use]
     pub fn demand(&self, m: &Measurements) -> f64 {
         if self.params.is_on(self.time) {
-            self.params.command(m)
+            self.params
+                .command(&self.params.sensors.read(m, self.samples))
         } else {
             0.0
         }
     }
 
     /// Advances by `interval` with the measurements `m` held (sampled at the start of the
-    /// communication step), in n = ceil(interval / h_controller) equal internal steps: at the
+    /// communication step, through the input stage [`Sensors`]), in n = ceil(interval / h_controller) equal internal steps: at the
     /// start of each the controller decides whether it is on, the actuator's target is the
     /// saturated command (or 0 while off), and the lag is integrated exactly to its end.
     ///
@@ -586,6 +597,8 @@ impl Controller {
                 p.controller_step
             ));
         }
+        // What the laws read: the wing's states through the input stage.
+        let m = &p.sensors.read(m, self.samples);
         // The adaptive law first: it is the only part that can refuse the step, and a refused
         // step must leave the controller as it was. The moment it is told is the one the
         // actuator holds on the wing over this step.
@@ -608,6 +621,7 @@ impl Controller {
             None => 0.0,
         };
         self.time += interval;
+        self.samples += 1;
         Ok(())
     }
 }

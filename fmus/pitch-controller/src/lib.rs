@@ -11,6 +11,7 @@ pub mod adaptive;
 pub mod control;
 pub mod identification;
 pub mod schedule;
+pub mod sensors;
 pub mod variables;
 
 use control::{Controller, ControllerParams, FlapLaw, Measurements};

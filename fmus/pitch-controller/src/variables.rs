@@ -114,7 +114,7 @@ fn set_law(p: &mut Parameters, v: f64) {
 }
 
 /// Number of variables in the table.
-pub const COUNT: usize = 45;
+pub const COUNT: usize = 49;
 
 /// The table: inputs, outputs, then parameters. The value reference of each is its index.
 #[rustfmt::skip]
@@ -249,6 +249,18 @@ pub static VARIABLES: [Var; COUNT] = [
     parameter("beta_probe", Some("rad"),
         "Amplitude of the adaptive law's probing signal, a sum of sinusoids at 1.3, 2.9 and 4.7 Hz added to beta_cmd while on, which excites the wing for the identification, >= 0 (0: none)",
         |p| p.controller.adaptation.probe_amplitude, |p, v| p.controller.adaptation.probe_amplitude = v).non_negative().displayed("deg"),
+    // The input stage (src/sensors.rs), off by default, appended in turn.
+    parameter("encoder_resolution", Some("rad"),
+        "Resolution of the pitch and flap encoders: alpha and beta are read rounded to a multiple of it, >= 0 (0: exact)",
+        |p| p.controller.sensors.encoder_resolution, |p, v| p.controller.sensors.encoder_resolution = v).non_negative().displayed("deg"),
+    parameter("rate_noise", Some("rad/s"),
+        "Standard deviation of the white noise on the measured alpha_dot and beta_dot, >= 0 (0: none)",
+        |p| p.controller.sensors.angular_rate_noise, |p, v| p.controller.sensors.angular_rate_noise = v).non_negative(),
+    parameter("plunge_rate_noise", Some("m/s"),
+        "Standard deviation of the white noise on the measured y_dot, >= 0 (0: none)",
+        |p| p.controller.sensors.plunge_rate_noise, |p, v| p.controller.sensors.plunge_rate_noise = v).non_negative(),
+    parameter("noise_seed", None, "Seed of the sensor noise, an integer from 0 to 2^53 - 1",
+        |p| p.controller.sensors.seed, |p, v| p.controller.sensors.seed = v).bounded(Some(0.0), Some(crate::sensors::MAX_SEED)),
 ];
 
 #[cfg(test)]
