@@ -1,4 +1,6 @@
 //! What the closed-loop tests of the controller share: the case of `examples/closed_loop.*`.
+// Each test binary that includes this module uses its own part of it.
+#![allow(dead_code)]
 
 use aeroelastic_wing::Params;
 
