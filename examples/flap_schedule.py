@@ -11,8 +11,15 @@ with `--unsteady`), so nothing is dropped and the reduction is exact (checked in
 
 Design. Continuous LQR, beta_cmd = -K x minimising the integral of x'Qx + R beta_cmd^2
 (`control.lqr`), with Bryson's weights (WEIGHTS): Q = diag(1/y_m^2, 1/alpha_m^2, 0, 0, 0, 0),
-R = 1/beta_m^2. They are those of `flap_lqr.py`'s "flutter" design, so the row at 15 m/s is the
-controller's DEFAULT_FLAP_GAINS to their four figures. The Riccati solution depends analytically
+R = 1/beta_m^2, with 20 mm of plunge, 3 deg of pitch and 15 deg of flap. The controller's fixed
+DEFAULT_FLAP_GAINS (`flap_lqr.py`'s "flutter" design at 15 m/s) allow 5 deg of pitch: enough to
+stop a 14 deg limit cycle at one speed, but across the envelope run in turbulence (issue 22 item
+4, closed_loop.py ENVELOPE_LAWS) a schedule with 5 deg leaves 0.53 of the RMS pitch of the best
+fixed law where the target is 0.5, mostly from 5 to 20 m/s where those weights ask little of the
+flap. With 3 deg it leaves 0.35 (peak 0.29) with the flap below 2 deg, and the margins at 1 ms
+keep the targets (docs/control.md); 2 deg would cut the RMS further but costs phase and delay
+margin at a 5 ms sample period (29 deg and 6.3 ms at 28 m/s against 34 deg and 8.5 ms). The
+Riccati solution depends analytically
 on (A, B) while (A, B) stays stabilisable, which it does through V_reversal (the flap's lift
 vanishes there, its moment does not), so the gains vary smoothly through it.
 
@@ -38,8 +45,9 @@ that closes the phase gap at a gain crossover, min over crossovers of (PM mod 36
 Grid (GRID). 0.5 to 30 m/s, chosen by the interpolation error: halfway between rows the
 interpolated gains are within 0.5 % of each gain's largest value in the table of a fresh design
 there (`interpolation_error`). The gains bend most below 10 m/s, where the flap's loads grow
-from nothing as V^2, hence rows every 0.5 m/s up to 7 m/s; around V_reversal = 12.03 m/s and
-the flutter speed 13.58 m/s they are nearly linear in V (0.1 % with rows 1 m/s apart), and the
+from nothing as V^2, hence rows every 0.5 m/s up to 7.5 m/s and one at 0.75 m/s; around
+V_reversal = 12.03 m/s and the flutter speed 13.58 m/s they are nearly linear in V (0.1 % with
+rows 1 m/s apart), and the
 0.5 m/s rows from 12 to 14 m/s are there only so that the table holds both neighbourhoods. The FMU
 interpolates linearly between rows and holds the end rows outside; `interpolated_gains` does
 the same, and the margins and the closed loop's stability are also computed with the
@@ -76,10 +84,11 @@ FIGURES = ROOT / "docs" / "figures"
 MARGINS_BEGIN = "<!-- flap_schedule.py margins: begin -->"
 MARGINS_END = "<!-- flap_schedule.py margins: end -->"
 
-#: The design speeds (m/s): 0.5 m/s apart up to 7 m/s, where the gains bend most, and from 12
-#: to 14 m/s, around V_reversal and V_flutter; wider elsewhere. 15 m/s is the default gains' row.
-GRID = np.array([0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 8, 9, 10, 11, 12, 12.5,
-                 13, 13.5, 14, 15, 16, 17, 18, 20, 22, 24, 26, 28, 30], dtype=float)
+#: The design speeds (m/s): 0.5 m/s apart up to 7.5 m/s, where the gains bend most (with 0.75,
+#: where they bend most of all), and from 12 to 14 m/s, around V_reversal and V_flutter; wider
+#: elsewhere.
+GRID = np.array([0.5, 0.75, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 9, 10, 11, 12,
+                 12.5, 13, 13.5, 14, 15, 16, 17, 18, 20, 22, 24, 26, 28, 30], dtype=float)
 #: Halfway between the rows: where linear interpolation is furthest from the designs.
 MIDPOINTS = 0.5 * (GRID[1:] + GRID[:-1])
 #: The fine grid on which the interpolated schedule is checked (m/s).
@@ -91,7 +100,7 @@ MARGIN_TARGETS = {"gain_db": 6.0, "phase_deg": 45.0}
 
 #: Bryson's weights: the plunge (m), pitch (rad) and flap command (rad: the servo's end stops)
 #: one is prepared to see; Q = diag(1/y_m^2, 1/alpha_m^2, 0, 0, 0, 0), R = 1/beta_m^2.
-WEIGHTS = {"y_m": 0.02, "alpha_m": np.radians(5.0), "beta_m": np.radians(15.0)}
+WEIGHTS = {"y_m": 0.02, "alpha_m": np.radians(3.0), "beta_m": np.radians(15.0)}
 
 #: h_controller's default (s): `ControllerParams::default().controller_step`.
 SAMPLE_PERIOD = 1e-3
