@@ -27,6 +27,11 @@ Usage, from the repository root after ``cargo build-fmu``:
 
     .venv/bin/python examples/closed_loop.py ssp            # writes examples/closed_loop.ssp
     .venv/bin/python examples/closed_loop.py compare        # the masters, both laws, FMI 2.0 and 3.0
+    .venv/bin/python examples/closed_loop.py envelope       # the envelope run, every flap law, three masters
+
+The envelope run (``run_envelope``, issue 22 item 4) is the parameter set examples/envelope.ssv
+over the SSD's: the tunnel 0 -> 26 -> 0 m/s in 60 s, Dryden turbulence, the wing from rest, with
+each law of ENVELOPE_LAWS; ``envelope_metrics`` measures it.
 """
 
 from __future__ import annotations
@@ -80,6 +85,30 @@ GUST_SPEED = 8.0
 #: The tunnel's ``schedule`` enumeration.
 SCHEDULE = {"constant": 1, "ramp": 2, "steps": 3, "up_and_down": 4}
 
+#: The envelope run's parameter set (SSP 1.0 SSV), applied over the SSD's binding.
+ENVELOPE_SSV = ROOT / "examples" / "envelope.ssv"
+#: The envelope run's stop time (s): the tunnel's setpoint is back at 0 then.
+ENVELOPE_STOP = 60.0
+#: The laws of the envelope run: name -> (key of LAW, extra overrides). "open_loop" is the
+#: controller off; the fixed-gain flap laws are the flap's state feedback with its 15 m/s
+#: defaults (DEFAULT_FLAP_GAINS) and with the gust preset (GUST_FLAP_GAINS, 8 m/s), and feedback
+#: linearisation through the flap (its M_beta at 15 m/s); "flap_scheduled" interpolates the
+#: FMU's default table in V_inf. The gust preset's gains are read from the controller's source
+#: when the scenario is made (``envelope_scenario``).
+ENVELOPE_LAWS = {
+    "open_loop": ("linear", {"controller.enabled": 0}),
+    "flap_state_feedback": ("flap_state_feedback", {}),
+    "flap_state_feedback_gust_preset": ("flap_state_feedback", "GUST_FLAP_GAINS"),
+    "flap_feedback_linearisation": ("flap_feedback_linearisation", {}),
+    "flap_scheduled": ("flap_scheduled", {}),
+}
+#: The fixed-gain flap laws among ENVELOPE_LAWS (the schedule's targets compare with the best).
+FIXED_FLAP_LAWS = ["flap_state_feedback", "flap_state_feedback_gust_preset", "flap_feedback_linearisation"]
+#: The flap counts as on an end stop when |beta| >= (1 - LIMIT_MARGIN) beta_max, at its rate
+#: limit when |beta_dot| >= (1 - LIMIT_MARGIN) beta_dot_max (the servo reaches them exactly; the
+#: margin, 0.015 deg and 0.57 deg/s at the defaults, only keeps rounding from deciding).
+LIMIT_MARGIN = 1e-3
+
 
 @dataclass
 class System:
@@ -111,18 +140,29 @@ def read_system(ssd: Path = SSD) -> System:
         (f"{c.get('startElement')}.{c.get('startConnector')}", f"{c.get('endElement')}.{c.get('endConnector')}")
         for c in system.findall("ssd:Connections/ssd:Connection", NS)
     ]
-    parameters = {}
-    path = "ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet/ssv:Parameters/ssv:Parameter"
-    for p in system.findall(path, NS):
-        value = p.find("ssv:Real", NS)
-        if value is None:
-            value = p.find("ssv:Integer", NS)
-        parameters[p.get("name")] = float(value.get("value"))
+    parameter_set = system.find("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet", NS)
+    parameters = parameter_values(parameter_set)
     experiment = root.find("ssd:DefaultExperiment", NS)
     master = experiment.find("ssd:Annotations/ssc:Annotation/m:Master", NS)
     assert master.get("coupling") == "jacobi", "the masters implement Jacobi coupling only"
     return System(components, connections, outputs, parameters,
                   float(experiment.get("stopTime")), float(master.get("stepSize")))
+
+
+def parameter_values(parameter_set: ElementTree.Element) -> dict[str, float]:
+    """An ssv:ParameterSet's parameters, "component.variable" -> value (Real or Integer)."""
+    parameters = {}
+    for p in parameter_set.findall("ssv:Parameters/ssv:Parameter", NS):
+        value = p.find("ssv:Real", NS)
+        if value is None:
+            value = p.find("ssv:Integer", NS)
+        parameters[p.get("name")] = float(value.get("value"))
+    return parameters
+
+
+def read_parameter_set(ssv: Path = ENVELOPE_SSV) -> dict[str, float]:
+    """The parameters of an SSV file (an ssv:ParameterSet document)."""
+    return parameter_values(ElementTree.parse(ssv).getroot())
 
 
 def fmu_file(name: str, fmi_version: int = 2) -> Path:
@@ -167,8 +207,10 @@ def gust_scenario(kind: str, controlled: bool) -> dict[str, float]:
     return {key.replace(".", "__", 1): value for key, value in overrides.items()}
 
 
-def run_ssp(ssp: Path = SSP, law: str = "linear", stop_time: float | None = None, **overrides: float):
-    """fmpy's ``simulate_ssp`` on the SSP, with the SSD's parameters (and ``overrides``)."""
+def run_ssp(ssp: Path = SSP, law: str = "linear", stop_time: float | None = None, step: float | None = None,
+            **overrides: float):
+    """fmpy's ``simulate_ssp`` on the SSP, with the SSD's parameters (and ``overrides``), on the
+    SSD's communication step or ``step``."""
     from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import Parameter, ParameterSet
 
@@ -179,9 +221,10 @@ def run_ssp(ssp: Path = SSP, law: str = "linear", stop_time: float | None = None
         # value != 0.0 for a Boolean, which is true for any text, even "false").
         parameter_set.parameters.append(Parameter(name=name, value=value))
     stop = system.stop_time if stop_time is None else stop_time
-    result = simulate_ssp(str(ssp), stop_time=stop, step_size=system.step, parameter_set=parameter_set)
+    h = system.step if step is None else step
+    result = simulate_ssp(str(ssp), stop_time=stop, step_size=h, parameter_set=parameter_set)
     # fmpy labels each row with the start of its step; its values are those after the step.
-    run = {"time": result["time"] + system.step}
+    run = {"time": result["time"] + h}
     for name in system.outputs:
         run[name] = np.asarray(result[name], dtype=float)
     return run
@@ -212,7 +255,7 @@ class Slave:
     def vr(self, name: str) -> int:
         return self.variables[name].valueReference
 
-    def set(self, name: str, value: float) -> None:
+    def set(self, name: str, value: float | str) -> None:
         v = self.variables[name]
         vr = [v.valueReference]
         if v.type in ("Real", "Float64"):
@@ -221,6 +264,8 @@ class Slave:
             (self.fmu.setInteger if self.fmi_version == 2 else self.fmu.setInt64)(vr, [int(value)])
         elif v.type == "Boolean":
             self.fmu.setBoolean(vr, [bool(value)])
+        elif v.type == "String":  # e.g. the controller's flap_schedule, a file name
+            self.fmu.setString(vr, [str(value)])
         else:
             raise TypeError(f"{name}: unsupported type {v.type}")
 
@@ -260,8 +305,9 @@ def read_outputs(slave: Slave, outputs: list[tuple[int, str]], values: dict[str,
 
 
 def run_master(fmi_version: int = 2, law: str = "linear", stop_time: float | None = None,
-               coupling: str = "jacobi", **overrides: float):
-    """The Python master: fmpy's FMU2Slave / FMU3Slave stepped by this loop.
+               coupling: str = "jacobi", step: float | None = None, **overrides: float):
+    """The Python master: fmpy's FMU2Slave / FMU3Slave stepped by this loop, on the SSD's
+    communication step or ``step``.
 
     ``coupling="jacobi"`` is the coupling of the examples; ``"gauss_seidel"`` (each FMU's
     outputs read right after its step, so that the FMUs after it in the SSD's order get them
@@ -285,7 +331,7 @@ def run_master(fmi_version: int = 2, law: str = "linear", stop_time: float | Non
             outputs[component].append((slaves[component].vr(variable), connector))
         values = {connector: 0.0 for connector in system.outputs}  # every connector 0 at first
         stop = system.stop_time if stop_time is None else stop_time
-        h = system.step
+        h = system.step if step is None else step
         times, rows = [], []
         t = 0.0
         while t < stop:  # fmpy's loop condition, with the same accumulated t
@@ -313,10 +359,11 @@ def run_master(fmi_version: int = 2, law: str = "linear", stop_time: float | Non
     return run
 
 
-def run_rust(fmi_version: int = 2, law: str = "linear", stop_time: float | None = None, **overrides: float):
+def run_rust(fmi_version: int = 2, law: str = "linear", stop_time: float | None = None, step: float | None = None,
+             **overrides: float):
     """``cargo run --release --example closed_loop`` with the SSD's parameters, read back."""
     system = read_system()
-    args = ["--fmi", str(fmi_version), "--step", repr(system.step),
+    args = ["--fmi", str(fmi_version), "--step", repr(system.step if step is None else step),
             "--stop", repr(system.stop_time if stop_time is None else stop_time)]
     for name, value in scenario(system, law, **overrides).items():
         args += ["--set", f"{name}={value!r}"]
@@ -351,14 +398,91 @@ def pitch_amplitude(run: dict, start: float, end: float) -> float:
     return float(np.degrees(np.max(np.abs(run["wing.alpha"][window]))))
 
 
+def envelope_scenario(name: str) -> tuple[str, dict[str, float]]:
+    """The envelope run with the law ``name`` of ENVELOPE_LAWS: (key of LAW, overrides as
+    ``component__variable``), the SSV's parameters included."""
+    law, extra = ENVELOPE_LAWS[name]
+    overrides = read_parameter_set()
+    if isinstance(extra, str):  # a FlapGains constant of the controller's source
+        import flap_lqr
+
+        extra = {f"controller.{gain}": value for gain, value in flap_lqr.controller_gains(extra).items()}
+    overrides.update(extra)
+    return law, {key.replace(".", "__", 1): value for key, value in overrides.items()}
+
+
+def run_envelope(name: str, master: str = "python", fmi_version: int = 2, step: float | None = None,
+                 ssp: Path = SSP, coupling: str = "jacobi"):
+    """The envelope run with the law ``name`` by ``master``: "python" (run_master), "rust"
+    (run_rust) or "ssp" (run_ssp on ``ssp``, FMI 2.0)."""
+    law, overrides = envelope_scenario(name)
+    if master == "python":
+        return run_master(fmi_version, law=law, stop_time=ENVELOPE_STOP, coupling=coupling, step=step, **overrides)
+    if master == "rust":
+        return run_rust(fmi_version, law=law, stop_time=ENVELOPE_STOP, step=step, **overrides)
+    if master == "ssp":
+        return run_ssp(ssp, law=law, stop_time=ENVELOPE_STOP, step=step, **overrides)
+    raise ValueError(f"unknown master {master}")
+
+
+def servo_limits(fmi_version: int = 2) -> tuple[float, float]:
+    """The wing's flap end stop beta_max (rad) and rate limit beta_dot_max (rad/s): their start
+    values in its model description (the envelope run keeps them)."""
+    from fmpy import read_model_description
+
+    wing = read_model_description(str(fmu_file(read_system().components["wing"], fmi_version)))
+    start = {v.name: float(v.start) for v in wing.modelVariables if v.name in ("beta_max", "beta_dot_max")}
+    return start["beta_max"], start["beta_dot_max"]
+
+
+def envelope_metrics(run: dict, limits: tuple[float, float]) -> dict[str, float]:
+    """What the envelope run is judged by, over the whole run: peak and RMS pitch (deg), peak
+    flap (deg), and the percentage of the steps with the flap off its end stops, below its rate
+    limit, and both (``limits``: beta_max, beta_dot_max; LIMIT_MARGIN)."""
+    beta_max, rate_max = limits
+    alpha = np.degrees(run["wing.alpha"])
+    off_stops = np.abs(run["wing.beta"]) < (1 - LIMIT_MARGIN) * beta_max
+    below_rate = np.abs(run["wing.beta_dot"]) < (1 - LIMIT_MARGIN) * rate_max
+    return {
+        "peak_pitch": float(np.max(np.abs(alpha))),
+        "rms_pitch": float(np.sqrt(np.mean(alpha ** 2))),
+        "peak_flap": float(np.degrees(np.max(np.abs(run["wing.beta"])))),
+        "off_stops": 100 * float(np.mean(off_stops)),
+        "below_rate": 100 * float(np.mean(below_rate)),
+        "within_limits": 100 * float(np.mean(off_stops & below_rate)),
+    }
+
+
+def envelope_table(metrics: dict[str, dict[str, float]]) -> str:
+    """A markdown table of envelope_metrics per run name."""
+    lines = ["| run | peak pitch (deg) | RMS pitch (deg) | peak flap (deg) | off the stops (%) "
+             "| below the rate limit (%) | both (%) |", "|---|---|---|---|---|---|---|"]
+    for name, m in metrics.items():
+        lines.append(f"| {name} | {m['peak_pitch']:.3f} | {m['rms_pitch']:.4f} | {m['peak_flap']:.2f} "
+                     f"| {m['off_stops']:.2f} | {m['below_rate']:.2f} | {m['within_limits']:.2f} |")
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("command", choices=["ssp", "compare"])
+    parser.add_argument("command", choices=["ssp", "compare", "envelope"])
     args = parser.parse_args(argv)
     if args.command == "ssp":
         print(make_ssp())
         return 0
     make_ssp()
+    if args.command == "envelope":
+        limits = servo_limits()
+        metrics = {}
+        for name in ENVELOPE_LAWS:
+            runs = {master: run_envelope(name, master) for master in ("python", "ssp", "rust")}
+            for master, run in runs.items():
+                metrics[f"{name} ({master})"] = envelope_metrics(run, limits)
+            print(f"{name}: " + ", ".join(f"{k} {v:.4g}" for k, v in metrics[f"{name} (python)"].items())
+                  + "".join(f"; max |{m} - python| = {max_difference(runs[m], runs['python']):.3e}"
+                            for m in ("ssp", "rust")), flush=True)
+        print(envelope_table(metrics))
+        return 0
     system = read_system()
     t_on = system.parameters["controller.t_on"]
     off = run_master(2, controller__enabled=0)
