@@ -14,13 +14,17 @@
 //! cargo build-fmu
 //! cargo run --release --example closed_loop > closed_loop.csv          # the Fig. 8 closed loop
 //! cargo run --release --example closed_loop -- --set controller.law=2  # feedback linearisation
+//! cargo run --release --example closed_loop -- --scenario envelope \
+//!     --set controller.law=3 --set controller.flap_law=4                # the envelope run, scheduled
 //! ```
 //!
 //! Options: `--fmi 2` or `--fmi 3` (the FMI version of the FMUs under `target/fmu/<version>.0/`),
 //! `--fmu-dir DIR` (another folder than `target/fmu`, with the same `<version>.0/` layout),
 //! `--calculated FILE` (also write the wing's calculated parameters there after the run), `--step H`
-//! (s, default 2^-10), `--stop T` (s, default 30), `--set component.variable=value` (repeatable;
-//! parameters, applied before initialization; enumerations and Booleans as numbers).
+//! (s, default 2^-10), `--stop T` (s, default 30, or 60 for the envelope run), `--scenario fig8`
+//! (the default: [`FIG8`]) or `--scenario envelope` ([`ENVELOPE`] over [`FIG8`]), `--set
+//! component.variable=value` (repeatable; parameters, applied over the scenario's before
+//! initialization; numbers only: enumerations and Booleans as numbers, no String parameters).
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation as _, Common as _, InstanceCS};
@@ -97,6 +101,31 @@ pub const FIG8: [(&str, f64); 6] = [
     ("controller.law", 1.0),
     ("gust.kind", 1.0),
 ];
+
+/// The envelope run (issue 22, item 4): the parameter set of `examples/envelope.ssv`, applied
+/// over [`FIG8`]. The tunnel's setpoint goes 0 -> 26 m/s in 28 s, holds 4 s and returns to 0 at
+/// [`ENVELOPE_STOP`] (through the fan lag of 2 s: 25.8 m/s at the top), Dryden turbulence of
+/// sigma_w = 0.3 m/s, L_w = 2.5 m with seed 7 from t = 0, the wing at rest, the controller on
+/// from t = 0. The control law is set over it (`controller.law`, `controller.flap_law`).
+pub const ENVELOPE: [(&str, f64); 14] = [
+    ("tunnel.schedule", 4.0),
+    ("tunnel.V0", 0.0),
+    ("tunnel.V1", 26.0),
+    ("tunnel.t_start", 0.0),
+    ("tunnel.t_end", 28.0),
+    ("tunnel.t_hold", 4.0),
+    ("wing.alpha0", 0.0),
+    ("wing.y0", 0.0),
+    ("controller.t_on", 0.0),
+    ("gust.kind", 4.0),
+    ("gust.t_start", 0.0),
+    ("gust.sigma_w", 0.3),
+    ("gust.L_w", 2.5),
+    ("gust.seed", 7.0),
+];
+
+/// The envelope run's stop time (s): the tunnel's setpoint is back at 0.
+pub const ENVELOPE_STOP: f64 = 60.0;
 
 /// A run: the end time of every step and each output of [`OUTPUTS`] after it.
 pub struct Run {
@@ -496,6 +525,14 @@ pub fn fig8_with(overrides: &[(String, f64)]) -> Vec<(String, f64)> {
     parameters
 }
 
+/// The envelope run's parameters: [`FIG8`] with [`ENVELOPE`] and then `overrides` applied.
+#[must_use]
+pub fn envelope_with(overrides: &[(String, f64)]) -> Vec<(String, f64)> {
+    let mut all: Vec<(String, f64)> = ENVELOPE.iter().map(|&(n, v)| (n.to_owned(), v)).collect();
+    all.extend_from_slice(overrides);
+    fig8_with(&all)
+}
+
 /// The workspace's `target/fmu`.
 #[must_use]
 pub fn default_fmu_dir() -> PathBuf {
@@ -514,7 +551,8 @@ struct Options {
     fmu_dir: PathBuf,
     calculated: Option<PathBuf>,
     step: f64,
-    stop: f64,
+    stop: Option<f64>,
+    envelope: bool,
     overrides: Vec<(String, f64)>,
 }
 
@@ -524,7 +562,8 @@ fn options() -> Result<Options, Box<dyn Error>> {
         fmu_dir: default_fmu_dir(),
         calculated: None,
         step: STEP,
-        stop: 30.0,
+        stop: None,
+        envelope: false,
         overrides: Vec::new(),
     };
     let mut args = std::env::args().skip(1);
@@ -535,7 +574,14 @@ fn options() -> Result<Options, Box<dyn Error>> {
             "--fmu-dir" => o.fmu_dir = PathBuf::from(value),
             "--calculated" => o.calculated = Some(PathBuf::from(value)),
             "--step" => o.step = value.parse()?,
-            "--stop" => o.stop = value.parse()?,
+            "--stop" => o.stop = Some(value.parse()?),
+            "--scenario" => {
+                o.envelope = match value.as_str() {
+                    "fig8" => false,
+                    "envelope" => true,
+                    _ => return Err(format!("--scenario {value}: fig8 or envelope").into()),
+                }
+            }
             "--set" => {
                 let (name, number) = value
                     .split_once('=')
@@ -551,7 +597,12 @@ fn options() -> Result<Options, Box<dyn Error>> {
 fn main() -> Result<(), Box<dyn Error>> {
     let o = options()?;
     let mut slaves = load(&o.fmu_dir, o.version)?;
-    let result = run(&mut slaves, o.step, o.stop, &fig8_with(&o.overrides))?;
+    let (parameters, stop) = if o.envelope {
+        (envelope_with(&o.overrides), o.stop.unwrap_or(ENVELOPE_STOP))
+    } else {
+        (fig8_with(&o.overrides), o.stop.unwrap_or(30.0))
+    };
+    let result = run(&mut slaves, o.step, stop, &parameters)?;
     let mut out = BufWriter::new(std::io::stdout().lock());
     writeln!(out, "time,{}", OUTPUTS.join(","))?;
     for (t, row) in result.times.iter().zip(&result.rows) {

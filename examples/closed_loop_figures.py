@@ -8,9 +8,15 @@
   held at 18 m/s; controller off. Pitch amplitude against V_inf on the way down and on the way
   up, with the seed's Coulomb friction and without it.
 
-All runs go through the three FMUs with the Python master of closed_loop.py (FMI 2.0).
+- docs/figures/envelope.png: the envelope run (closed_loop.py ENVELOPE_LAWS, examples/envelope.ssv):
+  0 -> 26 -> 0 m/s in 60 s in Dryden turbulence, the wing from rest; pitch and flap amplitude
+  against V_inf, on the way up and on the way down, for the controller off, each fixed-gain flap
+  law and the schedule, and the pitch against time.
 
-    .venv/bin/python examples/closed_loop_figures.py      # after `cargo build-fmu`
+All runs go through the FMUs with the Python master of closed_loop.py (FMI 2.0).
+
+    .venv/bin/python examples/closed_loop_figures.py            # after `cargo build-fmu`
+    .venv/bin/python examples/closed_loop_figures.py envelope   # docs/figures/envelope.png only
 """
 
 from __future__ import annotations
@@ -35,6 +41,16 @@ SWEEP = dict(tunnel__schedule=cl.SCHEDULE["up_and_down"], tunnel__V0=18.0, tunne
 SWEEP_STOP = 300.0
 #: The pitch amplitude (deg) above which the wing counts as in its LCO.
 LCO_THRESHOLD = 2.0
+#: Colours and labels of the laws of closed_loop.LAW and closed_loop.ENVELOPE_LAWS.
+LAW_COLOURS = {"linear": "tab:blue", "feedback_linearisation": "tab:red", "open_loop": "0.6",
+               "flap_state_feedback": "tab:green", "flap_state_feedback_gust_preset": "tab:orange",
+               "flap_feedback_linearisation": "tab:purple", "flap_scheduled": "tab:blue"}
+LAW_LABELS = {"linear": "linear state feedback", "feedback_linearisation": "feedback linearisation",
+              "open_loop": "controller off",
+              "flap_state_feedback": "flap state feedback (15 m/s defaults)",
+              "flap_state_feedback_gust_preset": "flap state feedback (gust preset, 8 m/s)",
+              "flap_feedback_linearisation": "flap feedback linearisation (M_beta at 15 m/s)",
+              "flap_scheduled": "flap scheduled in V_inf"}
 
 
 def envelope(run: dict, window: float = 1.0):
@@ -66,8 +82,7 @@ def closed_loop_figure(path: Path) -> dict:
     fig, (ax_a, ax_m, ax_z) = plt.subplots(3, 1, figsize=(9, 9), constrained_layout=True)
     t = off["time"]
     ax_a.plot(t, np.degrees(off["wing.alpha"]), color="0.75", lw=0.8, label="controller off")
-    colours = {"linear": "tab:blue", "feedback_linearisation": "tab:red"}
-    labels = {"linear": "linear state feedback", "feedback_linearisation": "feedback linearisation"}
+    colours, labels = LAW_COLOURS, LAW_LABELS
     for law, run in runs.items():
         ax_a.plot(t, np.degrees(run["wing.alpha"]), color=colours[law], lw=0.8, label=labels[law])
         ax_m.plot(t, run["controller.M_cmd"], color=colours[law], lw=0.8, label=labels[law])
@@ -144,8 +159,57 @@ def sweep_figure(path: Path) -> dict:
     return summary
 
 
+def envelope_figure(path: Path) -> dict:
+    """The envelope run with every law of closed_loop.ENVELOPE_LAWS; returns their measures."""
+    limits = cl.servo_limits()
+    runs = {name: cl.run_envelope(name) for name in cl.ENVELOPE_LAWS}
+    turn = 30.0  # the middle of the 4 s hold at the top
+    fig, (ax_a, ax_b, ax_t) = plt.subplots(3, 1, figsize=(9, 11), constrained_layout=True)
+    for name, run in runs.items():
+        colour, label = LAW_COLOURS[name], LAW_LABELS[name]
+        t, v, a = envelope(run, window=0.5)
+        _, _, b = envelope({**run, "wing.alpha": run["wing.beta"]}, window=0.5)
+        up = t <= turn
+        ax_a.plot(v[up], a[up], color=colour, lw=1.0, label=f"{label}, way up")
+        ax_a.plot(v[~up], a[~up], color=colour, lw=1.0, ls="--", label="way down")
+        if name != "open_loop":
+            ax_b.plot(v[up], b[up], color=colour, lw=1.0, label=f"{label}, way up")
+            ax_b.plot(v[~up], b[~up], color=colour, lw=1.0, ls="--", label="way down")
+        ax_t.plot(run["time"], np.degrees(run["wing.alpha"]), color=colour, lw=0.5, label=label)
+    v_flutter = cl.wing_flutter_speed()
+    for ax in (ax_a, ax_b):
+        ax.axvline(v_flutter, color="k", lw=0.7, ls=":")
+        ax.text(v_flutter + 0.1, 0.02, f"V_flutter {v_flutter:.2f} m/s", transform=ax.get_xaxis_transform(),
+                fontsize=8)
+        ax.set_xlabel("V_inf (m/s)")
+        ax.grid(True, lw=0.3)
+    ax_a.set_yscale("log")
+    ax_a.set_ylim(0.01, 40)
+    ax_a.set_ylabel("pitch amplitude, max |alpha| per 0.5 s (deg)")
+    ax_a.legend(fontsize=7, ncol=2, loc="upper left")
+    ax_a.set_title("Envelope run: tunnel 0 -> 26 -> 0 m/s in 60 s (fan lag 2 s), Dryden turbulence "
+                   "sigma_w = 0.3 m/s, L_w = 2.5 m, the Fig. 8 wing from rest", fontsize=9)
+    ax_b.axhline(np.degrees(limits[0]), color="k", lw=0.7, ls="-.")
+    ax_b.text(0.3, np.degrees(limits[0]) * 1.02, "end stops beta_max", fontsize=8)
+    ax_b.set_ylabel("flap amplitude, max |beta| per 0.5 s (deg)")
+    ax_b.set_ylim(0, 17)
+    ax_t.set_xlabel("time (s)")
+    ax_t.set_ylabel("pitch alpha (deg)")
+    ax_t.set_ylim(-4, 4)
+    ax_t.set_title("Pitch against time (the open loop's limit cycle runs off the axis, to 20 deg)", fontsize=9)
+    twin = ax_t.twinx()
+    twin.plot(runs["open_loop"]["time"], runs["open_loop"]["tunnel.V_inf"], color="k", lw=0.8)
+    twin.set_ylabel("V_inf (m/s), black")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return {name: cl.envelope_metrics(run, limits) for name, run in runs.items()}
+
+
 def main() -> int:
     FIGURES.mkdir(parents=True, exist_ok=True)
+    if sys.argv[1:] == ["envelope"]:
+        print(cl.envelope_table(envelope_figure(FIGURES / "envelope.png")))
+        return 0
     s = closed_loop_figure(FIGURES / "closed_loop.png")
     print(f"open-loop LCO over the last 5 s: {s['lco']:.3f} deg")
     for law in cl.LAW:
@@ -155,6 +219,7 @@ def main() -> int:
         text_down = f"{down[0]:.2f} m/s (t = {down[1]:.0f} s)" if down else "never"
         text_up = f"{up[0]:.2f} m/s (t = {up[1]:.0f} s)" if up else "never (up to 18 m/s and the hold)"
         print(f"{name}: LCO disappears on the way down at {text_down}; appears on the way up at {text_up}")
+    print(cl.envelope_table(envelope_figure(FIGURES / "envelope.png")))
     return 0
 
 

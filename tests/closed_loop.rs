@@ -1,14 +1,19 @@
 //! The closed loop through the three packaged FMUs, run by the Rust master of
 //! `examples/closed_loop.rs` (the `fmi` crate): the controller suppresses the Fig. 8 limit cycle
 //! by at least 90 % with either law, the limit cycle is there with it off, the FMI 3.0 FMUs give
-//! the FMI 2.0 results, and the tunnel's and the actuator's first-order lags follow their
-//! analytic responses through the FMI API.
+//! the FMI 2.0 results, the tunnel's and the actuator's first-order lags follow their analytic
+//! responses through the FMI API, and across the envelope run (0 -> 26 -> 0 m/s in turbulence)
+//! the scheduled flap law beats every fixed-gain one.
 
 #[path = "../examples/closed_loop.rs"]
 #[allow(dead_code)]
 mod closed_loop;
 
-use closed_loop::{fig8_with, fmu_path, load, run, Fmi2Slave, Slave, STEP};
+use aeroelastic_wing::params::Params;
+use closed_loop::{
+    envelope_with, fig8_with, fmu_path, load, run, Fmi2Slave, Slave, ENVELOPE_STOP, STEP,
+};
+use pitch_controller_fmu::control::GUST_FLAP_GAINS;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
@@ -220,4 +225,81 @@ fn actuator_fmu_follows_the_analytic_first_order_response() {
     }
     println!("actuator FMU vs the analytic response: {worst:e} N m");
     assert!(worst < 1e-9, "{worst}");
+}
+
+/// What the envelope run is judged by (as closed_loop.py's `envelope_metrics`): the peak and the
+/// RMS pitch over the run (rad), and the percentage of the steps with the flap off its end stops
+/// and below its rate limit (within 0.1 % of either counts as on it).
+struct EnvelopeMeasures {
+    peak: f64,
+    rms: f64,
+    within_limits: f64,
+}
+
+/// The envelope run (`closed_loop::ENVELOPE` over the Fig. 8 SSD parameters) with the control
+/// law's `overrides`, through the FMI 2.0 FMUs.
+fn envelope_run(overrides: &[(&str, f64)]) -> EnvelopeMeasures {
+    let overrides: Vec<(String, f64)> = overrides.iter().map(|&(n, v)| (n.to_owned(), v)).collect();
+    let mut slaves = load(packaged_fmus(), 2).expect("the FMUs load");
+    let result = run(&mut slaves, STEP, ENVELOPE_STOP, &envelope_with(&overrides))
+        .expect("the run succeeds");
+    // The wing's servo at its defaults, which the envelope run keeps.
+    let servo = Params::default();
+    let alpha = result.column("wing.alpha");
+    let beta = result.column("wing.beta");
+    let beta_dot = result.column("wing.beta_dot");
+    let n = alpha.len() as f64;
+    let within = beta
+        .iter()
+        .zip(&beta_dot)
+        .filter(|(b, r)| {
+            b.abs() < 0.999 * servo.flap_limit && r.abs() < 0.999 * servo.flap_rate_limit
+        })
+        .count();
+    EnvelopeMeasures {
+        peak: alpha.iter().map(|a| a.abs()).fold(0.0, f64::max),
+        rms: (alpha.iter().map(|a| a * a).sum::<f64>() / n).sqrt(),
+        within_limits: 100.0 * within as f64 / n,
+    }
+}
+
+#[test]
+fn scheduled_flap_law_beats_every_fixed_gain_law_across_the_envelope() {
+    // The flap laws alone (law = none): state feedback with the 15 m/s defaults and with the
+    // gust preset, feedback linearisation through the flap, the schedule.
+    let g = GUST_FLAP_GAINS;
+    let gust_preset = [
+        ("controller.law", 3.0),
+        ("controller.flap_law", 2.0),
+        ("controller.Kb_y", g.plunge),
+        ("controller.Kb_alpha", g.pitch),
+        ("controller.Kb_ydot", g.plunge_rate),
+        ("controller.Kb_alphadot", g.pitch_rate),
+        ("controller.Kb_beta", g.flap),
+        ("controller.Kb_betadot", g.flap_rate),
+    ];
+    let fixed = [
+        envelope_run(&[("controller.law", 3.0), ("controller.flap_law", 2.0)]),
+        envelope_run(&gust_preset),
+        envelope_run(&[("controller.law", 3.0), ("controller.flap_law", 3.0)]),
+    ];
+    let scheduled = envelope_run(&[("controller.law", 3.0), ("controller.flap_law", 4.0)]);
+    for (name, m) in ["state feedback", "gust preset", "feedback linearisation", "scheduled"]
+        .iter()
+        .zip(fixed.iter().chain([&scheduled]))
+    {
+        println!(
+            "{name}: peak {:.3} deg, RMS {:.4} deg, flap within its limits {:.2} %",
+            m.peak.to_degrees(),
+            m.rms.to_degrees(),
+            m.within_limits
+        );
+    }
+    let best_peak = fixed.iter().map(|m| m.peak).fold(f64::INFINITY, f64::min);
+    let best_rms = fixed.iter().map(|m| m.rms).fold(f64::INFINITY, f64::min);
+    assert!(scheduled.peak <= 0.6 * best_peak, "{} of {best_peak}", scheduled.peak);
+    assert!(scheduled.rms <= 0.5 * best_rms, "{} of {best_rms}", scheduled.rms);
+    assert!(scheduled.within_limits >= 95.0, "{}", scheduled.within_limits);
+    // A fixed law does reach the stops: the measure counts them.
+    assert!(fixed.iter().any(|m| m.within_limits < 100.0));
 }
