@@ -284,9 +284,14 @@ fn scheduled_flap_law_beats_every_fixed_gain_law_across_the_envelope() {
         envelope_run(&[("controller.law", 3.0), ("controller.flap_law", 3.0)]),
     ];
     let scheduled = envelope_run(&[("controller.law", 3.0), ("controller.flap_law", 4.0)]);
-    for (name, m) in ["state feedback", "gust preset", "feedback linearisation", "scheduled"]
-        .iter()
-        .zip(fixed.iter().chain([&scheduled]))
+    for (name, m) in [
+        "state feedback",
+        "gust preset",
+        "feedback linearisation",
+        "scheduled",
+    ]
+    .iter()
+    .zip(fixed.iter().chain([&scheduled]))
     {
         println!(
             "{name}: peak {:.3} deg, RMS {:.4} deg, flap within its limits {:.2} %",
@@ -297,9 +302,21 @@ fn scheduled_flap_law_beats_every_fixed_gain_law_across_the_envelope() {
     }
     let best_peak = fixed.iter().map(|m| m.peak).fold(f64::INFINITY, f64::min);
     let best_rms = fixed.iter().map(|m| m.rms).fold(f64::INFINITY, f64::min);
-    assert!(scheduled.peak <= 0.6 * best_peak, "{} of {best_peak}", scheduled.peak);
-    assert!(scheduled.rms <= 0.5 * best_rms, "{} of {best_rms}", scheduled.rms);
-    assert!(scheduled.within_limits >= 95.0, "{}", scheduled.within_limits);
+    assert!(
+        scheduled.peak <= 0.6 * best_peak,
+        "{} of {best_peak}",
+        scheduled.peak
+    );
+    assert!(
+        scheduled.rms <= 0.5 * best_rms,
+        "{} of {best_rms}",
+        scheduled.rms
+    );
+    assert!(
+        scheduled.within_limits >= 95.0,
+        "{}",
+        scheduled.within_limits
+    );
     // A fixed law does reach the stops: the measure counts them.
     assert!(fixed.iter().any(|m| m.within_limits < 100.0));
 }
