@@ -494,7 +494,7 @@ def write_markdown(md_path, T, figs, R, path):
         text += [f"### {title}", "", f"![{title}](figures/{fname})", ""]
     if "fig11" in R:
         text += [f"Map wall time: {R['fig11']['wall_s']:.1f} s ({R['fig11']['mode']}).", ""]
-    text += FLAP_SECTION
+    text += FLAP_SECTION + ENVELOPE_SECTION
     md_path.write_text("\n".join(text))
 
 
@@ -524,6 +524,31 @@ FLAP_SECTION = [
     "by 67-70 % (tests/python/test_closed_loop.py, fmus/pitch-controller/tests/flap_suppression.rs).",
     "",
 ]
+
+#: The flap law scheduled in the airspeed (issue 22): numbers from examples/flap_schedule.py and
+#: tests/python/test_envelope.py (docs/control.md has the full tables).
+ENVELOPE_SECTION = """### Across the tunnel envelope: the flap law scheduled in the airspeed
+
+The controller's `flap_law = scheduled` interpolates LQR gains designed on the linear model at
+35 speeds from 0.5 to 30 m/s ([control.md](control.md)). Its loop, broken at the servo command
+and sampled at 1 ms with the hold, the one-sample delay and the servo, keeps at least 10.4 dB of
+gain margin, 57.7 deg of phase margin and 14.5 ms of delay margin at every speed from 1 to 28
+m/s (targets 6 dB and 45 deg); a numpy sweep of the loop transfer function agrees with
+python-control's margins (tests/python/test_flap_schedule.py).
+
+![Gain, phase and delay margins against airspeed](figures/flap_schedule_margins.png)
+
+![Closed-loop poles against airspeed](figures/flap_schedule_poles.png)
+
+The envelope run (the tunnel 0 -> 26 -> 0 m/s in 60 s, Dryden turbulence of 0.3 m/s, the Fig. 8
+wing from rest): the schedule's peak pitch is 0.665 deg and its RMS 0.175 deg, 0.29 and 0.35 of
+the best fixed-gain flap law's (2.30 and 0.49 deg), the open loop's 21.0 and 7.7 deg, with its
+flap never on a stop nor at its rate limit; at a 5 ms sample period 0.687 and 0.176 deg. Three
+Jacobi masters agree to the bit, a Gauss-Seidel one within 0.006 deg (tests/python/test_envelope.py;
+the table in [control.md](control.md#the-envelope-run)).
+
+![The envelope run](figures/envelope.png)
+""".split("\n")
 
 
 if __name__ == "__main__":
