@@ -61,7 +61,7 @@ pub use model::{
 };
 pub use resources::Resources;
 pub use state_machine::Function;
-pub use variables::{Binding, Dependencies, Enumeration, Kind, Variable};
+pub use variables::{Binding, Choices, Dependencies, Enumeration, Kind, Variable};
 
 /// Any enumeration: the kind the integer accessors (fmi2Get/SetInteger, fmi3Get/SetInt64) ask
 /// for; [`Kind::same_accessor`] matches it with every enumeration.

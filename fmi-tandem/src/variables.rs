@@ -92,6 +92,62 @@ impl Enumeration {
     }
 }
 
+/// A Rust enumeration beside the FMI enumeration type that offers it: `variants[i]` is the
+/// variant of `enumeration.items[i]`. The one place an FMU crate says which value stands for
+/// which variant, so that its getters and setters need no `match` of their own.
+#[derive(Debug)]
+pub struct Choices<T: 'static> {
+    /// The FMI type (its items give the values).
+    pub enumeration: &'static Enumeration,
+    /// The variants, in the order of the items.
+    pub variants: &'static [T],
+}
+
+impl<T: Copy + PartialEq> Choices<T> {
+    /// Pairs `variants` with the items of `enumeration`; a table of another length does not
+    /// compile (the check runs where the `static` is evaluated).
+    #[must_use]
+    pub const fn new(enumeration: &'static Enumeration, variants: &'static [T]) -> Self {
+        assert!(
+            enumeration.items.len() == variants.len(),
+            "one variant per item of the enumeration"
+        );
+        Choices {
+            enumeration,
+            variants,
+        }
+    }
+
+    /// The value of `variant` (its item's), NaN for a variant that is not in the table: the
+    /// layer refuses a NaN where it checks values, so a forgotten variant cannot pass as
+    /// another.
+    #[must_use]
+    pub fn value(&self, variant: T) -> f64 {
+        self.variants
+            .iter()
+            .position(|&v| v == variant)
+            .map_or(f64::NAN, |i| f64::from(self.enumeration.items[i].1))
+    }
+
+    /// The variant whose item has `value`, if there is one.
+    #[must_use]
+    pub fn variant(&self, value: f64) -> Option<T> {
+        self.enumeration
+            .items
+            .iter()
+            .position(|&(_, v, _)| f64::from(v) == value)
+            .map(|i| self.variants[i])
+    }
+
+    /// Sets `field` to the variant of `value`; a value of no item (which the layer has already
+    /// refused on set) leaves it as it is.
+    pub fn set(&self, field: &mut T, value: f64) {
+        if let Some(variant) = self.variant(value) {
+            *field = variant;
+        }
+    }
+}
+
 /// The FMI type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
@@ -297,6 +353,52 @@ impl<M: TandemModel> Variable<M> {
             derivative_of: None,
             event_indicator: false,
         }
+    }
+
+    /// An input bound to a field of the model's inputs.
+    #[must_use]
+    pub const fn input(
+        name: &'static str,
+        unit: Option<&'static str>,
+        description: &'static str,
+        get: fn(&M::Inputs) -> f64,
+        set: fn(&mut M::Inputs, f64),
+    ) -> Self {
+        Self::new(name, unit, description, Binding::Input { get, set })
+    }
+
+    /// An output bound to a field of the model's outputs.
+    #[must_use]
+    pub const fn output(
+        name: &'static str,
+        unit: Option<&'static str>,
+        description: &'static str,
+        get: fn(&M::Outputs) -> f64,
+    ) -> Self {
+        Self::new(name, unit, description, Binding::Output(get))
+    }
+
+    /// A parameter bound to a field of the model's parameters.
+    #[must_use]
+    pub const fn parameter(
+        name: &'static str,
+        unit: Option<&'static str>,
+        description: &'static str,
+        get: fn(&M::Parameters) -> f64,
+        set: fn(&mut M::Parameters, f64),
+    ) -> Self {
+        Self::new(name, unit, description, Binding::Parameter { get, set })
+    }
+
+    /// A calculated parameter, computed by the model at initialization.
+    #[must_use]
+    pub const fn calculated(
+        name: &'static str,
+        unit: Option<&'static str>,
+        description: &'static str,
+        get: fn(&M) -> f64,
+    ) -> Self {
+        Self::new(name, unit, description, Binding::Calculated(get))
     }
 
     /// The same variable as the derivative of the continuous state `state` (Model Exchange).
@@ -658,6 +760,21 @@ pub fn table_problems<M: TandemModel>(table: &[Variable<M>]) -> Vec<String> {
         if !round_trip.1 {
             problems.push(format!("{}: its setter changes nothing", v.name));
         }
+        // Every item of an enumeration parameter, not only the one tried above: a variant
+        // missing from (or repeated in) its Choices would read back as another value.
+        if let (Kind::Enumeration(e), Binding::Parameter { get, set }) = (v.kind, v.binding) {
+            for &(item, value, _) in e.items {
+                let mut p = M::Parameters::default();
+                set(&mut p, f64::from(value));
+                if get(&p) != f64::from(value) {
+                    problems.push(format!(
+                        "{}: the item {item} = {value} reads back as {}",
+                        v.name,
+                        get(&p)
+                    ));
+                }
+            }
+        }
         for deps in [v.dependencies, v.initial_dependencies] {
             if let Dependencies::Named(names) = deps {
                 for name in names
@@ -721,4 +838,52 @@ pub fn table_problems<M: TandemModel>(table: &[Variable<M>]) -> Vec<String> {
         }
     }
     problems
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Choices, Enumeration};
+
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    enum Shape {
+        Flat,
+        Ramp,
+        Wave,
+    }
+
+    static SHAPE_TYPE: Enumeration = Enumeration {
+        name: "Shape",
+        description: "test",
+        items: &[("flat", 1, ""), ("ramp", 2, ""), ("wave", 7, "")],
+    };
+    // Wave is left out of the variants of this one: its value is NaN, and 7 finds nothing.
+    static TWO_ITEMS: Enumeration = Enumeration {
+        name: "Two",
+        description: "test",
+        items: &[("flat", 1, ""), ("ramp", 2, "")],
+    };
+    static SHAPES: Choices<Shape> =
+        Choices::new(&SHAPE_TYPE, &[Shape::Flat, Shape::Ramp, Shape::Wave]);
+    static PARTIAL: Choices<Shape> = Choices::new(&TWO_ITEMS, &[Shape::Flat, Shape::Ramp]);
+
+    #[test]
+    fn values_follow_the_items_not_the_positions() {
+        assert_eq!(SHAPES.value(Shape::Flat), 1.0);
+        assert_eq!(SHAPES.value(Shape::Wave), 7.0);
+        assert_eq!(SHAPES.variant(7.0), Some(Shape::Wave));
+        assert_eq!(SHAPES.variant(3.0), None);
+        for &shape in SHAPES.variants {
+            assert_eq!(SHAPES.variant(SHAPES.value(shape)), Some(shape));
+        }
+    }
+
+    #[test]
+    fn a_variant_outside_the_table_has_no_value_and_a_bad_value_changes_nothing() {
+        assert!(PARTIAL.value(Shape::Wave).is_nan());
+        let mut field = Shape::Ramp;
+        PARTIAL.set(&mut field, 7.0);
+        assert_eq!(field, Shape::Ramp);
+        PARTIAL.set(&mut field, 1.0);
+        assert_eq!(field, Shape::Flat);
+    }
 }

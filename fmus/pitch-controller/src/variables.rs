@@ -3,9 +3,9 @@
 //!
 //! The value reference of a variable is its position in [`VARIABLES`].
 
-use crate::control::{FlapLaw, Law, Measurements};
-use crate::{ControllerOutputs, Parameters, PitchControllerFmu};
-use fmi_tandem::{Binding, Dependencies, Enumeration, Variable};
+use crate::control::{FlapLaw, Law};
+use crate::{Parameters, PitchControllerFmu};
+use fmi_tandem::{Binding, Choices, Dependencies, Enumeration, Variable};
 
 /// The control law: values of the `law` parameter.
 pub static LAW_TYPE: Enumeration = Enumeration {
@@ -57,61 +57,27 @@ pub static FLAP_LAW_TYPE: Enumeration = Enumeration {
 
 type Var = Variable<PitchControllerFmu>;
 
-const fn input(
-    name: &'static str,
-    unit: &'static str,
-    description: &'static str,
-    get: fn(&Measurements) -> f64,
-    set: fn(&mut Measurements, f64),
-) -> Var {
-    Variable::new(name, Some(unit), description, Binding::Input { get, set })
-}
+/// The `law` parameter's values.
+static LAWS: Choices<Law> = Choices::new(
+    &LAW_TYPE,
+    &[
+        Law::LinearStateFeedback,
+        Law::FeedbackLinearisation,
+        Law::Off,
+    ],
+);
 
-const fn parameter(
-    name: &'static str,
-    unit: Option<&'static str>,
-    description: &'static str,
-    get: fn(&Parameters) -> f64,
-    set: fn(&mut Parameters, f64),
-) -> Var {
-    Variable::new(name, unit, description, Binding::Parameter { get, set })
-}
-
-fn law_value(p: &Parameters) -> f64 {
-    match p.controller.law {
-        Law::LinearStateFeedback => 1.0,
-        Law::FeedbackLinearisation => 2.0,
-        Law::Off => 3.0,
-    }
-}
-
-fn flap_law_value(p: &Parameters) -> f64 {
-    match p.controller.flap_law {
-        FlapLaw::Off => 1.0,
-        FlapLaw::StateFeedback => 2.0,
-        FlapLaw::FeedbackLinearisation => 3.0,
-        FlapLaw::Scheduled => 4.0,
-        FlapLaw::Adaptive => 5.0,
-    }
-}
-
-fn set_flap_law(p: &mut Parameters, v: f64) {
-    p.controller.flap_law = match v {
-        2.0 => FlapLaw::StateFeedback,
-        3.0 => FlapLaw::FeedbackLinearisation,
-        4.0 => FlapLaw::Scheduled,
-        5.0 => FlapLaw::Adaptive,
-        _ => FlapLaw::Off,
-    };
-}
-
-fn set_law(p: &mut Parameters, v: f64) {
-    p.controller.law = match v {
-        2.0 => Law::FeedbackLinearisation,
-        3.0 => Law::Off,
-        _ => Law::LinearStateFeedback,
-    };
-}
+/// The `flap_law` parameter's values.
+static FLAP_LAWS: Choices<FlapLaw> = Choices::new(
+    &FLAP_LAW_TYPE,
+    &[
+        FlapLaw::Off,
+        FlapLaw::StateFeedback,
+        FlapLaw::FeedbackLinearisation,
+        FlapLaw::Scheduled,
+        FlapLaw::Adaptive,
+    ],
+);
 
 /// Number of variables in the table.
 pub const COUNT: usize = 49;
@@ -119,147 +85,147 @@ pub const COUNT: usize = 49;
 /// The table: inputs, outputs, then parameters. The value reference of each is its index.
 #[rustfmt::skip]
 pub static VARIABLES: [Var; COUNT] = [
-    input("alpha", "rad", "Measured pitch angle, positive nose-up (the wing's alpha)",
+    Var::input("alpha", Some("rad"), "Measured pitch angle, positive nose-up (the wing's alpha)",
         |m| m.pitch, |m, v| m.pitch = v).displayed("deg"),
-    input("alpha_dot", "rad/s", "Measured pitch rate (the wing's alpha_dot)",
+    Var::input("alpha_dot", Some("rad/s"), "Measured pitch rate (the wing's alpha_dot)",
         |m| m.pitch_rate, |m, v| m.pitch_rate = v).displayed("deg/s"),
-    input("y", "m", "Measured plunge, positive down (the wing's y)",
+    Var::input("y", Some("m"), "Measured plunge, positive down (the wing's y)",
         |m| m.plunge, |m, v| m.plunge = v),
-    input("y_dot", "m/s", "Measured plunge rate (the wing's y_dot)",
+    Var::input("y_dot", Some("m/s"), "Measured plunge rate (the wing's y_dot)",
         |m| m.plunge_rate, |m, v| m.plunge_rate = v),
     // The actuator's moment is its lag state: it depends on no input at a communication
     // point, so a wing that reads it as M_ext and a controller that reads the wing's states
     // form no algebraic loop.
-    Variable::new("M_cmd", Some("N.m"),
+    Var::output("M_cmd", Some("N.m"),
         "Actuator moment about the elastic axis, nose-up: connect to the wing's M_ext",
-        Binding::Output(|o: &ControllerOutputs| o.actuator_moment))
+        |o| o.actuator_moment)
         .depends_on(Dependencies::Nothing)
         .initially_depends_on(Dependencies::Nothing),
-    Variable::new("M_demand", Some("N.m"),
+    Var::output("M_demand", Some("N.m"),
         "The law's command from the current inputs before saturation and lag; 0 while off",
-        Binding::Output(|o: &ControllerOutputs| o.demand))
+        |o| o.demand)
         // The wing's states, not V_inf: the moment laws do not read the airspeed.
         .depends_on(Dependencies::Named(&["alpha", "alpha_dot", "y", "y_dot", "beta", "beta_dot"])),
-    parameter("law", None, "Control law: linear = 1, feedback_linearisation = 2",
-        law_value, set_law).enumeration(&LAW_TYPE),
-    parameter("K_a", Some("N.m/rad"), "Pitch gain: moment per rad of alpha (> 0 stiffens)",
+    Var::parameter("law", None, "Control law: linear = 1, feedback_linearisation = 2",
+        |p| LAWS.value(p.controller.law), |p, v| LAWS.set(&mut p.controller.law, v)).enumeration(&LAW_TYPE),
+    Var::parameter("K_a", Some("N.m/rad"), "Pitch gain: moment per rad of alpha (> 0 stiffens)",
         |p| p.controller.gains.pitch, |p, v| p.controller.gains.pitch = v),
-    parameter("K_ad", Some("N.m.s/rad"), "Pitch-rate gain: moment per rad/s of alpha_dot (> 0 damps)",
+    Var::parameter("K_ad", Some("N.m.s/rad"), "Pitch-rate gain: moment per rad/s of alpha_dot (> 0 damps)",
         |p| p.controller.gains.pitch_rate, |p, v| p.controller.gains.pitch_rate = v),
-    parameter("K_y", Some("N"), "Plunge gain: moment per m of y (N.m/m)",
+    Var::parameter("K_y", Some("N"), "Plunge gain: moment per m of y (N.m/m)",
         |p| p.controller.gains.plunge, |p, v| p.controller.gains.plunge = v),
     // N.s (= N.m.s/m) is not in the layer's unit catalogue, so the unit is in the description.
-    parameter("K_yd", None, "Plunge-rate gain: moment per m/s of y_dot, in N.s (= N.m.s/m)",
+    Var::parameter("K_yd", None, "Plunge-rate gain: moment per m/s of y_dot, in N.s (= N.m.s/m)",
         |p| p.controller.gains.plunge_rate, |p, v| p.controller.gains.plunge_rate = v),
-    parameter("K_alpha_wing", Some("N.m/rad"),
+    Var::parameter("K_alpha_wing", Some("N.m/rad"),
         "The wing's linear pitch stiffness K_alpha, for the cancellation of its cubic term, >= 0",
         |p| p.controller.wing_pitch_stiffness, |p, v| p.controller.wing_pitch_stiffness = v).non_negative(),
-    parameter("zeta_wing", Some("1/rad2"),
+    Var::parameter("zeta_wing", Some("1/rad2"),
         "The wing's cubic pitch hardening zeta, for the cancellation of K_alpha zeta alpha^3, >= 0",
         |p| p.controller.wing_pitch_hardening, |p, v| p.controller.wing_pitch_hardening = v).non_negative(),
-    parameter("enabled", None, "Whether the controller acts at all; false: M_cmd stays 0",
+    Var::parameter("enabled", None, "Whether the controller acts at all; false: M_cmd stays 0",
         |p| f64::from(u8::from(p.controller.enabled)), |p, v| p.controller.enabled = v != 0.0).boolean(),
-    parameter("t_on", Some("s"), "Time from the start of the run at which the controller switches on",
+    Var::parameter("t_on", Some("s"), "Time from the start of the run at which the controller switches on",
         |p| p.controller.switch_on_time, |p, v| p.controller.switch_on_time = v),
-    parameter("M_max", Some("N.m"), "Actuator saturation: the command is clipped to [-M_max, M_max], > 0",
+    Var::parameter("M_max", Some("N.m"), "Actuator saturation: the command is clipped to [-M_max, M_max], > 0",
         |p| p.controller.saturation, |p, v| p.controller.saturation = v).non_negative(),
-    parameter("tau_actuator", Some("s"), "Time constant of the actuator's first-order lag, >= 0 (0: no lag)",
+    Var::parameter("tau_actuator", Some("s"), "Time constant of the actuator's first-order lag, >= 0 (0: no lag)",
         |p| p.controller.actuator_time_constant, |p, v| p.controller.actuator_time_constant = v).non_negative(),
-    parameter("h_controller", Some("s"),
+    Var::parameter("h_controller", Some("s"),
         "The controller's internal step: a communication step H is cut into ceil(H / h_controller) equal steps, > 0",
         |p| p.controller.controller_step, |p, v| p.controller.controller_step = v).non_negative(),
     // The flap channel (SPEC section 7), after everything before it.
-    input("beta", "rad", "Measured flap deflection, trailing edge down (the wing's beta)",
+    Var::input("beta", Some("rad"), "Measured flap deflection, trailing edge down (the wing's beta)",
         |m| m.flap, |m, v| m.flap = v).displayed("deg"),
-    input("beta_dot", "rad/s", "Measured flap rate (the wing's beta_dot)",
+    Var::input("beta_dot", Some("rad/s"), "Measured flap rate (the wing's beta_dot)",
         |m| m.flap_rate, |m, v| m.flap_rate = v).displayed("deg/s"),
     // Sampled at the start of each step and held: a state, so no algebraic loop either.
-    Variable::new("beta_cmd", Some("rad"),
+    Var::output("beta_cmd", Some("rad"),
         "Flap command, trailing edge down: connect to the wing's beta_cmd (the flap law's command from the inputs at the start of the last step, clipped to beta_cmd_max)",
-        Binding::Output(|o: &ControllerOutputs| o.flap_command))
+        |o| o.flap_command)
         .depends_on(Dependencies::Nothing)
         .initially_depends_on(Dependencies::Nothing)
         .displayed("deg"),
-    parameter("flap_law", None, "Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3, scheduled = 4, adaptive = 5",
-        flap_law_value, set_flap_law).enumeration(&FLAP_LAW_TYPE),
+    Var::parameter("flap_law", None, "Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3, scheduled = 4, adaptive = 5",
+        |p| FLAP_LAWS.value(p.controller.flap_law), |p, v| FLAP_LAWS.set(&mut p.controller.flap_law, v)).enumeration(&FLAP_LAW_TYPE),
     // rad/m and s/m are not in the layer's unit catalogue either: in the descriptions.
-    parameter("Kb_y", None, "Flap gain on plunge: rad of beta_cmd per m of y, in rad/m",
+    Var::parameter("Kb_y", None, "Flap gain on plunge: rad of beta_cmd per m of y, in rad/m",
         |p| p.controller.flap_gains.plunge, |p, v| p.controller.flap_gains.plunge = v),
-    parameter("Kb_alpha", None, "Flap gain on pitch: rad of beta_cmd per rad of alpha",
+    Var::parameter("Kb_alpha", None, "Flap gain on pitch: rad of beta_cmd per rad of alpha",
         |p| p.controller.flap_gains.pitch, |p, v| p.controller.flap_gains.pitch = v),
-    parameter("Kb_ydot", None, "Flap gain on plunge rate: rad of beta_cmd per m/s of y_dot, in rad.s/m",
+    Var::parameter("Kb_ydot", None, "Flap gain on plunge rate: rad of beta_cmd per m/s of y_dot, in rad.s/m",
         |p| p.controller.flap_gains.plunge_rate, |p, v| p.controller.flap_gains.plunge_rate = v),
-    parameter("Kb_alphadot", Some("s"), "Flap gain on pitch rate: rad of beta_cmd per rad/s of alpha_dot",
+    Var::parameter("Kb_alphadot", Some("s"), "Flap gain on pitch rate: rad of beta_cmd per rad/s of alpha_dot",
         |p| p.controller.flap_gains.pitch_rate, |p, v| p.controller.flap_gains.pitch_rate = v),
-    parameter("Kb_beta", None, "Flap gain on the flap: rad of beta_cmd per rad of beta",
+    Var::parameter("Kb_beta", None, "Flap gain on the flap: rad of beta_cmd per rad of beta",
         |p| p.controller.flap_gains.flap, |p, v| p.controller.flap_gains.flap = v),
-    parameter("Kb_betadot", Some("s"), "Flap gain on the flap rate: rad of beta_cmd per rad/s of beta_dot",
+    Var::parameter("Kb_betadot", Some("s"), "Flap gain on the flap rate: rad of beta_cmd per rad/s of beta_dot",
         |p| p.controller.flap_gains.flap_rate, |p, v| p.controller.flap_gains.flap_rate = v),
-    parameter("M_beta", Some("N.m/rad"),
+    Var::parameter("M_beta", Some("N.m/rad"),
         "The flap's steady pitching moment per rad at the design speed, s rho V^2 b^2 (2 a T10 - T4) (< 0: trailing edge down pitches nose-down), for the flap's feedback linearisation; not 0",
         |p| p.controller.flap_moment, |p, v| p.controller.flap_moment = v),
-    parameter("beta_cmd_max", Some("rad"), "The flap command is clipped to [-beta_cmd_max, beta_cmd_max], > 0",
+    Var::parameter("beta_cmd_max", Some("rad"), "The flap command is clipped to [-beta_cmd_max, beta_cmd_max], > 0",
         |p| p.controller.flap_limit, |p, v| p.controller.flap_limit = v).non_negative().displayed("deg"),
     // The scheduled flap law (SPEC section 10), appended so that no value reference above
     // moves. V_inf has the wing's range.
-    input("V_inf", "m/s", "Airspeed, >= 0 (the tunnel's V_inf): the scheduled flap law interpolates its gains in it; the other laws ignore it",
+    Var::input("V_inf", Some("m/s"), "Airspeed, >= 0 (the tunnel's V_inf): the scheduled flap law interpolates its gains in it; the other laws ignore it",
         |m| m.airspeed, |m, v| m.airspeed = v).bounded(Some(0.0), Some(1000.0)),
     Variable::new("flap_schedule", None,
         "Gain table of flap_law = scheduled, read at initialization: a file name, relative names in the FMU's resources folder, absolute paths as they are; empty: the default table flap_schedule.csv in the resources folder",
         Binding::Text { get: |p: &Parameters| &p.flap_schedule, set: |p: &mut Parameters, v| v.clone_into(&mut p.flap_schedule) }),
     // The adaptive flap law (SPEC section 10, src/adaptive.rs), appended in turn. Its
     // estimates are states: they depend on no input at a communication point.
-    Variable::new("K_alpha_hat", Some("N.m/rad"),
+    Var::output("K_alpha_hat", Some("N.m/rad"),
         "The pitch stiffness the flap law assumes: the adaptive law's estimate of K_alpha; K_alpha_wing with the other laws",
-        Binding::Output(|o: &ControllerOutputs| o.estimates.stiffness))
+        |o| o.estimates.stiffness)
         .depends_on(Dependencies::Nothing)
         .initially_depends_on(Dependencies::Nothing),
-    Variable::new("zeta_hat", Some("1/rad2"),
+    Var::output("zeta_hat", Some("1/rad2"),
         "The pitch hardening the flap law assumes: the adaptive law's estimate of zeta; zeta_wing with the other laws",
-        Binding::Output(|o: &ControllerOutputs| o.estimates.hardening()))
+        |o| o.estimates.hardening())
         .depends_on(Dependencies::Nothing)
         .initially_depends_on(Dependencies::Nothing),
-    parameter("I_nominal", Some("kg.m2"),
+    Var::parameter("I_nominal", Some("kg.m2"),
         "The wing's pitch inertia I_e as the adaptive law assumes it (its identification's model of the wing), > 0",
         |p| p.controller.adaptation.nominal_inertia, |p, v| p.controller.adaptation.nominal_inertia = v).non_negative(),
-    parameter("lambda_adaptive", Some("1/s"),
+    Var::parameter("lambda_adaptive", Some("1/s"),
         "The adaptive law's tracking error s = alpha_dot + lambda_adaptive alpha, >= 0",
         |p| p.controller.adaptation.error_weight, |p, v| p.controller.adaptation.error_weight = v).non_negative(),
-    parameter("gamma_K", None,
+    Var::parameter("gamma_K", None,
         "Tracking-term adaptation rate of K_alpha_hat, K_hat' = -gamma_K alpha s / I_nominal, >= 0 (0: identification alone)",
         |p| p.controller.adaptation.stiffness_rate, |p, v| p.controller.adaptation.stiffness_rate = v).non_negative(),
-    parameter("gamma_Kzeta", None,
+    Var::parameter("gamma_Kzeta", None,
         "Tracking-term adaptation rate of the cubic stiffness, (K zeta)_hat' = -gamma_Kzeta alpha^3 s / I_nominal, >= 0",
         |p| p.controller.adaptation.cubic_stiffness_rate, |p, v| p.controller.adaptation.cubic_stiffness_rate = v).non_negative(),
-    parameter("K_alpha_min", Some("N.m/rad"), "Lower bound of the estimate of K_alpha, > 0",
+    Var::parameter("K_alpha_min", Some("N.m/rad"), "Lower bound of the estimate of K_alpha, > 0",
         |p| p.controller.adaptation.lower.stiffness, |p, v| p.controller.adaptation.lower.stiffness = v).non_negative(),
-    parameter("K_alpha_max", Some("N.m/rad"), "Upper bound of the estimate of K_alpha",
+    Var::parameter("K_alpha_max", Some("N.m/rad"), "Upper bound of the estimate of K_alpha",
         |p| p.controller.adaptation.upper.stiffness, |p, v| p.controller.adaptation.upper.stiffness = v).non_negative(),
-    parameter("K_zeta_min", Some("N.m/rad3"), "Lower bound of the estimate of the cubic stiffness K_alpha zeta, >= 0",
+    Var::parameter("K_zeta_min", Some("N.m/rad3"), "Lower bound of the estimate of the cubic stiffness K_alpha zeta, >= 0",
         |p| p.controller.adaptation.lower.cubic_stiffness, |p, v| p.controller.adaptation.lower.cubic_stiffness = v).non_negative(),
-    parameter("K_zeta_max", Some("N.m/rad3"), "Upper bound of the estimate of the cubic stiffness K_alpha zeta",
+    Var::parameter("K_zeta_max", Some("N.m/rad3"), "Upper bound of the estimate of the cubic stiffness K_alpha zeta",
         |p| p.controller.adaptation.upper.cubic_stiffness, |p, v| p.controller.adaptation.upper.cubic_stiffness = v).non_negative(),
-    parameter("T_identification", Some("s"),
+    Var::parameter("T_identification", Some("s"),
         "Forgetting time of the adaptive law's least-squares identification of the pitch spring, >= 0 (0: no identification)",
         |p| p.controller.adaptation.identification_time, |p, v| p.controller.adaptation.identification_time = v).non_negative(),
-    parameter("freeze_when_clipped", None,
+    Var::parameter("freeze_when_clipped", None,
         "Whether the adaptive law's tracking term stops while the flap command is clipped",
         |p| f64::from(u8::from(p.controller.adaptation.freeze_when_clipped)),
         |p, v| p.controller.adaptation.freeze_when_clipped = v != 0.0).boolean(),
-    parameter("beta_probe", Some("rad"),
+    Var::parameter("beta_probe", Some("rad"),
         "Amplitude of the adaptive law's probing signal, a sum of sinusoids at 1.3, 2.9 and 4.7 Hz added to beta_cmd while on, which excites the wing for the identification, >= 0 (0: none)",
         |p| p.controller.adaptation.probe_amplitude, |p, v| p.controller.adaptation.probe_amplitude = v).non_negative().displayed("deg"),
     // The input stage (src/sensors.rs), off by default, appended in turn.
-    parameter("encoder_resolution", Some("rad"),
+    Var::parameter("encoder_resolution", Some("rad"),
         "Resolution of the pitch and flap encoders: alpha and beta are read rounded to a multiple of it, >= 0 (0: exact)",
         |p| p.controller.sensors.encoder_resolution, |p, v| p.controller.sensors.encoder_resolution = v).non_negative().displayed("deg"),
-    parameter("rate_noise", Some("rad/s"),
+    Var::parameter("rate_noise", Some("rad/s"),
         "Standard deviation of the white noise on the measured alpha_dot and beta_dot, >= 0 (0: none)",
         |p| p.controller.sensors.angular_rate_noise, |p, v| p.controller.sensors.angular_rate_noise = v).non_negative(),
-    parameter("plunge_rate_noise", Some("m/s"),
+    Var::parameter("plunge_rate_noise", Some("m/s"),
         "Standard deviation of the white noise on the measured y_dot, >= 0 (0: none)",
         |p| p.controller.sensors.plunge_rate_noise, |p, v| p.controller.sensors.plunge_rate_noise = v).non_negative(),
-    parameter("noise_seed", None, "Seed of the sensor noise, an integer from 0 to 2^53 - 1",
+    Var::parameter("noise_seed", None, "Seed of the sensor noise, an integer from 0 to 2^53 - 1",
         |p| p.controller.sensors.seed, |p, v| p.controller.sensors.seed = v).bounded(Some(0.0), Some(crate::sensors::MAX_SEED)),
 ];
 

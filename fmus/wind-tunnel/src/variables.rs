@@ -3,9 +3,9 @@
 //!
 //! The value reference of a variable is its position in [`VARIABLES`].
 
-use crate::schedule::{Shape, TunnelParams};
+use crate::schedule::Shape;
 use crate::{TunnelOutputs, WindTunnelFmu};
-use fmi_tandem::{Binding, Dependencies, Enumeration, Variable};
+use fmi_tandem::{Choices, Dependencies, Enumeration, Variable};
 
 /// The setpoint schedule: values of the `schedule` parameter.
 pub static SCHEDULE_TYPE: Enumeration = Enumeration {
@@ -39,37 +39,14 @@ const fn output(
     get: fn(&TunnelOutputs) -> f64,
 ) -> Var {
     // Both outputs are functions of time alone: the tunnel has no inputs.
-    Variable::new(name, Some("m/s"), description, Binding::Output(get))
-        .depends_on(Dependencies::Nothing)
+    Var::output(name, Some("m/s"), description, get).depends_on(Dependencies::Nothing)
 }
 
-const fn parameter(
-    name: &'static str,
-    unit: Option<&'static str>,
-    description: &'static str,
-    get: fn(&TunnelParams) -> f64,
-    set: fn(&mut TunnelParams, f64),
-) -> Var {
-    Variable::new(name, unit, description, Binding::Parameter { get, set })
-}
-
-fn shape_value(p: &TunnelParams) -> f64 {
-    match p.shape {
-        Shape::Constant => 1.0,
-        Shape::Ramp => 2.0,
-        Shape::Steps => 3.0,
-        Shape::UpAndDown => 4.0,
-    }
-}
-
-fn set_shape(p: &mut TunnelParams, v: f64) {
-    p.shape = match v {
-        2.0 => Shape::Ramp,
-        3.0 => Shape::Steps,
-        4.0 => Shape::UpAndDown,
-        _ => Shape::Constant,
-    };
-}
+/// The `schedule` parameter's values.
+static SHAPES: Choices<Shape> = Choices::new(
+    &SCHEDULE_TYPE,
+    &[Shape::Constant, Shape::Ramp, Shape::Steps, Shape::UpAndDown],
+);
 
 /// Number of variables in the table.
 pub const COUNT: usize = 11;
@@ -80,23 +57,23 @@ pub static VARIABLES: [Var; COUNT] = [
     output("V_inf", "Test-section speed, the setpoint through the fan lag: connect to the wing's V_inf",
         |o| o.speed),
     output("V_setpoint", "The schedule's setpoint now (at a step, the new level)", |o| o.setpoint),
-    parameter("schedule", None, "Setpoint schedule: constant = 1, ramp = 2, steps = 3, up_and_down = 4",
-        shape_value, set_shape).enumeration(&SCHEDULE_TYPE),
-    parameter("V0", Some("m/s"), "Setpoint at the start, >= 0", |p| p.initial_speed, |p, v| p.initial_speed = v)
+    Var::parameter("schedule", None, "Setpoint schedule: constant = 1, ramp = 2, steps = 3, up_and_down = 4",
+        |p| SHAPES.value(p.shape), |p, v| SHAPES.set(&mut p.shape, v)).enumeration(&SCHEDULE_TYPE),
+    Var::parameter("V0", Some("m/s"), "Setpoint at the start, >= 0", |p| p.initial_speed, |p, v| p.initial_speed = v)
         .non_negative(),
-    parameter("V1", Some("m/s"), "Setpoint the ramps and steps go to, >= 0", |p| p.final_speed, |p, v| p.final_speed = v)
+    Var::parameter("V1", Some("m/s"), "Setpoint the ramps and steps go to, >= 0", |p| p.final_speed, |p, v| p.final_speed = v)
         .non_negative(),
-    parameter("t_start", Some("s"), "Start of the ramp or time of the first step (from the start of the run)",
+    Var::parameter("t_start", Some("s"), "Start of the ramp or time of the first step (from the start of the run)",
         |p| p.ramp_start, |p, v| p.ramp_start = v),
-    parameter("t_end", Some("s"), "End of the (first) ramp, when the setpoint reaches V1; > t_start",
+    Var::parameter("t_end", Some("s"), "End of the (first) ramp, when the setpoint reaches V1; > t_start",
         |p| p.ramp_end, |p, v| p.ramp_end = v),
-    parameter("t_hold", Some("s"), "Time the up-and-down ramp stays at V1, >= 0",
+    Var::parameter("t_hold", Some("s"), "Time the up-and-down ramp stays at V1, >= 0",
         |p| p.hold, |p, v| p.hold = v).non_negative(),
-    parameter("step_height", Some("m/s"), "Height of one step, > 0", |p| p.step_height, |p, v| p.step_height = v)
+    Var::parameter("step_height", Some("m/s"), "Height of one step, > 0", |p| p.step_height, |p, v| p.step_height = v)
         .non_negative(),
-    parameter("step_period", Some("s"), "Time between steps, > 0", |p| p.step_period, |p, v| p.step_period = v)
+    Var::parameter("step_period", Some("s"), "Time between steps, > 0", |p| p.step_period, |p, v| p.step_period = v)
         .non_negative(),
-    parameter("tau_fan", Some("s"), "Time constant of the fan's first-order lag, >= 0 (0: V_inf is the setpoint)",
+    Var::parameter("tau_fan", Some("s"), "Time constant of the fan's first-order lag, >= 0 (0: V_inf is the setpoint)",
         |p| p.fan_time_constant, |p, v| p.fan_time_constant = v).non_negative(),
 ];
 
@@ -113,16 +90,7 @@ mod tests {
     }
 
     #[test]
-    fn every_schedule_item_round_trips() {
-        for &(name, value, _) in SCHEDULE_TYPE.items {
-            let mut p = TunnelParams::default();
-            set_shape(&mut p, f64::from(value));
-            assert_eq!(shape_value(&p), f64::from(value), "{name}");
-        }
-    }
-
-    #[test]
     fn the_defaults_validate() {
-        assert_eq!(TunnelParams::default().validate(), Ok(()));
+        assert_eq!(crate::schedule::TunnelParams::default().validate(), Ok(()));
     }
 }

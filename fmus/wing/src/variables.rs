@@ -8,7 +8,7 @@ use crate::{NoticePolicy, WingFmu, WingParams};
 use aeroelastic_wing::params::{limits, Limits};
 use aeroelastic_wing::{AeroModel, Inputs, Outputs, Params, Solver};
 use fmi_tandem::variables::{Causality, Variability};
-use fmi_tandem::{Binding, Dependencies, Enumeration, Variable};
+use fmi_tandem::{Binding, Choices, Dependencies, Enumeration, Variable};
 use serde::{Deserialize, Serialize};
 
 /// The integrator choice: values of the `solver` parameter.
@@ -89,7 +89,7 @@ const fn input(
     get: fn(&Inputs) -> f64,
     set: fn(&mut Inputs, f64),
 ) -> Var {
-    Variable::new(name, Some(unit), description, Binding::Input { get, set })
+    Var::input(name, Some(unit), description, get, set)
 }
 
 /// An output; `integrated` ones (the states) depend on no input at a communication point,
@@ -101,8 +101,7 @@ const fn output(
     description: &'static str,
     get: fn(&Outputs) -> f64,
 ) -> Var {
-    Variable::new(name, Some(unit), description, Binding::Output(get))
-        .depends_on(Dependencies::Named(EVERYTHING))
+    Var::output(name, Some(unit), description, get).depends_on(Dependencies::Named(EVERYTHING))
 }
 
 /// A state output: integrated, so independent of the inputs at a communication point, and at
@@ -125,7 +124,7 @@ const fn calculated(
     description: &'static str,
     get: fn(&WingFmu) -> f64,
 ) -> Var {
-    Variable::new(name, Some(unit), description, Binding::Calculated(get))
+    Var::calculated(name, Some(unit), description, get)
 }
 
 const fn parameter(
@@ -135,7 +134,7 @@ const fn parameter(
     get: fn(&WingParams) -> f64,
     set: fn(&mut WingParams, f64),
 ) -> Var {
-    Variable::new(name, unit, description, Binding::Parameter { get, set })
+    Var::parameter(name, unit, description, get, set)
 }
 
 /// A parameter within the library's limits for it (the FMU's min and max are the numbers
@@ -144,53 +143,24 @@ const fn limited(v: Var, limits: Limits) -> Var {
     v.bounded(Some(limits.min), Some(limits.max))
 }
 
-fn solver_value(p: &WingParams) -> f64 {
-    match p.wing.solver {
-        Solver::Rk4 => 1.0,
-        Solver::Houbolt => 2.0,
-    }
-}
+/// The `solver` parameter's values.
+static SOLVERS: Choices<Solver> = Choices::new(&SOLVER_TYPE, &[Solver::Rk4, Solver::Houbolt]);
 
-fn set_solver(p: &mut WingParams, v: f64) {
-    p.wing.solver = if v == 2.0 {
-        Solver::Houbolt
-    } else {
-        Solver::Rk4
-    };
-}
+/// The `aero_model` parameter's values.
+static AERO_MODELS: Choices<AeroModel> = Choices::new(
+    &AERO_MODEL_TYPE,
+    &[AeroModel::QuasiSteady, AeroModel::Unsteady],
+);
 
-fn aero_model_value(p: &WingParams) -> f64 {
-    match p.wing.aero_model {
-        AeroModel::QuasiSteady => 1.0,
-        AeroModel::Unsteady => 2.0,
-    }
-}
-
-fn set_aero_model(p: &mut WingParams, v: f64) {
-    p.wing.aero_model = if v == 2.0 {
-        AeroModel::Unsteady
-    } else {
-        AeroModel::QuasiSteady
-    };
-}
-
-fn notice_value(p: &WingParams) -> f64 {
-    match p.notices {
-        NoticePolicy::LogOnly => 1.0,
-        NoticePolicy::WarningStatus => 2.0,
-        NoticePolicy::RefusePastStall => 3.0,
-    }
-}
-
-fn set_notice(p: &mut WingParams, v: f64) {
-    p.notices = if v == 2.0 {
-        NoticePolicy::WarningStatus
-    } else if v == 3.0 {
-        NoticePolicy::RefusePastStall
-    } else {
-        NoticePolicy::LogOnly
-    };
-}
+/// The `notices` parameter's values.
+static NOTICES: Choices<NoticePolicy> = Choices::new(
+    &NOTICE_TYPE,
+    &[
+        NoticePolicy::LogOnly,
+        NoticePolicy::WarningStatus,
+        NoticePolicy::RefusePastStall,
+    ],
+);
 
 const fn enumeration(v: Var, e: &'static Enumeration) -> Var {
     v.enumeration(e)
@@ -382,16 +352,16 @@ pub static VARIABLES: [Var; COUNT] = [
         "Largest internal step, 0 or at least 1e-6 s; 0 = automatic (1/256 of the shorter free-vibration period at V = 0, or 1/32 of the servo's period if shorter)",
         |p| p.wing.internal_step, |p, v| p.wing.internal_step = v), limits::INTERNAL_STEP),
     enumeration(parameter("solver", None, "Fixed-step integrator: rk4 = 1, houbolt = 2",
-        solver_value, set_solver), &SOLVER_TYPE),
+        |p| SOLVERS.value(p.wing.solver), |p, v| SOLVERS.set(&mut p.wing.solver, v)), &SOLVER_TYPE),
     enumeration(parameter("aero_model", None, "Aerodynamic model: quasi_steady = 1, unsteady = 2",
-        aero_model_value, set_aero_model), &AERO_MODEL_TYPE),
+        |p| AERO_MODELS.value(p.wing.aero_model), |p, v| AERO_MODELS.set(&mut p.wing.aero_model, v)), &AERO_MODEL_TYPE),
     boolean(parameter("kinematic_nonlinearity", None,
         "Keep the paper's cos/sin kinematic terms; false gives the classical linear kinematics",
         |p| f64::from(u8::from(p.wing.kinematic_nonlinearity)),
         |p, v| p.wing.kinematic_nonlinearity = v != 0.0)),
     enumeration(parameter("notices", None,
         "What a notice does that leaves the results valid (stall, no flutter): log_only = 1 logs it and the call returns OK; warning_status = 2 also returns Warning; refuse_past_stall = 3 returns Warning for the flutter notice and refuses (Discard) a step that would end past the stall angle",
-        notice_value, set_notice), &NOTICE_TYPE),
+        |p| NOTICES.value(p.notices), |p, v| NOTICES.set(&mut p.notices, v)), &NOTICE_TYPE),
     // Last, so that the value references of the variables before it did not change when it came.
     calculated("V_divergence", "m/s", DIVERGENCE_SPEED_DESCRIPTION, |m| m.calculated().v_divergence),
     // The trailing-edge flap, its servo and the gust (SPEC section 7), after everything before.
