@@ -186,7 +186,10 @@ def envelope_figure(path: Path) -> dict:
     ax_a.set_yscale("log")
     ax_a.set_ylim(0.01, 40)
     ax_a.set_ylabel("pitch amplitude, max |alpha| per 0.5 s (deg)")
-    ax_a.legend(fontsize=7, ncol=2, loc="upper left")
+    # The legend of both panels in the flap panel's empty middle, where it hides no curve.
+    handles, labels = ax_a.get_legend_handles_labels()
+    ax_b.legend(handles, labels, fontsize=7, ncol=2, loc="center left", title="pitch and flap panels",
+                title_fontsize=7)
     ax_a.set_title("Envelope run: tunnel 0 -> 26 -> 0 m/s in 60 s (fan lag 2 s), Dryden turbulence "
                    "sigma_w = 0.3 m/s, L_w = 2.5 m, the Fig. 8 wing from rest", fontsize=9)
     ax_b.axhline(np.degrees(limits[0]), color="k", lw=0.7, ls="-.")
