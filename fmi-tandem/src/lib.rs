@@ -33,7 +33,9 @@
 //! - [`description`]: modelDescription.xml and documentation/index.html;
 //! - [`released`]: the check that no released value reference moves.
 //!
-//! The FMU crate of a model is then a table, a trait impl and one line:
+//! The FMU crate of a model is then a table (rows made by [`Variable::input`],
+//! [`Variable::output`], [`Variable::parameter`] and [`Variable::calculated`], an enumeration
+//! parameter's values by a [`Choices`] of its Rust enumeration), a trait impl and one line:
 //! `fmi_tandem::export_tandem_fmu!(MyModel);`. All `unsafe` code lives in this crate's adapters.
 
 #![warn(missing_docs)]
