@@ -206,6 +206,19 @@ pub fn files<M: TandemModel>() -> Vec<(&'static str, String)> {
     ]
 }
 
+/// The files of [`files`] whose committed copy in `dir` differs or is missing: what an FMU
+/// crate's test asserts empty, so that the committed modelDescriptions cannot drift from the
+/// table (`cargo build-fmu` rewrites them).
+#[must_use]
+pub fn stale_files<M: TandemModel>(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
+    files::<M>()
+        .into_iter()
+        .map(|(name, text)| (dir.join(name), text))
+        .filter(|(path, text)| std::fs::read_to_string(path).ok().as_deref() != Some(text))
+        .map(|(path, _)| path)
+        .collect()
+}
+
 /// Writes [`files`] into `dir` (created if needed).
 ///
 /// # Errors

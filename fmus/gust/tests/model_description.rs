@@ -1,24 +1,22 @@
-//! The committed modelDescription/Gust/ files are the ones the variable table produces.
+//! The committed modelDescription/Gust/ files are the ones the variable table produces, and no
+//! released value reference has moved.
 
-use fmi_tandem::description::files;
+use gust_fmu::GustFmu;
 
 #[test]
 fn committed_model_description_is_not_stale() {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../modelDescription/Gust");
-    for (name, text) in files::<gust_fmu::GustFmu>() {
-        let path = format!("{dir}/{name}");
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(
-            committed == text,
-            "{path} is stale: run `cargo build-fmu` and commit the file"
-        );
-    }
+    let stale = fmi_tandem::description::stale_files::<GustFmu>(dir.as_ref());
+    assert!(
+        stale.is_empty(),
+        "{stale:?}: stale, run `cargo build-fmu` and commit them"
+    );
 }
 
 #[test]
 fn released_value_references_never_move() {
     let released = include_str!("../../../modelDescription/Gust/released-value-references.txt");
-    if let Err(problems) = fmi_tandem::released::check::<gust_fmu::GustFmu>(released) {
+    if let Err(problems) = fmi_tandem::released::check::<GustFmu>(released) {
         panic!("{problems}");
     }
 }

@@ -1,6 +1,7 @@
-//! The committed modelDescription/WindTunnel/ files are the ones the variable table produces.
+//! The committed modelDescription/WindTunnel/ files are the ones the variable table produces, and no
+//! released value reference has moved.
 
-use fmi_tandem::description::files;
+use wind_tunnel_fmu::WindTunnelFmu;
 
 #[test]
 fn committed_model_description_is_not_stale() {
@@ -8,21 +9,18 @@ fn committed_model_description_is_not_stale() {
         env!("CARGO_MANIFEST_DIR"),
         "/../../modelDescription/WindTunnel"
     );
-    for (name, text) in files::<wind_tunnel_fmu::WindTunnelFmu>() {
-        let path = format!("{dir}/{name}");
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(
-            committed == text,
-            "{path} is stale: run `cargo build-fmu` and commit the file"
-        );
-    }
+    let stale = fmi_tandem::description::stale_files::<WindTunnelFmu>(dir.as_ref());
+    assert!(
+        stale.is_empty(),
+        "{stale:?}: stale, run `cargo build-fmu` and commit them"
+    );
 }
 
 #[test]
 fn released_value_references_never_move() {
     let released =
         include_str!("../../../modelDescription/WindTunnel/released-value-references.txt");
-    if let Err(problems) = fmi_tandem::released::check::<wind_tunnel_fmu::WindTunnelFmu>(released) {
+    if let Err(problems) = fmi_tandem::released::check::<WindTunnelFmu>(released) {
         panic!("{problems}");
     }
 }

@@ -4,26 +4,17 @@
 
 mod master2;
 mod master3;
+mod packaged;
 
 use aeroelastic_wing_fmu::fmi2_exports::*;
 use fmi_tandem::fmi2::*;
 use master2::{vr, Instance, Master};
+use packaged::STATE_AND_LOAD_OUTPUTS as OUTPUTS;
 
 const RUNS: usize = 64;
 const THREADS: usize = 8;
 const STEPS: usize = 400;
 const H: f64 = 2e-3;
-
-const OUTPUTS: [&str; 8] = [
-    "y",
-    "alpha",
-    "y_dot",
-    "alpha_dot",
-    "y_ddot",
-    "alpha_ddot",
-    "lift",
-    "moment",
-];
 
 /// Run `k`'s parameters: every run different (airspeed, springs, solver, aerodynamics,
 /// friction), some near the Fig. 8 limit cycle, some sticking, some decaying.

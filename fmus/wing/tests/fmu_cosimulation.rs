@@ -9,18 +9,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiImport;
 use fmi_tandem::variables::{Causality, Kind};
-
-/// The outputs in table order, as the FMU reports them.
-const OUTPUTS: [&str; 8] = [
-    "y",
-    "alpha",
-    "y_dot",
-    "alpha_dot",
-    "y_ddot",
-    "alpha_ddot",
-    "lift",
-    "moment",
-];
+use packaged::STATE_AND_LOAD_OUTPUTS as OUTPUTS;
 
 /// The seed's Fig. 8 wing: hardening springs xi = 0.09, zeta = 50, in a 15 m/s wind.
 fn fig8_params() -> Params {

@@ -8,25 +8,15 @@ mod both_versions;
 mod harness;
 mod master2;
 mod master3;
+mod packaged;
 
 use aeroelastic_wing_fmu::WingFmu;
 use both_versions::{instantiate, Fmu, State, Version, VERSIONS};
 use fmi_tandem::fmu_state::{fnv1a_64, FORMAT_VERSION};
 use fmi_tandem::Status;
 use master2::vr;
+use packaged::STATE_AND_LOAD_OUTPUTS as OUTPUTS;
 use std::ptr::null_mut;
-
-/// The outputs compared bit for bit.
-const OUTPUTS: [&str; 8] = [
-    "y",
-    "alpha",
-    "y_dot",
-    "alpha_dot",
-    "y_ddot",
-    "alpha_ddot",
-    "lift",
-    "moment",
-];
 
 /// Communication step (s).
 const H: f64 = 1e-3;

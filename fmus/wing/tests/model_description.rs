@@ -1,29 +1,19 @@
-//! The committed modelDescription/AeroelasticWing/FMI2.xml and FMI3.xml are the ones the variable
-//! table produces.
+//! The committed modelDescription/AeroelasticWing/ files (FMI2.xml, FMI3.xml, index.html) are the
+//! ones the variable table produces.
 
 use aeroelastic_wing_fmu::WingFmu;
-use fmi_tandem::description::{fmi2, fmi3};
-
-fn assert_committed(file: &str, generated: &str) {
-    let path = format!(
-        "{}/../../modelDescription/AeroelasticWing/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let committed = std::fs::read_to_string(&path).unwrap_or_default();
-    assert!(
-        committed == generated,
-        "{path} is stale: run `cargo build-fmu` and commit the file"
-    );
-}
 
 #[test]
 fn committed_model_description_is_not_stale() {
-    assert_committed("FMI2.xml", &fmi2::model_description::<WingFmu>());
-}
-
-#[test]
-fn committed_fmi3_model_description_is_not_stale() {
-    assert_committed("FMI3.xml", &fmi3::model_description::<WingFmu>());
+    let dir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../modelDescription/AeroelasticWing"
+    );
+    let stale = fmi_tandem::description::stale_files::<WingFmu>(dir.as_ref());
+    assert!(
+        stale.is_empty(),
+        "{stale:?}: stale, run `cargo build-fmu` and commit them"
+    );
 }
 
 /// The README's variable table is written for people, but it may not drift from the FMU: every

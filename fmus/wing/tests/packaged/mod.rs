@@ -6,6 +6,19 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
+/// The wing's state and load outputs in the FMU's order, written out here rather than read
+/// from the table the FMU is built from, for the tests that compare runs output by output.
+pub const STATE_AND_LOAD_OUTPUTS: [&str; 8] = [
+    "y",
+    "alpha",
+    "y_dot",
+    "alpha_dot",
+    "y_ddot",
+    "alpha_ddot",
+    "lift",
+    "moment",
+];
+
 /// The packaged FMI 2.0 FMU, target/fmu/2.0/AeroelasticWing.fmu (see [`packaged_model`]).
 pub fn packaged_fmu() -> &'static Path {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
