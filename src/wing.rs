@@ -27,7 +27,7 @@ pub enum StepError {
     /// The freestream comes from behind: thin-airfoil theory assumes it meets the leading edge.
     #[error("input V_inf = {0} m/s must be >= 0 (the flow meets the leading edge)")]
     NegativeAirspeed(f64),
-    /// An input lies outside its [`limits`](crate::params::limits): no wing meets such a load,
+    /// An input lies outside its [`limits`]: no wing meets such a load,
     /// and the accelerations it gives would overflow.
     #[error("input {name} = {value} is outside its limits [{min}, {max}]")]
     InputOutsideLimits {

@@ -84,7 +84,7 @@ fn run(options: &cli::Options) -> Result<(), Box<dyn Error>> {
     Ok(())
 }
 
-/// Whether `platform` is built with `--target` (into target/<triple>/release) rather than by
+/// Whether `platform` is built with `--target` (into `target/<triple>/release`) rather than by
 /// the host's own build: every platform but the host, and in a portable build the host too if
 /// it is Linux, where the host's own linker would take this machine's glibc.
 fn built_for_target(platform: &Platform, portable: bool) -> bool {

@@ -538,7 +538,7 @@ pub const TIME: &str = "time";
 /// The value reference of the independent variable [`TIME`] in FMI 3.0. A value reference is
 /// part of the interface that masters and saved configurations store, so it must never move:
 /// while `time` was numbered after the table, every appended variable moved it (45, 56, then
-/// 78). This number is far above any table's length ([`released`] checks that), so appending
+/// 78). This number is far above any table's length ([`crate::released`] checks that), so appending
 /// leaves it where it is.
 pub const TIME_VALUE_REFERENCE: u32 = 65_535;
 

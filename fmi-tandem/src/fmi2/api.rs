@@ -1,6 +1,6 @@
 //! The generic functions behind the FMI 2.0 C API, one per function of `fmi2Functions.h`,
 //! named as in the standard; [`export_fmi2!`](crate::export_fmi2) exports them for one model.
-//! What FMI 3.0 does alike is in [`adapter`](crate::adapter); this file converts FMI 2.0's
+//! What FMI 3.0 does alike is in [`adapter`]; this file converts FMI 2.0's
 //! types and names.
 
 #![allow(non_snake_case, clippy::missing_safety_doc)]

@@ -1,6 +1,6 @@
 //! The generic functions behind the FMI 3.0 C API, one per function of `fmi3Functions.h`,
 //! named as in the standard; [`export_fmi3!`](crate::export_fmi3) exports them for one model.
-//! What FMI 2.0 does alike is in [`adapter`](crate::adapter); this file converts FMI 3.0's
+//! What FMI 2.0 does alike is in [`adapter`]; this file converts FMI 3.0's
 //! types and names and adds what only FMI 3.0 has (the co-simulation state machine without
 //! Event Mode, `fmi3DoStep`'s out-arguments, `nValues`, the many typed accessors).
 //!
