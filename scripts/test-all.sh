@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test of AeroelasticWing on a fresh Debian machine with a Rust toolchain:
 # installs what the tests need (libclang for the `fmi` crate's bindgen step, a Python venv with
-# fmpy), checks formatting and lints, builds the FMUs, then runs the Rust and the Python tests,
+# fmpy), checks formatting, lints and the API docs, builds the FMUs, then runs the Rust and the Python tests,
 # and last the FMUs' Windows and aarch64 Linux binaries under wine and qemu and the checks of the
 # macOS ones (scripts/foreign-platforms.sh, which installs the cross toolchains).
 set -euo pipefail
@@ -27,6 +27,8 @@ step "cargo fmt --check"
 cargo fmt --all -- --check
 step "cargo clippy"
 cargo clippy --workspace --all-targets -- -D warnings
+step "cargo doc (every public item documented, no broken links)"
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps -q
 
 step "building the FMUs (cargo build-fmu)"
 cargo build-fmu
