@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Runs every test of AeroelasticWing on a fresh Debian machine with a Rust toolchain:
 # installs what the tests need (libclang for the `fmi` crate's bindgen step, a Python venv with
-# fmpy), checks formatting, lints and the API docs, builds the FMUs, then runs the Rust and the Python tests,
-# and last the FMUs' Windows and aarch64 Linux binaries under wine and qemu and the checks of the
-# macOS ones (scripts/foreign-platforms.sh, which installs the cross toolchains).
+# fmpy), checks formatting, lints and the API docs, builds the FMUs, then runs the Rust and the
+# Python tests, and last the FMUs' Windows and aarch64 Linux binaries under wine and qemu and the
+# checks of the macOS ones (scripts/foreign-platforms.sh, which installs the cross toolchains).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # shellcheck source=common.sh
