@@ -445,6 +445,13 @@ impl<M: TandemModel> Variable<M> {
         self
     }
 
+    /// The same variable as an enumeration of the type of `choices` (the [`Choices`] its
+    /// getter and setter convert through), so that the type is named once.
+    #[must_use]
+    pub const fn choices<T>(self, choices: &'static Choices<T>) -> Self {
+        self.enumeration(choices.enumeration)
+    }
+
     /// The same variable as a Boolean (discrete when it is not fixed).
     #[must_use]
     pub const fn boolean(mut self) -> Self {

@@ -76,7 +76,7 @@ pub static VARIABLES: [Var; COUNT] = [
         |o| o.distance),
     Var::parameter("kind", None,
         "Gust: none = 1, sharp_edged = 2, one_minus_cosine = 3, dryden = 4, von_karman = 5",
-        |p| KINDS.value(p.kind), |p, v| KINDS.set(&mut p.kind, v)).enumeration(&KIND_TYPE),
+        |p| KINDS.value(p.kind), |p, v| KINDS.set(&mut p.kind, v)).choices(&KINDS),
     Var::parameter("t_start", Some("s"), "When the wing enters the gust (from the start of the run), >= 0",
         |p| p.start_time, |p, v| p.start_time = v).non_negative(),
     Var::parameter("U_ds", Some("m/s"), "Design gust velocity of the 1-cosine gust, velocity of the sharp-edged gust (positive up)",

@@ -107,7 +107,7 @@ pub static VARIABLES: [Var; COUNT] = [
         // The wing's states, not V_inf: the moment laws do not read the airspeed.
         .depends_on(Dependencies::Named(&["alpha", "alpha_dot", "y", "y_dot", "beta", "beta_dot"])),
     Var::parameter("law", None, "Control law: linear = 1, feedback_linearisation = 2",
-        |p| LAWS.value(p.controller.law), |p, v| LAWS.set(&mut p.controller.law, v)).enumeration(&LAW_TYPE),
+        |p| LAWS.value(p.controller.law), |p, v| LAWS.set(&mut p.controller.law, v)).choices(&LAWS),
     Var::parameter("K_a", Some("N.m/rad"), "Pitch gain: moment per rad of alpha (> 0 stiffens)",
         |p| p.controller.gains.pitch, |p, v| p.controller.gains.pitch = v),
     Var::parameter("K_ad", Some("N.m.s/rad"), "Pitch-rate gain: moment per rad/s of alpha_dot (> 0 damps)",
@@ -147,7 +147,7 @@ pub static VARIABLES: [Var; COUNT] = [
         .initially_depends_on(Dependencies::Nothing)
         .displayed("deg"),
     Var::parameter("flap_law", None, "Flap law: none = 1, state_feedback = 2, feedback_linearisation = 3, scheduled = 4, adaptive = 5",
-        |p| FLAP_LAWS.value(p.controller.flap_law), |p, v| FLAP_LAWS.set(&mut p.controller.flap_law, v)).enumeration(&FLAP_LAW_TYPE),
+        |p| FLAP_LAWS.value(p.controller.flap_law), |p, v| FLAP_LAWS.set(&mut p.controller.flap_law, v)).choices(&FLAP_LAWS),
     // rad/m and s/m are not in the layer's unit catalogue either: in the descriptions.
     Var::parameter("Kb_y", None, "Flap gain on plunge: rad of beta_cmd per m of y, in rad/m",
         |p| p.controller.flap_gains.plunge, |p, v| p.controller.flap_gains.plunge = v),

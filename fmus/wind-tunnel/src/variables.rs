@@ -58,7 +58,7 @@ pub static VARIABLES: [Var; COUNT] = [
         |o| o.speed),
     output("V_setpoint", "The schedule's setpoint now (at a step, the new level)", |o| o.setpoint),
     Var::parameter("schedule", None, "Setpoint schedule: constant = 1, ramp = 2, steps = 3, up_and_down = 4",
-        |p| SHAPES.value(p.shape), |p, v| SHAPES.set(&mut p.shape, v)).enumeration(&SCHEDULE_TYPE),
+        |p| SHAPES.value(p.shape), |p, v| SHAPES.set(&mut p.shape, v)).choices(&SHAPES),
     Var::parameter("V0", Some("m/s"), "Setpoint at the start, >= 0", |p| p.initial_speed, |p, v| p.initial_speed = v)
         .non_negative(),
     Var::parameter("V1", Some("m/s"), "Setpoint the ramps and steps go to, >= 0", |p| p.final_speed, |p, v| p.final_speed = v)

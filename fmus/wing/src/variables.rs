@@ -162,10 +162,6 @@ static NOTICES: Choices<NoticePolicy> = Choices::new(
     ],
 );
 
-const fn enumeration(v: Var, e: &'static Enumeration) -> Var {
-    v.enumeration(e)
-}
-
 const fn boolean(v: Var) -> Var {
     v.boolean()
 }
@@ -351,17 +347,17 @@ pub static VARIABLES: [Var; COUNT] = [
     limited(parameter("h_internal", Some("s"),
         "Largest internal step, 0 or at least 1e-6 s; 0 = automatic (1/256 of the shorter free-vibration period at V = 0, or 1/32 of the servo's period if shorter)",
         |p| p.wing.internal_step, |p, v| p.wing.internal_step = v), limits::INTERNAL_STEP),
-    enumeration(parameter("solver", None, "Fixed-step integrator: rk4 = 1, houbolt = 2",
-        |p| SOLVERS.value(p.wing.solver), |p, v| SOLVERS.set(&mut p.wing.solver, v)), &SOLVER_TYPE),
-    enumeration(parameter("aero_model", None, "Aerodynamic model: quasi_steady = 1, unsteady = 2",
-        |p| AERO_MODELS.value(p.wing.aero_model), |p, v| AERO_MODELS.set(&mut p.wing.aero_model, v)), &AERO_MODEL_TYPE),
+    parameter("solver", None, "Fixed-step integrator: rk4 = 1, houbolt = 2",
+        |p| SOLVERS.value(p.wing.solver), |p, v| SOLVERS.set(&mut p.wing.solver, v)).choices(&SOLVERS),
+    parameter("aero_model", None, "Aerodynamic model: quasi_steady = 1, unsteady = 2",
+        |p| AERO_MODELS.value(p.wing.aero_model), |p, v| AERO_MODELS.set(&mut p.wing.aero_model, v)).choices(&AERO_MODELS),
     boolean(parameter("kinematic_nonlinearity", None,
         "Keep the paper's cos/sin kinematic terms; false gives the classical linear kinematics",
         |p| f64::from(u8::from(p.wing.kinematic_nonlinearity)),
         |p, v| p.wing.kinematic_nonlinearity = v != 0.0)),
-    enumeration(parameter("notices", None,
+    parameter("notices", None,
         "What a notice does that leaves the results valid (stall, no flutter): log_only = 1 logs it and the call returns OK; warning_status = 2 also returns Warning; refuse_past_stall = 3 returns Warning for the flutter notice and refuses (Discard) a step that would end past the stall angle",
-        |p| NOTICES.value(p.notices), |p, v| NOTICES.set(&mut p.notices, v)), &NOTICE_TYPE),
+        |p| NOTICES.value(p.notices), |p, v| NOTICES.set(&mut p.notices, v)).choices(&NOTICES),
     // Last, so that the value references of the variables before it did not change when it came.
     calculated("V_divergence", "m/s", DIVERGENCE_SPEED_DESCRIPTION, |m| m.calculated().v_divergence),
     // The trailing-edge flap, its servo and the gust (SPEC section 7), after everything before.

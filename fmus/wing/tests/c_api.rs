@@ -2,6 +2,7 @@
 //! as the packaged binary): misuse is refused with a logged reason and never crashes.
 
 mod master2;
+mod packaged;
 
 use aeroelastic_wing_fmu::fmi2_exports::*;
 use aeroelastic_wing_fmu::WingFmu;
@@ -261,16 +262,7 @@ fn three_times_the_flutter_speed_ends_with_discard_and_finite_outputs() {
     }
     assert!((time - f64::from(last) * h).abs() < 1e-9);
     assert_eq!(terminated, 1, "retrying cannot help");
-    for name in [
-        "y",
-        "alpha",
-        "y_dot",
-        "alpha_dot",
-        "y_ddot",
-        "alpha_ddot",
-        "lift",
-        "moment",
-    ] {
+    for name in packaged::STATE_AND_LOAD_OUTPUTS {
         let (status, value) = c.get_real(name);
         assert_eq!(status, OK);
         assert!(value.is_finite(), "{name} = {value}");
