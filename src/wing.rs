@@ -274,6 +274,7 @@ impl Wing {
     ///
     /// # Errors
     /// As [`Wing::advance`].
+    #[inline]
     pub fn integrate(&mut self, interval: f64, inputs: &Inputs) -> Result<(), StepError> {
         check_inputs(inputs)?;
         if !(interval.is_finite() && interval > 0.0) {
@@ -313,8 +314,11 @@ impl Wing {
                 h,
                 DIVERGED,
             );
-            self.events
-                .count(self.model.friction().breakaway(), &modes, &self.contacts);
+            // Most substeps change no mode: the count is asked only of those that do.
+            if self.contacts != modes {
+                self.events
+                    .count(self.model.friction().breakaway(), &modes, &self.contacts);
+            }
         }
         if !within {
             (self.state, self.contacts, self.events) = before;

@@ -487,10 +487,9 @@ impl<M: TandemModel> Instance<M> {
     /// in the stepFailed state), or a step the model cannot take (Error state).
     pub fn do_step(&mut self, function: &str, current: f64, step: f64) -> CallResult {
         let time = self.now.time;
-        let scale = current.abs().max(time.abs()).max(step.abs());
-        // Written so that a NaN communication point counts as a mismatch; an infinite one
-        // would pass the scaled tolerance, so finiteness is asked first.
-        let on_time = current.is_finite() && (current - time).abs() <= TIME_TOLERANCE * scale;
+        // A master that adds up its steps as the instance does passes its time to the bit:
+        // the common case costs a comparison.
+        let on_time = (current == time && current.is_finite()) || self.near_time(current, step);
         if !on_time {
             return Err(self.fail(&format!(
                 "{function}: Expected currentCommunicationPoint = {time} but was {current}"
@@ -502,6 +501,7 @@ impl<M: TandemModel> Instance<M> {
             )));
         }
         if let Some(stop) = self.now.stop_time {
+            let scale = current.abs().max(time.abs()).max(step.abs());
             if current + step > stop + TIME_TOLERANCE * scale.max(stop.abs()) {
                 return Err(self.fail(&format!(
                     "{function}: a step from {current} by {step} would pass stopTime = {stop}"
@@ -540,6 +540,17 @@ impl<M: TandemModel> Instance<M> {
                 Err(self.fail(&format!("{function} at t = {current}: {message}")))
             }
         }
+    }
+
+    /// Whether a communication point other than the instance's time is that time to round-off
+    /// (relative to the largest of the two and the step). Written so that a NaN point counts as
+    /// a mismatch; an infinite one would pass the scaled tolerance, so finiteness is asked
+    /// first.
+    #[cold]
+    fn near_time(&self, current: f64, step: f64) -> bool {
+        let time = self.now.time;
+        let scale = current.abs().max(time.abs()).max(step.abs());
+        current.is_finite() && (current - time).abs() <= TIME_TOLERANCE * scale
     }
 
     /// Whether the model asked the master to end the simulation (at a discarded step).

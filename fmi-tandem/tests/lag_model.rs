@@ -243,6 +243,28 @@ fn the_start_time_is_the_first_communication_point() {
 }
 
 #[test]
+fn a_communication_point_off_by_round_off_is_taken_and_one_off_by_more_is_not() {
+    let (mut i, _) = instance();
+    i.setup_experiment("setup", 2.5, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode("exit").unwrap();
+    // A master that computes its time as start + k h instead of adding h up: ulps off.
+    let beside = 2.5 * (1.0 + 4.0 * f64::EPSILON);
+    assert!(i.do_step("step", beside, 0.01).is_ok());
+    assert_eq!(i.time(), beside + 0.01);
+    // At t = 0 the step gives the scale.
+    let mut i = started();
+    assert!(i.do_step("step", 1e-12, 0.01).is_ok());
+    // Off by more than round-off, or not a number: refused, and the time stays.
+    let mut i = started();
+    for wrong in [1e-6, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        assert!(i.do_step("step", wrong, 0.01).is_err(), "{wrong}");
+        assert_eq!(i.time(), 0.0);
+    }
+    assert!(i.do_step("step", 0.0, 0.01).is_ok());
+}
+
+#[test]
 fn a_step_past_the_stop_time_is_an_error() {
     let (mut i, log) = instance();
     i.setup_experiment("setup", 0.0, Some(0.1)).unwrap();

@@ -107,11 +107,63 @@ impl WingFmu {
             && self.wing.state().pitch().abs() > self.wing.params().stall_angle
     }
 
+    /// One communication step of the wing, with the stall notice if it is the first past the
+    /// stall angle.
+    #[inline]
+    fn integrate_noting_stall(
+        &mut self,
+        interval: f64,
+        inputs: &Inputs,
+    ) -> Result<StepReport, StepFailure> {
+        let start = self.wing.time();
+        self.wing
+            .integrate(interval, inputs)
+            .map_err(|e| failure(&e))?;
+        Ok(StepReport {
+            notice: self.stall_notice(start + interval),
+        })
+    }
+
+    /// The step of `notices = refuse_past_stall`: one that would end past the stall angle is
+    /// not taken. Out of line, since it keeps a copy of the wing (a kilobyte) that the other
+    /// policies' steps need not make.
+    #[cold]
+    #[inline(never)]
+    fn step_refusing_past_stall(
+        &mut self,
+        interval: f64,
+        inputs: &Inputs,
+    ) -> Result<StepReport, StepFailure> {
+        let before = self.wing.clone();
+        let report = self.integrate_noting_stall(interval, inputs)?;
+        if self.past_stall() {
+            let end = self.wing.time();
+            self.wing = before;
+            return Err(StepFailure::Discard {
+                message: format!(
+                    "|alpha| would pass alpha_stall = {} rad at t = {end} s, and notices = \
+                     refuse_past_stall",
+                    self.wing.params().stall_angle,
+                ),
+                terminate: true,
+            });
+        }
+        Ok(report)
+    }
+
     /// The stall notice, the first time |alpha| exceeds the stall angle.
+    #[inline]
     fn stall_notice(&mut self, time: f64) -> Option<Notice> {
         if self.stall_warned || !self.past_stall() {
             return None;
         }
+        Some(self.first_stall_notice(time))
+    }
+
+    /// The stall notice's text, and that it was given.
+    #[cold]
+    #[inline(never)]
+    fn first_stall_notice(&mut self, time: f64) -> Notice {
         self.stall_warned = true;
         let message = format!(
             "At t = {time} s |alpha| = {} rad exceeds alpha_stall = {} rad: the linear \
@@ -119,7 +171,7 @@ impl WingFmu {
             self.wing.state().pitch().abs(),
             self.wing.params().stall_angle
         );
-        Some(self.notice(message))
+        self.notice(message)
     }
 
     /// The Model Exchange event indicators: the wing's friction and flap stops, the stall
@@ -240,27 +292,12 @@ impl TandemModel for WingFmu {
         Ok((model, notice))
     }
 
+    #[inline]
     fn step(&mut self, interval: f64, inputs: &Inputs) -> Result<StepReport, StepFailure> {
-        let before = (self.notices == NoticePolicy::RefusePastStall).then(|| self.wing.clone());
-        let start = self.wing.time();
-        self.wing
-            .integrate(interval, inputs)
-            .map_err(|e| failure(&e))?;
-        if let Some(before) = before.filter(|_| self.past_stall()) {
-            self.wing = before;
-            return Err(StepFailure::Discard {
-                message: format!(
-                    "|alpha| would pass alpha_stall = {} rad at t = {} s, and notices = \
-                     refuse_past_stall",
-                    self.wing.params().stall_angle,
-                    start + interval
-                ),
-                terminate: true,
-            });
+        if self.notices == NoticePolicy::RefusePastStall {
+            return self.step_refusing_past_stall(interval, inputs);
         }
-        Ok(StepReport {
-            notice: self.stall_notice(start + interval),
-        })
+        self.integrate_noting_stall(interval, inputs)
     }
 
     fn outputs(&self, inputs: &Inputs) -> Outputs {
