@@ -33,39 +33,44 @@ fn derivative_index(vr: u32) -> Option<usize> {
     Some(before)
 }
 
+/// The direction `seed` gives along the `knowns`: a change of the continuous states and of the
+/// inputs. A value reference that is neither is refused, naming it.
+pub(crate) fn direction(knowns: &[u32], seed: &[f64]) -> Result<(State, Inputs), String> {
+    let mut d_state = [0.0; aeroelastic_wing::model::STATE_COUNT];
+    let mut d_inputs = Inputs::default();
+    for (&vr, &s) in knowns.iter().zip(seed) {
+        match (VARIABLES[vr as usize].binding, state_index(vr)) {
+            (Binding::Input { get, set }, _) => {
+                let sum = get(&d_inputs) + s;
+                set(&mut d_inputs, sum);
+            }
+            (_, Some(k)) => d_state[k] += s,
+            _ => return Err(format!("{} is not a known", VARIABLES[vr as usize].name)),
+        }
+    }
+    Ok((State::from_array(d_state), d_inputs))
+}
+
 impl WingFmu {
-    /// `sensitivity = J seed` (see [`fmi_tandem::TandemModel::directional_derivative`]).
-    pub(crate) fn directional(
+    /// The `unknowns`' changes along `(d_state, d_inputs)` ([`direction`]) into
+    /// `sensitivity`: `J seed` of [`fmi_tandem::TandemModel::directional_derivative`].
+    pub(crate) fn sensitivities(
         &self,
         inputs: &Inputs,
-        knowns: &[u32],
-        seed: &[f64],
+        (d_state, d_inputs): &(State, Inputs),
         unknowns: &[u32],
         sensitivity: &mut [f64],
     ) -> Result<(), String> {
-        let mut d_state = [0.0; aeroelastic_wing::model::STATE_COUNT];
-        let mut d_inputs = Inputs::default();
-        for (&vr, &s) in knowns.iter().zip(seed) {
-            match (VARIABLES[vr as usize].binding, state_index(vr)) {
-                (Binding::Input { get, set }, _) => {
-                    let sum = get(&d_inputs) + s;
-                    set(&mut d_inputs, sum);
-                }
-                (_, Some(k)) => d_state[k] += s,
-                _ => return Err(format!("{} is not a known", VARIABLES[vr as usize].name)),
-            }
-        }
-        let d_state = State::from_array(d_state);
         let wing = self.wing();
         let model = wing.model();
         // The state derivatives with the contact modes as they are (Model Exchange's
         // discrete states), the outputs with the modes the loads settle into, as the outputs'
         // values are computed.
         let rate = model
-            .derivative_tangent(wing.state(), inputs, wing.contacts(), &d_state, &d_inputs)
+            .derivative_tangent(wing.state(), inputs, wing.contacts(), d_state, d_inputs)
             .to_array();
         let settled = wing.settled_contacts(inputs);
-        let outputs = model.output_tangent(wing.state(), inputs, &settled, &d_state, &d_inputs);
+        let outputs = model.output_tangent(wing.state(), inputs, &settled, d_state, d_inputs);
         for (&vr, out) in unknowns.iter().zip(sensitivity.iter_mut()) {
             let v = &VARIABLES[vr as usize];
             *out = match (v.binding, derivative_index(vr)) {

@@ -275,7 +275,8 @@ impl TandemModel for WingFmu {
         unknowns: &[u32],
         sensitivity: &mut [f64],
     ) -> Result<(), String> {
-        self.directional(inputs, knowns, seed, unknowns, sensitivity)
+        let direction = derivatives::direction(knowns, seed)?;
+        self.sensitivities(inputs, &direction, unknowns, sensitivity)
     }
 
     fn check_restored(&self) -> Result<(), String> {
