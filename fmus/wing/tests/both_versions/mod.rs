@@ -76,12 +76,12 @@ impl<A: Api<Integer: From<i32>>> Fmu for Fixture<A> {
         let vrs = [vr("solver"), vr("aero_model")];
         let values = Values::Integer(vec![solver.into(), aero_model.into()]);
         layer(A::status(unsafe {
-            A::set(self.c, vrs.as_ptr(), 2, &values, false)
+            A::set(self.c, (vrs.as_ptr(), 2), &values, false)
         }))
     }
     fn get_reals(&self, vrs: &[u32], values: &mut [f64]) -> Status {
         let mut read = Values::Real(vec![f64::NAN; vrs.len()]);
-        let status = unsafe { A::get(self.c, vrs.as_ptr(), vrs.len(), &mut read, false) };
+        let status = unsafe { A::get(self.c, (vrs.as_ptr(), vrs.len()), &mut read, false) };
         values.copy_from_slice(&read.read());
         layer(A::status(status))
     }

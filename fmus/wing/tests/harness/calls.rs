@@ -701,7 +701,7 @@ impl<I: Interface> Calls<I> {
         let values = Values::Real(vec![value]);
         // SAFETY: c is live; one value reference, one value.
         self.call(slot, what, || unsafe {
-            I::Api::set(c, &vr, 1, &values, false)
+            I::Api::set(c, (&vr, 1), &values, false)
         });
     }
 
@@ -810,7 +810,7 @@ impl<I: Interface> Calls<I> {
         let mut values = Values::unset(ty, nv);
         // SAFETY: vr is NULL or holds n elements, the values nv.
         let status = self.call(slot, what, || unsafe {
-            I::Api::get(c, vr, n, &mut values, null)
+            I::Api::get(c, (vr, n), &mut values, null)
         });
         (status, values.read())
     }
@@ -868,7 +868,7 @@ impl<I: Interface> Calls<I> {
         let what = format!("{name}({vrs:?}, {:?}, NULL values {null})", values.read());
         // SAFETY: vr is NULL or holds n elements, the values nv.
         let status = self.call(slot, what.clone(), || unsafe {
-            I::Api::set(c, vr, n, &values, null)
+            I::Api::set(c, (vr, n), &values, null)
         });
         self.expect_refused(&what, c, status, n, nv, vr.is_null() || null);
         for (&vr, &value) in vrs.iter().zip(&set) {

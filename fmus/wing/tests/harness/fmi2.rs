@@ -7,7 +7,7 @@ use super::source::Source;
 use super::source::{instance_name, maybe_null, maybe_null_mut, token_argument};
 use super::state_machine::{Path, State, Table};
 use super::{ins, out, Api, Call, Experiment, Fixture, FmuState, Importer, Instance};
-use super::{Exchanged, Instantiation, Interface, Names, Status, Step};
+use super::{Exchanged, Instantiation, Interface, Names, References, Status, Step};
 use crate::master2::Master;
 use aeroelastic_wing_fmu::fmi2_exports::*;
 use fmi_tandem::fmi2::*;
@@ -153,8 +153,7 @@ impl Api for Fmi2 {
     }
     unsafe fn get(
         c: Instance,
-        vr: *const u32,
-        n: usize,
+        (vr, n): References,
         v: &mut Values<Self>,
         null: bool,
     ) -> fmi2Status {
@@ -164,13 +163,7 @@ impl Api for Fmi2 {
             Values::Boolean(v) => fmi2GetBoolean(c, vr, n, out(v, null)),
         }
     }
-    unsafe fn set(
-        c: Instance,
-        vr: *const u32,
-        n: usize,
-        v: &Values<Self>,
-        null: bool,
-    ) -> fmi2Status {
+    unsafe fn set(c: Instance, (vr, n): References, v: &Values<Self>, null: bool) -> fmi2Status {
         match v {
             Values::Real(v) => fmi2SetReal(c, vr, n, ins(v, null)),
             Values::Integer(v) => fmi2SetInteger(c, vr, n, ins(v, null)),

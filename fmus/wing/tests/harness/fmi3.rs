@@ -6,7 +6,7 @@ use super::calls::{self, draw_reals, Calls, Op, Type, Values};
 use super::source::{instance_name, maybe_null, token_argument, Source, KNOWN_BUGS};
 use super::state_machine::{Path, State, Table};
 use super::{ins, out, Api, Call, Experiment, Fixture, FmuState, Importer, Instance};
-use super::{Exchanged, Instantiation, Interface, Names, Status, Step};
+use super::{Exchanged, Instantiation, Interface, Names, References, Status, Step};
 use crate::master3::{self, log_message, vr};
 use aeroelastic_wing_fmu::fmi3_exports::*;
 use fmi_tandem::fmi3::*;
@@ -198,8 +198,7 @@ impl Api for Fmi3 {
     }
     unsafe fn get(
         c: Instance,
-        vr: *const u32,
-        n: usize,
+        (vr, n): References,
         v: &mut Values<Self>,
         null: bool,
     ) -> fmi3Status {
@@ -209,13 +208,7 @@ impl Api for Fmi3 {
             Values::Boolean(v) => fmi3GetBoolean(c, vr, n, out(v, null), v.len()),
         }
     }
-    unsafe fn set(
-        c: Instance,
-        vr: *const u32,
-        n: usize,
-        v: &Values<Self>,
-        null: bool,
-    ) -> fmi3Status {
+    unsafe fn set(c: Instance, (vr, n): References, v: &Values<Self>, null: bool) -> fmi3Status {
         match v {
             Values::Real(v) => fmi3SetFloat64(c, vr, n, ins(v, null), v.len()),
             Values::Integer(v) => fmi3SetInt64(c, vr, n, ins(v, null), v.len()),

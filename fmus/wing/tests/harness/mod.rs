@@ -94,6 +94,10 @@ pub type Instance = *mut c_void;
 /// A saved FMU state (`fmi2FMUstate`, `fmi3FMUState`).
 pub type FmuState = *mut c_void;
 
+/// Value references as the accessors take them: the array (NULL or holding `n` of them) and
+/// nValueReferences, `n`, which the harness passes as drawn, right or not.
+pub type References = (*const u32, usize);
+
 /// A status of either version, as the harness judges it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Status {
@@ -168,23 +172,11 @@ pub trait Api: Sized + 'static {
         n: usize,
         names: *const *const c_char,
     ) -> Self::Status;
-    /// Get{Type} of the values' type: `n` value references from `vr`, nValues the number of
-    /// values, written into them (or NULL if `null`).
-    unsafe fn get(
-        c: Instance,
-        vr: *const u32,
-        n: usize,
-        v: &mut Values<Self>,
-        null: bool,
-    ) -> Self::Status;
+    /// Get{Type} of the values' type for `vrs`, nValues the number of values, written into
+    /// them (or NULL if `null`).
+    unsafe fn get(c: Instance, vrs: References, v: &mut Values<Self>, null: bool) -> Self::Status;
     /// Set{Type} of the values' type.
-    unsafe fn set(
-        c: Instance,
-        vr: *const u32,
-        n: usize,
-        v: &Values<Self>,
-        null: bool,
-    ) -> Self::Status;
+    unsafe fn set(c: Instance, vrs: References, v: &Values<Self>, null: bool) -> Self::Status;
     unsafe fn get_fmu_state(c: Instance, s: *mut FmuState) -> Self::Status;
     unsafe fn set_fmu_state(c: Instance, s: FmuState) -> Self::Status;
     unsafe fn free_fmu_state(c: Instance, s: *mut FmuState) -> Self::Status;

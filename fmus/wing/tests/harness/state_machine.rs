@@ -215,7 +215,7 @@ impl<A: Api> Fixture<A> {
     pub fn set_real(&self, name: &str, value: f64) -> Status {
         let vr = vr(name);
         // SAFETY: live; one value reference, one value.
-        A::status(unsafe { A::set(self.c, &vr, 1, &Values::Real(vec![value]), false) })
+        A::status(unsafe { A::set(self.c, (&vr, 1), &Values::Real(vec![value]), false) })
     }
 
     /// The experiment from t = 0 without a stop time, and initialization mode.
@@ -457,8 +457,7 @@ pub fn common_functions<A: Api>() -> Vec<(&'static str, Call<A>)> {
         (n.set[0], |f| unsafe {
             A::status(A::set(
                 f.c,
-                &vr("F_ext"),
-                1,
+                (&vr("F_ext"), 1),
                 &Values::Real(vec![0.0]),
                 false,
             ))
@@ -516,11 +515,11 @@ pub fn common_functions<A: Api>() -> Vec<(&'static str, Call<A>)> {
 /// One value of type `ty` of the variable `name`.
 fn get<A: Api>(f: &mut Fixture<A>, ty: Type, name: &str) -> Status {
     // SAFETY: a live instance; one value reference, one value.
-    A::status(unsafe { A::get(f.c, &vr(name), 1, &mut Values::unset(ty, 1), false) })
+    A::status(unsafe { A::get(f.c, (&vr(name), 1), &mut Values::unset(ty, 1), false) })
 }
 
 /// A set of no variables of type `ty` (empty arrays): a valid call wherever the setter is allowed.
 fn set_nothing<A: Api>(f: &mut Fixture<A>, ty: Type) -> Status {
     // SAFETY: a live instance; no value references, no values.
-    A::status(unsafe { A::set(f.c, [0].as_ptr(), 0, &Values::unset(ty, 0), false) })
+    A::status(unsafe { A::set(f.c, ([0].as_ptr(), 0), &Values::unset(ty, 0), false) })
 }
