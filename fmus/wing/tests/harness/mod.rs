@@ -32,9 +32,9 @@
 //!
 //! # Adding an interface
 //!
-//! 1. States: new states of the layer go into [`State`] (as its messages name them), with a
-//!    column in the interface's `TABLE`, written out from the standard, never taken from the
-//!    layer's (`fmi-tandem/src/state_machine.rs`). The functions of the other interfaces are
+//! 1. States: [`State`] is the layer's own `LifeState` (as its messages name them); a new one
+//!    needs a column in the interface's `TABLE`, written out from the standard, never taken
+//!    from the layer's (`fmi-tandem/src/state_machine.rs`). The functions of the other interfaces are
 //!    marked allowed everywhere: an instance answers them as not supported.
 //! 2. Functions the generic code calls become methods of [`Api`], one line each.
 //! 3. Paths: a [`Path`] for each new way into a state, followed in [`Fixture::new`], and arms

@@ -24,22 +24,10 @@ fn vr(name: &str) -> u32 {
     variables::value_reference::<WingFmu>(name).unwrap()
 }
 
-/// The life-cycle states an instance can be in, named as the layer's messages name them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum State {
-    Instantiated,
-    InitializationMode,
-    /// FMI 2.0 stepComplete, FMI 3.0 Step Mode.
-    StepMode,
-    /// FMI 2.0 only: after a discarded step.
-    StepFailed,
-    Terminated,
-    Error,
-    /// Model Exchange: after initialization and at events.
-    EventMode,
-    /// Model Exchange: between events.
-    ContinuousTimeMode,
-}
+/// The life-cycle states an instance can be in: the layer's own, which its messages name, so
+/// that a state the layer gains breaks the exhaustive match of [`Fixture::still_works`] until
+/// the harness knows it. What each state allows stays the harness's own ([`Table`]).
+pub use fmi_tandem::LifeState as State;
 
 /// How a fresh instance is brought into a state ([`Fixture::new`]); the interface says which
 /// state each ends in ([`Interface::PATHS`]).
