@@ -11,27 +11,16 @@ mod master3;
 mod packaged;
 
 use aeroelastic_wing_fmu::WingFmu;
-use both_versions::{instantiate, Fmu, State, Version, VERSIONS};
+use both_versions::{instantiate, output_bits, start, Case, Fmu, State, Version, VERSIONS};
 use fmi_tandem::fmu_state::{fnv1a_64, FORMAT_VERSION};
 use fmi_tandem::Status;
-use master2::vr;
-use packaged::STATE_AND_LOAD_OUTPUTS as OUTPUTS;
 use std::ptr::null_mut;
 
 /// Communication step (s).
 const H: f64 = 1e-3;
 
-/// A case: solver and aerodynamic model (enumeration values), and extra Real parameters.
-#[derive(Debug, Clone, Copy)]
-struct Case {
-    solver: i32,
-    aero_model: i32,
-    reals: &'static [(&'static str, f64)],
-    airspeed: f64,
-}
-
 /// The Fig. 8 limit cycle, with the given solver and aerodynamics.
-fn fig8(solver: i32, aero_model: i32) -> Case {
+fn fig8(solver: i32, aero_model: i32) -> Case<'static> {
     Case {
         solver,
         aero_model,
@@ -41,7 +30,7 @@ fn fig8(solver: i32, aero_model: i32) -> Case {
 }
 
 /// No wind, a sticky pitch bearing: the pitch sticks early while the plunge still moves.
-fn sticking(solver: i32) -> Case {
+fn sticking(solver: i32) -> Case<'static> {
     Case {
         solver,
         aero_model: 1,
@@ -50,31 +39,12 @@ fn sticking(solver: i32) -> Case {
     }
 }
 
-/// An instance of `case` through `version`, initialized at t = 0.
-fn start(version: Version, case: Case) -> Box<dyn Fmu> {
-    let c = instantiate(version);
-    for &(name, value) in case.reals {
-        assert_eq!(c.set_real(name, value), Status::Ok, "{name}");
-    }
-    assert_eq!(c.set_enumerations(case.solver, case.aero_model), Status::Ok);
-    assert_ne!(c.initialize(), Status::Error);
-    assert_eq!(c.set_real("V_inf", case.airspeed), Status::Ok);
-    c
-}
-
-fn outputs(c: &dyn Fmu) -> [u64; 8] {
-    let vrs = OUTPUTS.map(vr);
-    let mut values = [f64::NAN; 8];
-    assert_eq!(c.get_reals(&vrs, &mut values), Status::Ok);
-    values.map(f64::to_bits)
-}
-
 /// Steps `n` times from step index `k0` and returns the outputs after each step, as bits.
 fn run(c: &dyn Fmu, k0: usize, n: usize) -> Vec<[u64; 8]> {
     (k0..k0 + n)
         .map(|k| {
             assert_ne!(c.step(k as f64 * H, H), Status::Error, "step {k}");
-            outputs(c)
+            output_bits(c)
         })
         .collect()
 }

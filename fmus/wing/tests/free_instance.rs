@@ -7,6 +7,7 @@ mod both_versions;
 mod harness;
 mod master2;
 mod master3;
+mod packaged;
 
 use both_versions::{instantiate, State, Version, VERSIONS};
 use fmi_tandem::Status;

@@ -1,7 +1,8 @@
 //! One wing instance through either C API, FMI 2.0 or FMI 3.0, behind one trait ([`Fmu`]), for
 //! the tests that drive both versions alike (through the FMU crate's rlib): the harness's
 //! fixture of each version's co-simulation ([`crate::harness`]), statuses reduced to the
-//! layer's three.
+//! layer's three; and the runs those tests start and compare ([`start`], [`output_bits`]). A
+//! test binary using it declares `harness`, `master2`, `master3` and `packaged` beside it.
 
 #![allow(dead_code)]
 
@@ -9,6 +10,7 @@ use crate::harness::fmi2::{Fmi2, Fmi2Cs};
 use crate::harness::fmi3::{Fmi3, Fmi3Cs};
 use crate::harness::{self, Api, Fixture, Importer, Path, Step, Values};
 use crate::master2::vr;
+use crate::packaged::STATE_AND_LOAD_OUTPUTS;
 use fmi_tandem::Status;
 use std::ffi::c_void;
 
@@ -138,4 +140,35 @@ pub fn instantiate(version: Version) -> Box<dyn Fmu> {
         Version::Fmi2 => Box::new(Fixture::<Fmi2>::new::<Fmi2Cs>(Path::Instantiated)),
         Version::Fmi3 => Box::new(Fixture::<Fmi3>::new::<Fmi3Cs>(Path::Instantiated)),
     }
+}
+
+/// A run's setup: solver and aerodynamic model (enumeration values), Real parameters, and the
+/// airspeed V_inf, an input, set once initialized.
+#[derive(Debug, Clone, Copy)]
+pub struct Case<'a> {
+    pub solver: i32,
+    pub aero_model: i32,
+    pub reals: &'a [(&'a str, f64)],
+    pub airspeed: f64,
+}
+
+/// An instance of `case` through `version`, initialized at t = 0.
+pub fn start(version: Version, case: Case) -> Box<dyn Fmu> {
+    let c = instantiate(version);
+    for &(name, value) in case.reals {
+        assert_eq!(c.set_real(name, value), Status::Ok, "{name}");
+    }
+    assert_eq!(c.set_enumerations(case.solver, case.aero_model), Status::Ok);
+    assert_ne!(c.initialize(), Status::Error);
+    assert_eq!(c.set_real("V_inf", case.airspeed), Status::Ok);
+    c
+}
+
+/// The wing's state and load outputs ([`STATE_AND_LOAD_OUTPUTS`]) as bits, for comparisons of
+/// runs bit for bit.
+pub fn output_bits(c: &dyn Fmu) -> [u64; 8] {
+    let vrs = STATE_AND_LOAD_OUTPUTS.map(vr);
+    let mut values = [f64::NAN; 8];
+    assert_eq!(c.get_reals(&vrs, &mut values), Status::Ok);
+    values.map(f64::to_bits)
 }
