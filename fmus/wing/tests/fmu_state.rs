@@ -39,6 +39,15 @@ fn sticking(solver: i32) -> Case<'static> {
     }
 }
 
+/// An instance of `case` through `version` run `k` steps from t = 0, and its state saved there.
+fn saved_after(version: Version, case: Case, k: usize) -> (Box<dyn Fmu>, State) {
+    let c = start(version, case);
+    run(&*c, 0, k);
+    let mut state: State = null_mut();
+    get_state(&*c, &mut state);
+    (c, state)
+}
+
 /// Steps `n` times from step index `k0` and returns the outputs after each step, as bits.
 fn run(c: &dyn Fmu, k0: usize, n: usize) -> Vec<[u64; 8]> {
     (k0..k0 + n)
@@ -63,10 +72,7 @@ fn serialize(c: &dyn Fmu, state: State) -> Vec<u8> {
 
 /// Saves at step `k1`, runs `n` steps, restores, runs them again: the same bits.
 fn assert_replays(version: Version, case: Case, k1: usize, n: usize) {
-    let c = start(version, case);
-    run(&*c, 0, k1);
-    let mut state: State = null_mut();
-    get_state(&*c, &mut state);
+    let (c, mut state) = saved_after(version, case, k1);
     let first = run(&*c, k1, n);
     assert_eq!(c.set_state(state), Status::Ok);
     let (_, y) = c.get_real("y"); // reading is allowed after a restore
@@ -114,10 +120,7 @@ fn a_state_saved_while_the_pitch_is_stuck_replays_bit_for_bit() {
 #[test]
 fn get_fmu_state_on_an_existing_state_overwrites_it() {
     for version in VERSIONS {
-        let c = start(version, fig8(2, 1));
-        run(&*c, 0, 100);
-        let mut state: State = null_mut();
-        get_state(&*c, &mut state);
+        let (c, mut state) = saved_after(version, fig8(2, 1), 100);
         let early = serialize(&*c, state);
         run(&*c, 100, 100);
         let pointer = state;
@@ -155,10 +158,7 @@ fn a_serialized_state_continues_bit_for_bit_in_another_process() {
         (Version::Fmi2, Version::Fmi3, (1, 3)),
     ];
     for (saved_by, continued_by, (solver, aero_model)) in runs {
-        let c = start(saved_by, fig8(solver, aero_model));
-        run(&*c, 0, 1003);
-        let mut state: State = null_mut();
-        get_state(&*c, &mut state);
+        let (c, mut state) = saved_after(saved_by, fig8(solver, aero_model), 1003);
         let bytes = serialize(&*c, state);
         let expected = run(&*c, 1003, 500);
         c.free_state(&mut state);
@@ -245,10 +245,7 @@ fn deserialize(version: Version, bytes: &[u8]) -> (Status, Vec<String>) {
 }
 
 fn saved_bytes(version: Version) -> Vec<u8> {
-    let c = start(version, fig8(2, 2));
-    run(&*c, 0, 123);
-    let mut state: State = null_mut();
-    get_state(&*c, &mut state);
+    let (c, mut state) = saved_after(version, fig8(2, 2), 123);
     let bytes = serialize(&*c, state);
     c.free_state(&mut state);
     bytes
