@@ -72,25 +72,20 @@ fn instantiation_checks_the_token_the_name_and_what_is_asked_for() {
     let token = CString::new(token).unwrap();
     let env = importer.env();
     let log = Some(log_message as unsafe extern "C" fn(_, _, _, _));
+    // The CString lives on, shadowed, to the end of the test.
+    let token = token.as_ptr();
     unsafe {
-        let blank = master3::instantiate_plain(c" ".as_ptr(), token.as_ptr(), false, env, log);
+        let blank = master3::instantiate_plain(c" ".as_ptr(), token, false, env, log);
         assert!(blank.is_null());
         importer.assert_logged("fmi3InstantiateCoSimulation: missing instance name");
-        let me = fmi3InstantiateModelExchange(
-            c"me".as_ptr(),
-            token.as_ptr(),
-            null(),
-            false,
-            false,
-            env,
-            log,
-        );
+        let me =
+            fmi3InstantiateModelExchange(c"me".as_ptr(), token, null(), false, false, env, log);
         // Model Exchange is offered (tests/model_exchange.rs runs it).
         assert!(!me.is_null());
         fmi3FreeInstance(me);
         let se = fmi3InstantiateScheduledExecution(
             c"se".as_ptr(),
-            token.as_ptr(),
+            token,
             null(),
             false,
             false,
@@ -389,11 +384,7 @@ fn what_this_fmu_does_not_offer_is_refused_with_a_reason() {
     let mut dy = f64::NAN;
     let status = unsafe { fmi3GetDirectionalDerivative(c.0, &3, 1, &0, 1, &seed, 1, &mut dy, 1) };
     assert_eq!((status, dy), (OK, 0.0));
-    assert_eq!(
-        c.step(0.0, 1e-3).status,
-        OK,
-        "refusals leave the instance usable"
-    );
+    assert_steps_from_zero(&c, "refusals leave the instance usable");
 }
 
 #[test]
@@ -446,11 +437,7 @@ fn null_pointers_do_not_crash() {
     importer.assert_logged("fmi3DoStep: argument eventHandlingNeeded is NULL");
     importer.assert_logged("fmi3DoStep: argument earlyReturn is NULL");
     importer.assert_logged("fmi3DoStep: argument lastSuccessfulTime is NULL");
-    assert_eq!(
-        c.step(0.0, 1e-3).status,
-        OK,
-        "the refused steps did not step"
-    );
+    assert_steps_from_zero(&c, "the refused steps did not step");
 }
 
 #[test]
@@ -472,16 +459,14 @@ fn debug_logging_switches_categories() {
     let (status, category, _) = log.last().unwrap();
     assert_eq!((*status, category.as_str()), (OK, "logEvents"));
     drop(log);
-    assert_eq!(c.set_debug_logging(true, &[c"logNothing"]), ERROR);
-    importer.assert_logged("unknown log category \"logNothing\"");
+    assert_unknown_category(&importer, &c, c"logNothing");
 }
 
 #[test]
 fn a_percent_sign_in_a_message_reaches_the_importer_as_it_is() {
     let importer = Importer::new();
     let c = importer.instantiate();
-    assert_eq!(c.set_debug_logging(true, &[c"%s%n"]), ERROR);
-    importer.assert_logged("unknown log category \"%s%n\"");
+    assert_unknown_category(&importer, &c, c"%s%n");
 }
 
 #[test]
@@ -530,4 +515,19 @@ fn a_diverging_wing_discards_the_step_and_asks_to_terminate() {
         assert!(value.is_finite(), "{name} = {value}");
     }
     assert_eq!(unsafe { fmi3Terminate(c.0) }, OK);
+}
+
+/// One step from t = 0 is accepted: `why` what came before left the instance as it was.
+#[track_caller]
+fn assert_steps_from_zero(c: &Instance, why: &str) {
+    assert_eq!(c.step(0.0, 1e-3).status, OK, "{why}");
+}
+
+/// fmi3SetDebugLogging with `category`, none of the FMU's, is refused, and the message names
+/// it as it was given.
+#[track_caller]
+fn assert_unknown_category(importer: &Importer, c: &Instance, category: &CStr) {
+    assert_eq!(c.set_debug_logging(true, &[category]), ERROR);
+    let name = category.to_str().unwrap();
+    importer.assert_logged(&format!("unknown log category {name:?}"));
 }
