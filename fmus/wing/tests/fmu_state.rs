@@ -11,27 +11,16 @@ mod master3;
 mod packaged;
 
 use aeroelastic_wing_fmu::WingFmu;
-use both_versions::{instantiate, Fmu, State, Version, VERSIONS};
+use both_versions::{instantiate, output_bits, start, Case, Fmu, State, Version, VERSIONS};
 use fmi_tandem::fmu_state::{fnv1a_64, FORMAT_VERSION};
 use fmi_tandem::Status;
-use master2::vr;
-use packaged::STATE_AND_LOAD_OUTPUTS as OUTPUTS;
 use std::ptr::null_mut;
 
 /// Communication step (s).
 const H: f64 = 1e-3;
 
-/// A case: solver and aerodynamic model (enumeration values), and extra Real parameters.
-#[derive(Debug, Clone, Copy)]
-struct Case {
-    solver: i32,
-    aero_model: i32,
-    reals: &'static [(&'static str, f64)],
-    airspeed: f64,
-}
-
 /// The Fig. 8 limit cycle, with the given solver and aerodynamics.
-fn fig8(solver: i32, aero_model: i32) -> Case {
+fn fig8(solver: i32, aero_model: i32) -> Case<'static> {
     Case {
         solver,
         aero_model,
@@ -41,7 +30,7 @@ fn fig8(solver: i32, aero_model: i32) -> Case {
 }
 
 /// No wind, a sticky pitch bearing: the pitch sticks early while the plunge still moves.
-fn sticking(solver: i32) -> Case {
+fn sticking(solver: i32) -> Case<'static> {
     Case {
         solver,
         aero_model: 1,
@@ -50,23 +39,13 @@ fn sticking(solver: i32) -> Case {
     }
 }
 
-/// An instance of `case` through `version`, initialized at t = 0.
-fn start(version: Version, case: Case) -> Box<dyn Fmu> {
-    let c = instantiate(version);
-    for &(name, value) in case.reals {
-        assert_eq!(c.set_real(name, value), Status::Ok, "{name}");
-    }
-    assert_eq!(c.set_enumerations(case.solver, case.aero_model), Status::Ok);
-    assert_ne!(c.initialize(), Status::Error);
-    assert_eq!(c.set_real("V_inf", case.airspeed), Status::Ok);
-    c
-}
-
-fn outputs(c: &dyn Fmu) -> [u64; 8] {
-    let vrs = OUTPUTS.map(vr);
-    let mut values = [f64::NAN; 8];
-    assert_eq!(c.get_reals(&vrs, &mut values), Status::Ok);
-    values.map(f64::to_bits)
+/// An instance of `case` through `version` run `k` steps from t = 0, and its state saved there.
+fn saved_after(version: Version, case: Case, k: usize) -> (Box<dyn Fmu>, State) {
+    let c = start(version, case);
+    run(&*c, 0, k);
+    let mut state: State = null_mut();
+    get_state(&*c, &mut state);
+    (c, state)
 }
 
 /// Steps `n` times from step index `k0` and returns the outputs after each step, as bits.
@@ -74,7 +53,7 @@ fn run(c: &dyn Fmu, k0: usize, n: usize) -> Vec<[u64; 8]> {
     (k0..k0 + n)
         .map(|k| {
             assert_ne!(c.step(k as f64 * H, H), Status::Error, "step {k}");
-            outputs(c)
+            output_bits(c)
         })
         .collect()
 }
@@ -93,10 +72,7 @@ fn serialize(c: &dyn Fmu, state: State) -> Vec<u8> {
 
 /// Saves at step `k1`, runs `n` steps, restores, runs them again: the same bits.
 fn assert_replays(version: Version, case: Case, k1: usize, n: usize) {
-    let c = start(version, case);
-    run(&*c, 0, k1);
-    let mut state: State = null_mut();
-    get_state(&*c, &mut state);
+    let (c, mut state) = saved_after(version, case, k1);
     let first = run(&*c, k1, n);
     assert_eq!(c.set_state(state), Status::Ok);
     let (_, y) = c.get_real("y"); // reading is allowed after a restore
@@ -144,10 +120,7 @@ fn a_state_saved_while_the_pitch_is_stuck_replays_bit_for_bit() {
 #[test]
 fn get_fmu_state_on_an_existing_state_overwrites_it() {
     for version in VERSIONS {
-        let c = start(version, fig8(2, 1));
-        run(&*c, 0, 100);
-        let mut state: State = null_mut();
-        get_state(&*c, &mut state);
+        let (c, mut state) = saved_after(version, fig8(2, 1), 100);
         let early = serialize(&*c, state);
         run(&*c, 100, 100);
         let pointer = state;
@@ -185,10 +158,7 @@ fn a_serialized_state_continues_bit_for_bit_in_another_process() {
         (Version::Fmi2, Version::Fmi3, (1, 3)),
     ];
     for (saved_by, continued_by, (solver, aero_model)) in runs {
-        let c = start(saved_by, fig8(solver, aero_model));
-        run(&*c, 0, 1003);
-        let mut state: State = null_mut();
-        get_state(&*c, &mut state);
+        let (c, mut state) = saved_after(saved_by, fig8(solver, aero_model), 1003);
         let bytes = serialize(&*c, state);
         let expected = run(&*c, 1003, 500);
         c.free_state(&mut state);
@@ -275,10 +245,7 @@ fn deserialize(version: Version, bytes: &[u8]) -> (Status, Vec<String>) {
 }
 
 fn saved_bytes(version: Version) -> Vec<u8> {
-    let c = start(version, fig8(2, 2));
-    run(&*c, 0, 123);
-    let mut state: State = null_mut();
-    get_state(&*c, &mut state);
+    let (c, mut state) = saved_after(version, fig8(2, 2), 123);
     let bytes = serialize(&*c, state);
     c.free_state(&mut state);
     bytes

@@ -24,22 +24,10 @@ fn vr(name: &str) -> u32 {
     variables::value_reference::<WingFmu>(name).unwrap()
 }
 
-/// The life-cycle states an instance can be in, named as the layer's messages name them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum State {
-    Instantiated,
-    InitializationMode,
-    /// FMI 2.0 stepComplete, FMI 3.0 Step Mode.
-    StepMode,
-    /// FMI 2.0 only: after a discarded step.
-    StepFailed,
-    Terminated,
-    Error,
-    /// Model Exchange: after initialization and at events.
-    EventMode,
-    /// Model Exchange: between events.
-    ContinuousTimeMode,
-}
+/// The life-cycle states an instance can be in: the layer's own, which its messages name, so
+/// that a state the layer gains breaks the exhaustive match of [`Fixture::still_works`] until
+/// the harness knows it. What each state allows stays the harness's own ([`Table`]).
+pub use fmi_tandem::LifeState as State;
 
 /// How a fresh instance is brought into a state ([`Fixture::new`]); the interface says which
 /// state each ends in ([`Interface::PATHS`]).
@@ -215,7 +203,7 @@ impl<A: Api> Fixture<A> {
     pub fn set_real(&self, name: &str, value: f64) -> Status {
         let vr = vr(name);
         // SAFETY: live; one value reference, one value.
-        A::status(unsafe { A::set(self.c, &vr, 1, &Values::Real(vec![value]), false) })
+        A::status(unsafe { A::set(self.c, (&vr, 1), &Values::Real(vec![value]), false) })
     }
 
     /// The experiment from t = 0 without a stop time, and initialization mode.
@@ -457,8 +445,7 @@ pub fn common_functions<A: Api>() -> Vec<(&'static str, Call<A>)> {
         (n.set[0], |f| unsafe {
             A::status(A::set(
                 f.c,
-                &vr("F_ext"),
-                1,
+                (&vr("F_ext"), 1),
                 &Values::Real(vec![0.0]),
                 false,
             ))
@@ -516,11 +503,11 @@ pub fn common_functions<A: Api>() -> Vec<(&'static str, Call<A>)> {
 /// One value of type `ty` of the variable `name`.
 fn get<A: Api>(f: &mut Fixture<A>, ty: Type, name: &str) -> Status {
     // SAFETY: a live instance; one value reference, one value.
-    A::status(unsafe { A::get(f.c, &vr(name), 1, &mut Values::unset(ty, 1), false) })
+    A::status(unsafe { A::get(f.c, (&vr(name), 1), &mut Values::unset(ty, 1), false) })
 }
 
 /// A set of no variables of type `ty` (empty arrays): a valid call wherever the setter is allowed.
 fn set_nothing<A: Api>(f: &mut Fixture<A>, ty: Type) -> Status {
     // SAFETY: a live instance; no value references, no values.
-    A::status(unsafe { A::set(f.c, [0].as_ptr(), 0, &Values::unset(ty, 0), false) })
+    A::status(unsafe { A::set(f.c, ([0].as_ptr(), 0), &Values::unset(ty, 0), false) })
 }
