@@ -60,7 +60,7 @@ pub use instance::Interface;
 pub use instance::{Instance, LifeState, Snapshot};
 pub use logging::{CallResult, Category, Status};
 pub use model::{
-    EventUpdate, ModelExchange, ModelInfo, Notice, StepFailure, StepReport, TandemModel,
+    EventUpdate, ModelExchange, ModelInfo, Notice, StepFailure, StepReport, StepResult, TandemModel,
 };
 pub use resources::Resources;
 pub use state_machine::Function;

@@ -58,6 +58,9 @@ pub enum Notice {
     Warning(String),
 }
 
+/// What a model's communication step gives the layer: its report, or why it was not taken.
+pub type StepResult = Result<StepReport, StepFailure>;
+
 /// What one successful communication step has to report.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct StepReport {
@@ -154,7 +157,7 @@ pub trait TandemModel: Sized + Clone + Send + Serialize + DeserializeOwned + 'st
     /// # Errors
     /// Why the step was not taken; with [`StepFailure::Discard`] the model must be left
     /// exactly as it was before the step.
-    fn step(&mut self, interval: f64, inputs: &Self::Inputs) -> Result<StepReport, StepFailure>;
+    fn step(&mut self, interval: f64, inputs: &Self::Inputs) -> StepResult;
 
     /// The outputs now, under `inputs`.
     fn outputs(&self, inputs: &Self::Inputs) -> Self::Outputs;

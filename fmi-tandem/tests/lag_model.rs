@@ -5,7 +5,7 @@ use fmi_tandem::instance::Version;
 use fmi_tandem::variables::{self, Kind};
 use fmi_tandem::{
     Binding, Dependencies, Function, Instance, LifeState, ModelInfo, Notice, Status, StepFailure,
-    StepReport, TandemModel, Variable,
+    StepReport, StepResult, TandemModel, Variable,
 };
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
@@ -127,7 +127,7 @@ impl TandemModel for Lag {
         Ok((lag, notice))
     }
 
-    fn step(&mut self, interval: f64, inputs: &LagInput) -> Result<StepReport, StepFailure> {
+    fn step(&mut self, interval: f64, inputs: &LagInput) -> StepResult {
         if interval > 100.0 * self.time_constant {
             return Err(StepFailure::Discard {
                 message: "a step of more than 100 time constants".to_owned(),

@@ -6,7 +6,7 @@ use fmi_tandem::fmi2::api::*;
 use fmi_tandem::fmi2::fmi2Status::{fmi2Error as ERROR, fmi2OK as OK};
 use fmi_tandem::instance::Version;
 use fmi_tandem::{
-    Binding, Instance, LifeState, ModelInfo, Notice, StepFailure, StepReport, TandemModel, Variable,
+    Binding, Instance, LifeState, ModelInfo, Notice, StepReport, StepResult, TandemModel, Variable,
 };
 use serde::{Deserialize, Serialize};
 use std::ffi::c_void;
@@ -74,7 +74,7 @@ impl TandemModel for Panicky {
         Ok((Panicky { y: 0.0 }, None))
     }
 
-    fn step(&mut self, _: f64, inputs: &Input) -> Result<StepReport, StepFailure> {
+    fn step(&mut self, _: f64, inputs: &Input) -> StepResult {
         if inputs.u == 13.0 {
             unlucky(inputs.u);
         }

@@ -7,7 +7,7 @@ use fmi_tandem::fmi2::{self, fmi2CallbackFunctions, fmi2Status, FMI2_CO_SIMULATI
 use fmi_tandem::fmi3::{self, fmi3Status};
 use fmi_tandem::variables::{self, Kind};
 use fmi_tandem::{
-    Binding, Dependencies, ModelInfo, Notice, Resources, StepFailure, StepReport, TandemModel,
+    Binding, Dependencies, ModelInfo, Notice, Resources, StepReport, StepResult, TandemModel,
     Variable,
 };
 use serde::{Deserialize, Serialize};
@@ -129,7 +129,7 @@ impl TandemModel for Reader {
         ))
     }
 
-    fn step(&mut self, _: f64, _: &NoInputs) -> Result<StepReport, StepFailure> {
+    fn step(&mut self, _: f64, _: &NoInputs) -> StepResult {
         Ok(StepReport::default())
     }
 

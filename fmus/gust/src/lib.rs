@@ -22,7 +22,7 @@ pub use aeroelastic_wing::noise;
 pub mod turbulence;
 pub mod variables;
 
-use fmi_tandem::{ModelInfo, Notice, StepFailure, StepReport, TandemModel, Variable};
+use fmi_tandem::{ModelInfo, Notice, StepFailure, StepReport, StepResult, TandemModel, Variable};
 use gust::{Gust, GustParams};
 use serde::{Deserialize, Serialize};
 
@@ -115,7 +115,7 @@ impl TandemModel for GustFmu {
         Ok((GustFmu { gust }, None))
     }
 
-    fn step(&mut self, interval: f64, inputs: &GustInputs) -> Result<StepReport, StepFailure> {
+    fn step(&mut self, interval: f64, inputs: &GustInputs) -> StepResult {
         // A refused step leaves the generator untouched: the master may retry (the layer
         // refuses bad steps and bad V_inf first; what is left is a step of too many grid
         // intervals).

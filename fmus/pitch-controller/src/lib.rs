@@ -15,7 +15,9 @@ pub mod sensors;
 pub mod variables;
 
 use control::{Controller, ControllerParams, FlapLaw, Measurements};
-use fmi_tandem::{ModelInfo, Notice, Resources, StepFailure, StepReport, TandemModel, Variable};
+use fmi_tandem::{
+    ModelInfo, Notice, Resources, StepFailure, StepReport, StepResult, TandemModel, Variable,
+};
 use schedule::FlapSchedule;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -166,7 +168,7 @@ impl TandemModel for PitchControllerFmu {
         Ok((PitchControllerFmu { controller }, None))
     }
 
-    fn step(&mut self, interval: f64, inputs: &Measurements) -> Result<StepReport, StepFailure> {
+    fn step(&mut self, interval: f64, inputs: &Measurements) -> StepResult {
         // A refused step leaves the controller untouched: the master may retry (the only
         // refusal the layer's checks let through is a step of too many internal steps).
         self.controller

@@ -9,7 +9,7 @@
 pub mod schedule;
 pub mod variables;
 
-use fmi_tandem::{ModelInfo, Notice, StepFailure, StepReport, TandemModel, Variable};
+use fmi_tandem::{ModelInfo, Notice, StepFailure, StepReport, StepResult, TandemModel, Variable};
 use schedule::{Tunnel, TunnelParams};
 use serde::{Deserialize, Serialize};
 
@@ -68,7 +68,7 @@ impl TandemModel for WindTunnelFmu {
         Ok((WindTunnelFmu { tunnel }, None))
     }
 
-    fn step(&mut self, interval: f64, _inputs: &()) -> Result<StepReport, StepFailure> {
+    fn step(&mut self, interval: f64, _inputs: &()) -> StepResult {
         // A refused step leaves the tunnel untouched (and the layer refuses bad steps first).
         self.tunnel.advance(interval).map_err(StepFailure::retry)?;
         Ok(StepReport::default())

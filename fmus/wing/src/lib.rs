@@ -16,8 +16,8 @@ use aeroelastic_wing::wing::DIVERGED;
 use aeroelastic_wing::wing::EVENT_INDICATORS;
 use aeroelastic_wing::{AeroModel, Inputs, Outputs, Params, State, StepError, Wing};
 use fmi_tandem::{
-    EventUpdate, ModelExchange, ModelInfo, Notice, Resources, StepFailure, StepReport, TandemModel,
-    Variable,
+    EventUpdate, ModelExchange, ModelInfo, Notice, Resources, StepFailure, StepReport, StepResult,
+    TandemModel, Variable,
 };
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -110,11 +110,7 @@ impl WingFmu {
     /// One communication step of the wing, with the stall notice if it is the first past the
     /// stall angle.
     #[inline]
-    fn integrate_noting_stall(
-        &mut self,
-        interval: f64,
-        inputs: &Inputs,
-    ) -> Result<StepReport, StepFailure> {
+    fn integrate_noting_stall(&mut self, interval: f64, inputs: &Inputs) -> StepResult {
         let start = self.wing.time();
         self.wing
             .integrate(interval, inputs)
@@ -129,11 +125,7 @@ impl WingFmu {
     /// policies' steps need not make.
     #[cold]
     #[inline(never)]
-    fn step_refusing_past_stall(
-        &mut self,
-        interval: f64,
-        inputs: &Inputs,
-    ) -> Result<StepReport, StepFailure> {
+    fn step_refusing_past_stall(&mut self, interval: f64, inputs: &Inputs) -> StepResult {
         let before = self.wing.clone();
         let report = self.integrate_noting_stall(interval, inputs)?;
         if self.past_stall() {
@@ -293,7 +285,7 @@ impl TandemModel for WingFmu {
     }
 
     #[inline]
-    fn step(&mut self, interval: f64, inputs: &Inputs) -> Result<StepReport, StepFailure> {
+    fn step(&mut self, interval: f64, inputs: &Inputs) -> StepResult {
         if self.notices == NoticePolicy::RefusePastStall {
             return self.step_refusing_past_stall(interval, inputs);
         }
