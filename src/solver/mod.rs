@@ -48,7 +48,8 @@ impl Integrator {
     }
 
     /// [`Integrator::step`], and whether the state it ends in is within `bound`
-    /// ([`State::is_within`]), checked where that is cheapest (see [`rk4::step_within`]).
+    /// ([`State::is_within`]), checked on the step's result before it is stored (cheaper than
+    /// reading it back).
     pub fn step_within(
         &mut self,
         model: &Model,

@@ -303,23 +303,10 @@ pub fn step(model: &Model, state: &mut State, contacts: &mut Contacts, inputs: &
     step_checked::<false>(model, state, contacts, inputs, h, 0.0);
 }
 
-/// [`step`], and whether the state it ends in is within `bound` ([`State::is_within`]). The
-/// bound is checked on the step's result before it is stored: read back from memory just
-/// after the step wrote it, its components cost a stalled load each (the store of a scalar does
-/// not forward to a load of two), 8 ns a step, which was most of what `Wing::integrate` added
-/// to the step.
-pub fn step_within(
-    model: &Model,
-    state: &mut State,
-    contacts: &mut Contacts,
-    inputs: &Inputs,
-    h: f64,
-    bound: f64,
-) -> bool {
-    step_checked::<true>(model, state, contacts, inputs, h, bound)
-}
-
-/// [`step`], with `CHECK` also whether it ends within `bound` (true without).
+/// [`step`], with `CHECK` also whether it ends within `bound` (true without). The bound is
+/// checked on the step's result before it is stored: read back from memory just after the step
+/// wrote it, its components cost a stalled load each (the store of a scalar does not forward to
+/// a load of two), 8 ns a step, which was most of what `Wing::integrate` added to the step.
 #[inline(always)]
 pub(crate) fn step_checked<const CHECK: bool>(
     model: &Model,

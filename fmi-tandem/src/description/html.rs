@@ -9,11 +9,12 @@ use crate::variables::{Binding, Kind, Variable};
 pub fn documentation<M: TandemModel>() -> String {
     let info = M::INFO;
     let id = info.model_identifier;
+    // The head on one line: it is the same for every FMU but its name, and each page stands
+    // alone (no shared stylesheet to ship beside it).
     let mut html = format!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
-         <title>{id}</title>\n\
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{id}</title>\
          <style>body{{font-family:sans-serif;max-width:70em;margin:auto}}\
-         table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px}}</style>\n\
+         table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px}}</style>\
          </head>\n<body>\n<h1>{id} {}</h1>\n<p>{}.</p>\n{}\n",
         info.version,
         escape(info.description),

@@ -403,18 +403,6 @@ impl AdaptiveFlap {
         })
     }
 
-    /// The controller's parameters, the law's among them.
-    #[must_use]
-    pub fn params(&self) -> &ControllerParams {
-        &self.params
-    }
-
-    /// Time since the start of the run (s).
-    #[must_use]
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-
     /// The estimates theta_hat now.
     #[must_use]
     pub fn estimates(&self) -> Estimates {
