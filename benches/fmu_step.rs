@@ -3,9 +3,9 @@
 //! `Wing::integrate` (which does not) over one internal step, and the packaged FMU's
 //! `fmi2DoStep` over its C ABI with the communication step equal to the internal step.
 //!
-//! And one Model Exchange evaluation two ways: the library's `Model::derivative` against the
+//! And one Model Exchange evaluation two ways: the library's `Wing::rate_in_modes` against the
 //! FMU's `fmi2SetContinuousStates` + `fmi2GetDerivatives`, what an outside integrator calls per
-//! stage.
+//! stage (the same derivative to the bit, asserted).
 //!
 //! `cargo build-fmu && cargo bench --bench fmu_step` (the FMU from `AEROELASTIC_FMU` or
 //! `target/fmu/2.0/`). The target is one `fmi2DoStep` substep within 1.3x of the native step.
@@ -17,8 +17,7 @@ mod native;
 #[path = "support/paired.rs"]
 mod paired;
 
-use aeroelastic_wing::model::friction::Contacts;
-use aeroelastic_wing::model::{Model, State, STATE_COUNT};
+use aeroelastic_wing::model::{State, STATE_COUNT};
 use aeroelastic_wing::{Inputs, Params, Wing};
 use criterion::{criterion_group, criterion_main, Criterion};
 use fmi_tandem::fmi2::fmi2Status;
@@ -123,14 +122,7 @@ fn benches(c: &mut Criterion) {
         );
         drop(instance);
         group.finish();
-        model_exchange(
-            c,
-            &fmu,
-            &stepper.model,
-            &stepper.state,
-            &stepper.contacts,
-            &inputs,
-        );
+        model_exchange(c, &fmu, params, &stepper.state, &inputs);
     } else {
         eprintln!(
             "fmu_step: no FMU at {} (run `cargo build-fmu`); fmi2DoStep not measured",
@@ -141,13 +133,13 @@ fn benches(c: &mut Criterion) {
 }
 
 /// One derivative evaluation of the library against one through the FMU's Model Exchange C API,
-/// at the state the co-simulation warm-up reached.
+/// at the state the co-simulation warm-up reached, in the friction modes both took from the
+/// event iteration at the start (set_continuous_states keeps the modes, as between events).
 fn model_exchange(
     c: &mut Criterion,
     fmu: &fmu_ffi::LoadedFmu,
-    model: &Model,
+    params: Params,
     state: &State,
-    contacts: &Contacts,
     inputs: &Inputs,
 ) {
     let mut instance = fmu
@@ -158,20 +150,26 @@ fn model_exchange(
         .enter_continuous_time_mode()
         .expect("the event iteration ends");
     assert_eq!(instance.set_time(1.0), fmi2Status::fmi2OK);
+    // The library's wing through the same event iteration: the same modes.
+    let mut mirror = Wing::new(params).expect("valid parameters");
+    while mirror.handle_events(inputs) {}
+    mirror.set_continuous_state(*state);
     let x = state.to_array();
     let mut dx = [0.0; STATE_COUNT];
     assert_eq!(instance.set_continuous_states(&x), fmi2Status::fmi2OK);
     assert_eq!(instance.get_derivatives(&mut dx), fmi2Status::fmi2OK);
-    let native = model.derivative(state, inputs, contacts).to_array();
-    // The FMU decides the friction modes by its events, the library here from the velocities:
-    // the same at a state whose degrees of freedom both slide.
-    println!("model exchange: the FMU's derivatives {dx:?}\n          the library's {native:?}");
+    let native = mirror.rate_in_modes(inputs).to_array();
+    assert_eq!(
+        dx.map(f64::to_bits),
+        native.map(f64::to_bits),
+        "the FMU's derivatives {dx:?} are not the library's {native:?}"
+    );
 
     let mut group = c.benchmark_group("model_exchange");
     let mut library = || {
-        black_box(model.derivative(black_box(state), black_box(inputs), contacts));
+        black_box(black_box(&mirror).rate_in_modes(black_box(inputs)));
     };
-    group.bench_function("derivative_native", |b| b.iter(&mut library));
+    group.bench_function("rate_in_modes_native", |b| b.iter(&mut library));
     let mut failed = 0_usize;
     let mut through_fmu = || {
         if instance.set_continuous_states(black_box(&x)) != fmi2Status::fmi2OK
@@ -187,7 +185,7 @@ fn model_exchange(
         paired::paired_ratio(&mut library, &mut through_fmu, 201, 20_000);
     assert_eq!(failed, 0, "a Model Exchange call failed while timed");
     println!(
-        "paired blocks: fmi2SetContinuousStates + fmi2GetDerivatives / Model::derivative = {ratio:.3} (fastest blocks {exchange:.1} ns / {native:.1} ns)"
+        "paired blocks: fmi2SetContinuousStates + fmi2GetDerivatives / Wing::rate_in_modes = {ratio:.3} (fastest blocks {exchange:.1} ns / {native:.1} ns)"
     );
     group.finish();
 }

@@ -226,8 +226,12 @@ pub trait ModelExchange: TandemModel {
     /// The importer's time, set before the model is evaluated at it.
     fn set_time(&mut self, time: f64);
 
-    /// The state derivatives into `dx` under `inputs`, with the discrete states as they are.
-    fn derivatives(&self, inputs: &Self::Inputs, dx: &mut [f64]);
+    /// The state derivatives into `dx` under `inputs`, with the discrete states as they are;
+    /// whether every one is a finite number. Asked by the model of its values before it
+    /// stores them: read back from `dx` just after they were written, each is a load that waits
+    /// for its store to land, and an importer's integrator asks for the derivatives at every
+    /// stage.
+    fn derivatives(&self, inputs: &Self::Inputs, dx: &mut [f64]) -> bool;
 
     /// The event indicators into `z` under `inputs`: a state event happens where one changes
     /// sign (FMI: from z > 0 to z <= 0 or back).

@@ -152,6 +152,7 @@ impl State {
     /// Küssner lags, the two dynamic-stall states). The order of the continuous states of the Model Exchange FMU and of the
     /// linear model's A matrix.
     #[must_use]
+    #[inline]
     pub fn to_array(&self) -> [f64; STATE_COUNT] {
         [
             self.displacement[PLUNGE],
@@ -268,6 +269,7 @@ pub struct StateRate {
 impl StateRate {
     /// The rate as one vector, in the order of [`State::to_array`].
     #[must_use]
+    #[inline]
     pub fn to_array(&self) -> [f64; STATE_COUNT] {
         State {
             displacement: self.velocity,

@@ -44,14 +44,21 @@ impl<M: TandemModel> Instance<M> {
     }
 
     /// The check of an array's length against what the FMU has.
+    #[inline]
     fn count(&self, function: &str, argument: &str, given: usize, has: usize) -> CallResult {
         if given == has {
             Ok(Status::Ok)
         } else {
-            Err(self.fail(&format!(
-                "{function}: {argument} = {given}, but this FMU has {has}"
-            )))
+            Err(self.wrong_count(function, argument, given, has))
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn wrong_count(&self, function: &str, argument: &str, given: usize, has: usize) -> Status {
+        self.fail(&format!(
+            "{function}: {argument} = {given}, but this FMU has {has}"
+        ))
     }
 
     /// Directional derivative (fmi2GetDirectionalDerivative, fmi3GetDirectionalDerivative;
@@ -223,7 +230,9 @@ impl<M: ModelExchange> Instance<M> {
     /// The wrong number of states, or one that is not finite (nothing is set then).
     pub fn set_continuous_states(&mut self, function: &str, x: &[f64]) -> CallResult {
         self.count(function, "nx", x.len(), self.exchange_counts.0)?;
-        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+        // Asked of all at once, without a branch a state; which one failed only when one did.
+        if !all_finite(x) {
+            let i = x.iter().position(|v| !v.is_finite()).unwrap_or(0);
             let name = self.state_name(i);
             return Err(self.fail(&format!(
                 "{function}: x[{i}] ({name}) = {} is not a finite number",
@@ -263,8 +272,11 @@ impl<M: ModelExchange> Instance<M> {
     pub fn derivatives(&mut self, function: &str, dx: &mut [f64]) -> CallResult {
         self.count(function, "nx", dx.len(), self.exchange_counts.0)?;
         let inputs = self.now.inputs;
-        self.current_model(function)?.derivatives(&inputs, dx);
-        self.diverged(function, "derivative", dx)
+        if self.current_model(function)?.derivatives(&inputs, dx) {
+            Ok(Status::Ok)
+        } else {
+            self.diverged(function, "derivative", dx)
+        }
     }
 
     /// GetEventIndicators.
@@ -297,6 +309,9 @@ impl<M: ModelExchange> Instance<M> {
 
     /// Non-finite model results put the instance in the Error state with the first one named.
     fn diverged(&mut self, function: &str, what: &str, values: &[f64]) -> CallResult {
+        if all_finite(values) {
+            return Ok(Status::Ok);
+        }
         match values.iter().position(|x| !x.is_finite()) {
             None => Ok(Status::Ok),
             Some(i) => {
@@ -309,6 +324,13 @@ impl<M: ModelExchange> Instance<M> {
             }
         }
     }
+}
+
+/// Whether every value is a finite number, asked without a branch a value (the arrays of
+/// states and derivatives that an importer's integrator passes at every stage).
+#[inline]
+fn all_finite(values: &[f64]) -> bool {
+    values.iter().fold(true, |finite, v| finite & v.is_finite())
 }
 
 /// `sensitivity = J^T seed` from the model's directional derivatives: column k of J is J e_k,

@@ -343,15 +343,23 @@ impl ModelExchange for WingFmu {
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
-        let state = State::from_array(std::array::from_fn(|k| x[k]));
         // Past the bound at which co-simulation calls the motion diverged, the loads of the
-        // cubic springs and the outputs overflow: refused, as a diverged step is.
-        if let Some(k) = x.iter().position(|v| v.abs() >= DIVERGED) {
+        // cubic springs and the outputs overflow: refused, as a diverged step is. Asked of the
+        // importer's array, not of the state just built from it (whose stores have not landed).
+        if !x
+            .iter()
+            .fold(true, |within, v| within & (v.abs() < DIVERGED))
+        {
+            let k = x
+                .iter()
+                .position(|v| v.is_nan() || v.abs() >= DIVERGED)
+                .unwrap_or(0);
             return Err(format!(
                 "x[{k}] = {} is beyond {DIVERGED:e}, where the wing's loads overflow",
                 x[k]
             ));
         }
+        let state = State::from_array(std::array::from_fn(|k| x[k]));
         self.wing.set_continuous_state(state);
         Ok(())
     }
@@ -360,8 +368,11 @@ impl ModelExchange for WingFmu {
         self.wing.set_time(time);
     }
 
-    fn derivatives(&self, inputs: &Inputs, dx: &mut [f64]) {
-        dx.copy_from_slice(&self.wing.rate_in_modes(inputs).to_array());
+    fn derivatives(&self, inputs: &Inputs, dx: &mut [f64]) -> bool {
+        let rate = self.wing.rate_in_modes(inputs).to_array();
+        let finite = rate.iter().fold(true, |finite, r| finite & r.is_finite());
+        dx.copy_from_slice(&rate);
+        finite
     }
 
     fn event_indicators(&self, inputs: &Inputs, z: &mut [f64]) {

@@ -257,6 +257,12 @@ fn model_exchange_refuses_what_it_must() {
         x[2] = f64::NAN;
         assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), STATE_COUNT), ERROR);
         assert!(master.logged("x[2] (y_dot) = NaN is not a finite number"));
+        // Finite but past the bound where co-simulation calls a motion diverged.
+        x[2] = 0.0;
+        x[1] = -2e30;
+        assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), STATE_COUNT), ERROR);
+        assert!(master.logged("x[1] = -2000000000000000000000000000000 is beyond 1e30"));
+        x[1] = 0.0;
         assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), 3), ERROR);
         assert!(master.logged("nx = 3, but this FMU has 12"));
         assert_eq!(fmi2GetDerivatives(c, null_mut(), STATE_COUNT), ERROR);
