@@ -169,11 +169,16 @@ fn started() -> Instance<Lag> {
 }
 
 fn started_as(version: Version) -> Instance<Lag> {
-    let (mut i, _) = instance_of(version);
-    i.setup_experiment("setup", 0.0, None).unwrap();
+    started_at(version, 0.0).0
+}
+
+/// An instance in step mode from `start`, and its log.
+fn started_at(version: Version, start: f64) -> (Instance<Lag>, Log) {
+    let (mut i, log) = instance_of(version);
+    i.setup_experiment("setup", start, None).unwrap();
     i.enter_initialization_mode().unwrap();
     i.exit_initialization_mode("exit").unwrap();
-    i
+    (i, log)
 }
 
 fn value(i: &mut Instance<Lag>, name: &str) -> f64 {
@@ -229,10 +234,7 @@ fn each_transition_is_allowed_only_in_its_state() {
 
 #[test]
 fn the_start_time_is_the_first_communication_point() {
-    let (mut i, log) = instance();
-    i.setup_experiment("setup", 2.5, None).unwrap();
-    i.enter_initialization_mode().unwrap();
-    i.exit_initialization_mode("exit").unwrap();
+    let (mut i, log) = started_at(Version::Fmi2, 2.5);
     assert!(i.do_step("step", 0.0, 0.01).is_err());
     assert!(log
         .borrow()
@@ -244,10 +246,7 @@ fn the_start_time_is_the_first_communication_point() {
 
 #[test]
 fn a_communication_point_off_by_round_off_is_taken_and_one_off_by_more_is_not() {
-    let (mut i, _) = instance();
-    i.setup_experiment("setup", 2.5, None).unwrap();
-    i.enter_initialization_mode().unwrap();
-    i.exit_initialization_mode("exit").unwrap();
+    let (mut i, _) = started_at(Version::Fmi2, 2.5);
     // A master that computes its time as start + k h instead of adding h up: ulps off.
     let beside = 2.5 * (1.0 + 4.0 * f64::EPSILON);
     assert!(i.do_step("step", beside, 0.01).is_ok());
