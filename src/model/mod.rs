@@ -534,6 +534,15 @@ impl Model {
         }
     }
 
+    /// False when the flap stays exactly where it is over a step from `state` under `inputs`:
+    /// driven by the servo, at rest in line and not commanded (its equations then give zero
+    /// rates, and the stops cannot be reached). A free flap moves with the wing.
+    #[must_use]
+    #[inline]
+    pub fn flap_may_move(&self, state: &State, inputs: &Inputs) -> bool {
+        self.free_flap.is_some() || state.servo != Vector2::zeros() || inputs.flap_command != 0.0
+    }
+
     /// True when only the structure moves at `state` under `inputs`: quasi-steady aerodynamics
     /// (no lag states), the servo-driven flap in line, at rest and not commanded (the servo
     /// stays so), the motion free. Then every other component of the rate is exactly 0, and an integrator

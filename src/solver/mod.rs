@@ -73,6 +73,9 @@ impl Integrator {
         h: f64,
         bound: f64,
     ) -> bool {
+        // Asked before the step, of the state as it was: after it, each component read back
+        // would wait for the step's store to land.
+        let flap_may_move = model.flap_may_move(state, inputs);
         let within = match self {
             Integrator::Rk4 => rk4::step_checked::<CHECK>(model, state, contacts, inputs, h, bound),
             Integrator::Houbolt(method) => {
@@ -80,10 +83,13 @@ impl Integrator {
                 !CHECK || state.is_within(bound)
             }
         };
-        // The stops only pull the flap back: a state within the bound stays so.
-        let (mut position, mut rate) = (state.servo[0], state.servo[1]);
-        model.servo().stop_at_limits(&mut position, &mut rate);
-        state.servo = Vector2::new(position, rate);
+        // The stops only pull the flap back: a state within the bound stays so. A flap at rest
+        // stays where it is, inside them.
+        if flap_may_move {
+            let (mut position, mut rate) = (state.servo[0], state.servo[1]);
+            model.servo().stop_at_limits(&mut position, &mut rate);
+            state.servo = Vector2::new(position, rate);
+        }
         within
     }
 

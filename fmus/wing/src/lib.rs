@@ -127,9 +127,12 @@ impl WingFmu {
     #[inline(never)]
     fn step_refusing_past_stall(&mut self, interval: f64, inputs: &Inputs) -> StepResult {
         let before = self.wing.clone();
-        let report = self.integrate_noting_stall(interval, inputs)?;
+        self.wing
+            .integrate(interval, inputs)
+            .map_err(|e| failure(&e))?;
+        let end = self.wing.time();
+        // Before the stall notice is asked for: a refused step gives none (nor uses it up).
         if self.past_stall() {
-            let end = self.wing.time();
             self.wing = before;
             return Err(StepFailure::Discard {
                 message: format!(
@@ -140,7 +143,9 @@ impl WingFmu {
                 terminate: true,
             });
         }
-        Ok(report)
+        Ok(StepReport {
+            notice: self.stall_notice(end),
+        })
     }
 
     /// The stall notice, the first time |alpha| exceeds the stall angle.
