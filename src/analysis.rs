@@ -311,6 +311,14 @@ impl Linearization {
             .max_by(|x, y| x.re.total_cmp(&y.re))
     }
 
+    /// The growth rate (1/s) of [`Linearization::least_stable_oscillatory`]: its real part,
+    /// minus infinity when every eigenvalue is real.
+    #[must_use]
+    pub fn least_stable_growth(&self) -> f64 {
+        self.least_stable_oscillatory()
+            .map_or(f64::NEG_INFINITY, |l| l.re)
+    }
+
     /// The stiffness the wing shows to a static displacement, K_s: q' = 0 and, with unsteady
     /// aerodynamics, the lag states settled where z_i' = 0.
     ///
@@ -406,9 +414,7 @@ pub fn automatic_step(params: &Params) -> f64 {
 /// The growth rate (1/s) of the least stable oscillatory mode at `airspeed`; minus infinity
 /// when every eigenvalue is real.
 fn oscillatory_growth(params: &Params, model: &Model, airspeed: f64) -> f64 {
-    Linearization::of_model(params, model, airspeed)
-        .least_stable_oscillatory()
-        .map_or(f64::NEG_INFINITY, |l| l.re)
+    Linearization::of_model(params, model, airspeed).least_stable_growth()
 }
 
 /// The linear flutter point: the smallest airspeed above zero where a complex pair of

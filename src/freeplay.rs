@@ -157,17 +157,28 @@ pub fn lco_amplitude(params: &Params, dof: usize, airspeed: f64) -> Option<f64> 
     if !spring.has_gap_corners() {
         return None;
     }
-    let flutter_speed = |stiffness: f64| flutter_speed_with(params, dof, stiffness);
+    // Flutter at `airspeed` or below it counts as unstable, as a neutral mode does for the hinge.
+    cycle_amplitude(&spring, |stiffness| {
+        flutter_speed_with(params, dof, stiffness) <= airspeed
+    })
+}
+
+/// The harmonic-balance amplitude of `spring`'s limit cycle, given which equivalent stiffnesses
+/// make the wing `unstable` (a neutral mode counts as unstable): the stiffness is searched downwards from K, in steps of 1 % of K
+/// down to k_g K, for the first that is unstable (the stable branch of the cycle), then bisected
+/// to 1e-10 K, and the amplitude is the one whose describing function it is. `None` when the
+/// wing is unstable at K already, or stable at every stiffness down to k_g K.
+fn cycle_amplitude(spring: &Spring, unstable: impl Fn(f64) -> bool) -> Option<f64> {
     let k = spring.stiffness;
     let lowest = spring.gap_stiffness * k;
     let mut hi = k;
-    if flutter_speed(hi) <= airspeed {
+    if unstable(hi) {
         return None;
     }
     let mut lo = hi;
     loop {
         lo = (lo - 0.01 * k).max(lowest);
-        if flutter_speed(lo) < airspeed {
+        if unstable(lo) {
             break;
         }
         if lo == lowest {
@@ -177,13 +188,13 @@ pub fn lco_amplitude(params: &Params, dof: usize, airspeed: f64) -> Option<f64> 
     }
     while hi - lo > 1e-10 * k {
         let mid = 0.5 * (lo + hi);
-        if flutter_speed(mid) < airspeed {
+        if unstable(mid) {
             lo = mid;
         } else {
             hi = mid;
         }
     }
-    Some(amplitude_of(&spring, 0.5 * (lo + hi)))
+    Some(amplitude_of(spring, 0.5 * (lo + hi)))
 }
 
 /// The amplitude A at which the spring's describing function N(A) is `stiffness` (between
@@ -214,9 +225,7 @@ pub fn hinge_growth(params: &Params, stiffness: f64, airspeed: f64) -> f64 {
         hinge_stiffness: stiffness,
         ..outside_the_gaps(params)
     };
-    analysis::Linearization::new(&p, airspeed)
-        .least_stable_oscillatory()
-        .map_or(f64::NEG_INFINITY, |l| l.re)
+    analysis::Linearization::new(&p, airspeed).least_stable_growth()
 }
 
 /// The amplitude of a free flap's deflection from the command (rad, about the middle of the
@@ -236,32 +245,9 @@ pub fn hinge_lco_amplitude(params: &Params, airspeed: f64) -> Option<f64> {
     if params.flap_drive != FlapDrive::HingeSpring || !spring.has_gap_corners() {
         return None;
     }
-    let growth = |stiffness: f64| hinge_growth(params, stiffness, airspeed);
-    let k = spring.stiffness;
-    let mut hi = k;
-    if growth(hi) >= 0.0 {
-        return None;
-    }
-    let mut lo = hi;
-    loop {
-        lo = (lo - 0.01 * k).max(0.0);
-        if growth(lo) >= 0.0 {
-            break;
-        }
-        if lo == 0.0 {
-            return None;
-        }
-        hi = lo;
-    }
-    while hi - lo > 1e-10 * k {
-        let mid = 0.5 * (lo + hi);
-        if growth(mid) >= 0.0 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    Some(amplitude_of(&spring, 0.5 * (lo + hi)))
+    cycle_amplitude(&spring, |stiffness| {
+        hinge_growth(params, stiffness, airspeed) >= 0.0
+    })
 }
 
 #[cfg(test)]
