@@ -66,6 +66,12 @@ impl LifeState {
 /// time: masters that count time in integer nanoseconds or accumulate t += h land within it.
 const TIME_TOLERANCE: f64 = 1e-9;
 
+/// What [`TIME_TOLERANCE`] is relative to: the largest of a communication point, the
+/// instance's time and the step.
+fn time_scale(current: f64, time: f64, step: f64) -> f64 {
+    current.abs().max(time.abs()).max(step.abs())
+}
+
 /// The FMI version an instance answers, where the standards' semantics differ.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Version {
@@ -501,8 +507,8 @@ impl<M: TandemModel> Instance<M> {
             )));
         }
         if let Some(stop) = self.now.stop_time {
-            let scale = current.abs().max(time.abs()).max(step.abs());
-            if current + step > stop + TIME_TOLERANCE * scale.max(stop.abs()) {
+            let scale = time_scale(current, time, step).max(stop.abs());
+            if current + step > stop + TIME_TOLERANCE * scale {
                 return Err(self.fail(&format!(
                     "{function}: a step from {current} by {step} would pass stopTime = {stop}"
                 )));
@@ -549,8 +555,8 @@ impl<M: TandemModel> Instance<M> {
     #[cold]
     fn near_time(&self, current: f64, step: f64) -> bool {
         let time = self.now.time;
-        let scale = current.abs().max(time.abs()).max(step.abs());
-        current.is_finite() && (current - time).abs() <= TIME_TOLERANCE * scale
+        current.is_finite()
+            && (current - time).abs() <= TIME_TOLERANCE * time_scale(current, time, step)
     }
 
     /// Whether the model asked the master to end the simulation (at a discarded step).

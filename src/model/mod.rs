@@ -553,9 +553,7 @@ impl Model {
     pub fn moves_structure_only(&self, state: &State, inputs: &Inputs) -> bool {
         self.aero.model == crate::params::AeroModel::QuasiSteady
             && !self.prescribed
-            && self.free_flap.is_none()
-            && state.servo == Vector2::zeros()
-            && inputs.flap_command == 0.0
+            && !self.flap_may_move(state, inputs)
     }
 
     /// The structure's part of [`Model::derivative_for`], (y', alpha') and (y'', alpha''), with

@@ -89,10 +89,8 @@ pub fn exogenous_step(
 ) -> (Vector2<f64>, Vector2<f64>) {
     // A flap at rest and not commanded, and no gust nor gust memory: nothing moves (the RK4
     // step would add zeros), the common case of a wing whose flap and gust are not used.
-    let zero = Vector2::zeros();
-    if state.servo == zero
-        && state.gust_lag == zero
-        && inputs.flap_command == 0.0
+    if !model.flap_may_move(state, inputs)
+        && state.gust_lag == Vector2::zeros()
         && inputs.gust_velocity == 0.0
     {
         return (state.servo, state.gust_lag);
