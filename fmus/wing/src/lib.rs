@@ -100,11 +100,15 @@ impl WingFmu {
         &self.calculated
     }
 
-    /// Whether |alpha| is past the stall angle now, for aerodynamics that are linear: past
-    /// stall is dynamic stall's range, never a notice.
-    fn past_stall(&self) -> bool {
+    /// Whether the stall angle bounds the aerodynamics: linear ones; past stall is dynamic
+    /// stall's range, never a notice.
+    fn has_stall_limit(&self) -> bool {
         self.wing.params().aero_model != AeroModel::DynamicStall
-            && self.wing.state().pitch().abs() > self.wing.params().stall_angle
+    }
+
+    /// Whether |alpha| is past the stall angle now, for aerodynamics with a stall limit.
+    fn past_stall(&self) -> bool {
+        self.has_stall_limit() && self.wing.state().pitch().abs() > self.wing.params().stall_angle
     }
 
     /// One communication step of the wing, with the stall notice if it is the first past the
@@ -178,8 +182,7 @@ impl WingFmu {
     pub fn event_indicators(&self, inputs: &Inputs) -> [f64; EVENT_INDICATORS + 2] {
         let wing = self.wing.event_indicators(inputs);
         let (stall, alpha) = (self.wing.params().stall_angle, self.wing.state().pitch());
-        let dynamic_stall = self.wing.params().aero_model == AeroModel::DynamicStall;
-        let [up, down] = if self.stall_warned || dynamic_stall {
+        let [up, down] = if self.stall_warned || !self.has_stall_limit() {
             [1.0, 1.0]
         } else {
             [stall - alpha, stall + alpha]
@@ -291,7 +294,9 @@ impl TandemModel for WingFmu {
 
     #[inline]
     fn step(&mut self, interval: f64, inputs: &Inputs) -> StepResult {
-        if self.notices == NoticePolicy::RefusePastStall {
+        // Dynamic stall is never refused: its step keeps no copy of the wing (whose polar
+        // would be allocated again on every step).
+        if self.notices == NoticePolicy::RefusePastStall && self.has_stall_limit() {
             return self.step_refusing_past_stall(interval, inputs);
         }
         self.integrate_noting_stall(interval, inputs)
